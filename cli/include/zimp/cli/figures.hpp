@@ -1,0 +1,33 @@
+#pragma once
+// Figures through gnuplot: the data goes to CSV beside the figure, the script to a .gp file, so
+// a figure can be regenerated or restyled by hand.
+
+#include <string>
+#include <vector>
+
+namespace zimp::cli {
+
+struct Series {
+  std::string title;
+  std::vector<double> x;
+  std::vector<double> y;
+};
+
+struct LinePlot {
+  std::string title;
+  std::string x_label;
+  std::string y_label;
+  bool log_x = false;
+  bool log_y = false;
+  std::vector<Series> series;
+  std::vector<double> vertical_markers;  // x positions of dashed vertical lines
+};
+
+// Writes OUT_STEM.csv (one x column per series), OUT_STEM.gp and OUT_STEM.png.
+// Throws InputError when gnuplot is missing or fails.
+void write_line_plot(const LinePlot& plot, const std::string& out_stem);
+
+// CSV of columns with a header row.
+std::string to_csv(const std::vector<std::string>& header, const std::vector<std::vector<double>>& columns);
+
+}  // namespace zimp::cli

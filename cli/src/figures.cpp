@@ -1,0 +1,63 @@
+#include "zimp/cli/figures.hpp"
+
+#include <cstdio>
+#include <cstdlib>
+#include <sstream>
+
+#include "zimp/cli/verb.hpp"
+
+namespace zimp::cli {
+
+std::string to_csv(const std::vector<std::string>& header, const std::vector<std::vector<double>>& columns) {
+  std::ostringstream out;
+  out.precision(10);
+  for (std::size_t c = 0; c < header.size(); ++c) out << (c ? "," : "") << header[c];
+  out << "\n";
+  std::size_t rows = 0;
+  for (const auto& col : columns) rows = std::max(rows, col.size());
+  for (std::size_t r = 0; r < rows; ++r) {
+    for (std::size_t c = 0; c < columns.size(); ++c) {
+      if (c) out << ",";
+      if (r < columns[c].size()) out << columns[c][r];
+    }
+    out << "\n";
+  }
+  return out.str();
+}
+
+void write_line_plot(const LinePlot& plot, const std::string& out_stem) {
+  std::vector<std::string> header;
+  std::vector<std::vector<double>> columns;
+  for (const Series& s : plot.series) {
+    header.push_back("x_" + std::to_string(header.size() / 2));
+    header.push_back(s.title);
+    columns.push_back(s.x);
+    columns.push_back(s.y);
+  }
+  write_text_file(out_stem + ".csv", to_csv(header, columns));
+
+  std::ostringstream gp;
+  gp << "set terminal pngcairo size 1000,600 enhanced font 'Sans,11'\n"
+     << "set output '" << out_stem << ".png'\n"
+     << "set datafile separator ','\n"
+     << "set key top right\nset grid\n"
+     << "set title '" << plot.title << "'\n"
+     << "set xlabel '" << plot.x_label << "'\nset ylabel '" << plot.y_label << "'\n";
+  if (plot.log_x) gp << "set logscale x\n";
+  if (plot.log_y) gp << "set logscale y\n";
+  for (double x : plot.vertical_markers) gp << "set arrow from " << x << ", graph 0 to " << x << ", graph 1 nohead dt 2 lc rgb 'gray40'\n";
+  gp << "plot ";
+  for (std::size_t i = 0; i < plot.series.size(); ++i) {
+    gp << (i ? ", " : "") << "'" << out_stem << ".csv' using " << 2 * i + 1 << ":" << 2 * i + 2 << " with lines lw 2 title '"
+       << plot.series[i].title << "'";
+  }
+  gp << "\n";
+  write_text_file(out_stem + ".gp", gp.str());
+  const std::string cmd = "gnuplot '" + out_stem + ".gp' 2>'" + out_stem + ".gnuplot.log'";
+  if (std::system(cmd.c_str()) != 0) {
+    throw InputError(out_stem + ".png: gnuplot failed or is missing (see " + out_stem + ".gnuplot.log; scripts/bootstrap installs it)");
+  }
+  std::remove((out_stem + ".gnuplot.log").c_str());
+}
+
+}  // namespace zimp::cli

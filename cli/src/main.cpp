@@ -1,0 +1,87 @@
+// zimp VERB ...: the offline tool. A dispatcher only; each verb lives with the part that owns it.
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "zimp/cli/analyze.hpp"
+#include "zimp/cli/verb.hpp"
+#include "zimp/core/config.hpp"
+
+// Each part that owns verbs exposes `register_verbs(CLI::App&, VerbResult&)` (and, for
+// `analyze` sub-verbs, `register_analyze_verbs(CLI::App& analyze, VerbResult&)`) in
+// zimp/<part>/verbs.hpp. Parts still being built are picked up as soon as their header exists.
+#if __has_include("zimp/recorder/verbs.hpp")
+#include "zimp/recorder/verbs.hpp"
+#define ZIMP_HAS_RECORDER_VERBS 1
+#endif
+#if __has_include("zimp/sim/verbs.hpp")
+#include "zimp/sim/verbs.hpp"
+#define ZIMP_HAS_SIM_VERBS 1
+#endif
+#if __has_include("zimp/checks/verbs.hpp")
+#include "zimp/checks/verbs.hpp"
+#define ZIMP_HAS_CHECKS_VERBS 1
+#endif
+#if __has_include("zimp/replay/verbs.hpp")
+#include "zimp/replay/verbs.hpp"
+#define ZIMP_HAS_REPLAY_VERBS 1
+#endif
+#if __has_include("zimp/deploy/verbs.hpp")
+#include "zimp/deploy/verbs.hpp"
+#define ZIMP_HAS_DEPLOY_VERBS 1
+#endif
+
+int main(int argc, char** argv) {
+  using namespace zimp::cli;
+  CLI::App app{"zimp: record, replay, check and analyse Aliengo + passive-arm sessions"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", std::string(ZIMP_VERSION));
+  VerbResult result;
+  CLI::App* analyze = register_analyze_verbs(app, result);
+  (void)analyze;
+#ifdef ZIMP_HAS_RECORDER_VERBS
+  zimp::recorder::register_verbs(app, result);
+#endif
+#ifdef ZIMP_HAS_SIM_VERBS
+  zimp::sim::register_verbs(app, result);
+  zimp::sim::register_analyze_verbs(*analyze, result);
+#endif
+#ifdef ZIMP_HAS_CHECKS_VERBS
+  zimp::checks::register_verbs(app, result);
+  zimp::checks::register_analyze_verbs(*analyze, result);
+#endif
+#ifdef ZIMP_HAS_REPLAY_VERBS
+  zimp::replay::register_verbs(app, result);
+#endif
+#ifdef ZIMP_HAS_DEPLOY_VERBS
+  zimp::deploy::register_verbs(app, result);
+#endif
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    // An unknown verb surfaces as "a subcommand is required"; name the word instead.
+    const auto extra = app.remaining(true);
+    if (!extra.empty() && dynamic_cast<const CLI::RequiredError*>(&e)) {
+      std::cerr << "zimp: unknown verb '" << extra.front() << "' (see --help)\n";
+    } else {
+      std::cerr << "zimp: " << e.what() << " (see --help)\n";
+    }
+    return kExitBadInput;
+  } catch (const InputError& e) {
+    std::cerr << "zimp: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const zimp::ConfigError& e) {
+    std::cerr << "zimp: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "zimp: internal error: " << e.what() << "\n";
+    return 3;
+  }
+  return result.code;
+}

@@ -1,0 +1,43 @@
+#pragma once
+// The passive 3-joint arm with its base held fixed, in the base frame (z up, gravity -z).
+// Joint 1 yaw (z) and joint 2 pitch (y) at the mount, link 1 along x at zero angles, joint 3
+// pitch (y) at the elbow, link 2 to the end-effector, where the payload is a point mass.
+// Positive pitch turns a link downwards (right-hand rule about +y).
+
+#include <optional>
+
+#include "zimp/core/params.hpp"
+
+namespace zimp {
+
+struct ArmPose {
+  Vec3 elbow;        // base frame
+  Vec3 end_effector;
+  Mat3 link1_rotation;  // link frame to base frame; the link lies along its x axis
+  Mat3 link2_rotation;
+};
+
+ArmPose arm_forward_kinematics(const ArmParams& arm, const Vec3& q);
+// Linear Jacobian of the end-effector (base frame).
+Mat3 arm_ee_jacobian(const ArmParams& arm, const Vec3& q);
+// Elbow-up solution (elbow above the line mount to end-effector); nullopt when out of reach.
+std::optional<Vec3> arm_inverse_kinematics(const ArmParams& arm, const Vec3& end_effector);
+
+// tau_i = -k_i (q_i - q0_i) - c_i dq_i
+Vec3 arm_spring_damper_torque(const ArmJointSprings& springs, const Vec3& q, const Vec3& dq);
+
+// Rigid-body terms of the arm with the payload (base fixed).
+Mat3 arm_mass_matrix(const ArmParams& arm, double payload_kg, const Vec3& q);
+// Generalised gravity force (positive where gravity pushes the joint): -dV/dq.
+Vec3 arm_gravity_torque(const ArmParams& arm, double payload_kg, const Vec3& q);
+// d(gravity torque)/dq: the gravity "stiffness" that adds to the springs' (with a minus sign).
+Mat3 arm_gravity_torque_gradient(const ArmParams& arm, double payload_kg, const Vec3& q);
+
+// Rest positions q0 that make q_nominal the static equilibrium with this payload:
+// -K (q - q0) + tau_g(q) = 0  =>  q0 = q - K^-1 tau_g(q). This is the spring preload a lab sets.
+Vec3 arm_rest_for_equilibrium(const ArmParams& arm, double payload_kg, const Vec3& stiffness, const Vec3& q_nominal);
+
+// The nominal carrying configuration (elbow-up IK of arm.nominal_ee); nullopt if unreachable.
+std::optional<Vec3> arm_nominal_configuration(const ArmParams& arm);
+
+}  // namespace zimp

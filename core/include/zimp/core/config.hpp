@@ -1,0 +1,73 @@
+#pragma once
+// Parameters from YAML text. core/ does no I/O: callers read the file and pass its text and name,
+// so that every error names the file and the field ("arm.yaml: arm.stiffness[1]: must be > 0").
+
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "zimp/core/params.hpp"
+
+namespace YAML {
+class Node;
+}
+
+namespace zimp {
+
+class ConfigError : public std::runtime_error {
+ public:
+  ConfigError(std::string source, std::string field, const std::string& problem)
+      : std::runtime_error(source + ": " + field + ": " + problem), source_(std::move(source)), field_(std::move(field)) {}
+  const std::string& source() const { return source_; }
+  const std::string& field() const { return field_; }
+
+ private:
+  std::string source_;
+  std::string field_;
+};
+
+RobotParams parse_robot_config(const std::string& yaml_text, const std::string& source);
+ArmParams parse_arm_config(const std::string& yaml_text, const std::string& source);
+GaitParams parse_gait_config(const std::string& yaml_text, const std::string& source);
+
+ArmRegime parse_regime(const std::string& name, const std::string& source, const std::string& field);
+GaitType parse_gait_type(const std::string& name, const std::string& source, const std::string& field);
+const char* to_string(GaitType g);
+
+// Reads typed, validated values from a YAML tree, naming the field path in every error.
+// Other folders' parsers (scenarios, controller gains) use it too.
+class ConfigReader {
+ public:
+  ConfigReader(const std::string& yaml_text, std::string source);  // throws ConfigError on bad YAML
+  ConfigReader(const ConfigReader&) = default;
+
+  ConfigReader child(const std::string& key) const;  // required mapping entry
+  bool has(const std::string& key) const;
+  std::vector<ConfigReader> items() const;  // a required sequence
+  std::vector<std::string> keys() const;    // a mapping's keys in order
+
+  double number(const std::string& key) const;  // finite
+  double positive(const std::string& key) const;
+  double non_negative(const std::string& key) const;
+  double number_or(const std::string& key, double fallback) const;
+  std::string text(const std::string& key) const;
+  std::string text_or(const std::string& key, const std::string& fallback) const;
+  bool flag_or(const std::string& key, bool fallback) const;
+  Vec3 vec3(const std::string& key) const;
+  Vec3 positive_vec3(const std::string& key) const;
+  Vec3 non_negative_vec3(const std::string& key) const;
+  std::vector<double> numbers(const std::string& key) const;
+
+  [[noreturn]] void fail(const std::string& key, const std::string& problem) const;
+  const std::string& source() const { return source_; }
+  std::string path(const std::string& key) const;
+
+ private:
+  ConfigReader(std::shared_ptr<YAML::Node> node, std::string source, std::string path);
+  std::shared_ptr<YAML::Node> node_;
+  std::string source_;
+  std::string path_;
+};
+
+}  // namespace zimp

@@ -1,0 +1,83 @@
+#pragma once
+// Immutable parameters of the robot, the passive arm, the payload and the gait (the "model" in
+// MuJoCo's model/data split). Filled from YAML by config.hpp, never hard-coded elsewhere.
+
+#include <string>
+#include <vector>
+
+#include "zimp/core/types.hpp"
+
+namespace zimp {
+
+struct RigidLink {
+  double mass = 0.0;          // kg
+  Vec3 com = Vec3::Zero();    // in the link frame, m
+  Vec3 inertia = Vec3::Zero();  // principal moments, kg m^2
+};
+
+struct RobotParams {
+  std::string name = "aliengo";
+  RigidLink trunk;
+  std::array<Vec3, kNumLegs> hip_position;  // hip joint in base frame
+  double thigh_offset = 0.083;              // |y| offset thigh joint from hip joint (+ left legs)
+  double thigh_length = 0.25;
+  double calf_length = 0.25;
+  double foot_radius = 0.0265;
+  RigidLink hip, thigh, calf;               // front-right leg; other legs mirrored
+  Vec3 joint_lower = Vec3::Zero();          // hip, thigh, calf
+  Vec3 joint_upper = Vec3::Zero();
+  Vec3 torque_limit = Vec3::Zero();
+  Vec3 velocity_limit = Vec3::Zero();
+  Vec3 armature = Vec3::Zero();
+  Vec3 friction_loss = Vec3::Zero();
+  Vec3 joint_damping = Vec3::Zero();
+  double standing_height = 0.35;
+  Vec3 standing_joints = Vec3(0.0, 0.9, -1.8);
+
+  double total_mass() const { return trunk.mass + kNumLegs * (hip.mass + thigh.mass + calf.mass); }
+};
+
+// One spring set of the arm: a lab fits springs for a payload range and dampers per regime.
+struct ArmSpringSet {
+  double payload_min = 0.0;  // kg, inclusive
+  double payload_max = 0.0;  // kg, exclusive
+  Vec3 stiffness = Vec3::Zero();  // N m/rad per joint
+  Vec3 damping_ud = Vec3::Zero();  // N m s/rad per joint
+  Vec3 damping_cd = Vec3::Zero();
+  Vec3 damping_od = Vec3::Zero();
+};
+
+struct ArmParams {
+  Vec3 mount = Vec3(0.25, 0.0, 0.06);  // joints 1 and 2 in the base frame
+  double link1_length = 0.30;
+  double link2_length = 0.30;
+  double link1_mass = 0.75;  // uniform rods
+  double link2_mass = 0.75;
+  double link_radius = 0.015;  // for collision and the rods' axial inertia
+  // Nominal carrying configuration: the end-effector position in the base frame; the joint
+  // angles follow from the elbow-up inverse kinematics.
+  Vec3 nominal_ee = Vec3(0.70, 0.0, 0.0);
+  Vec3 joint_lower = Vec3(-1.5, -2.0, -0.2);
+  Vec3 joint_upper = Vec3(1.5, 1.0, 2.8);
+  std::vector<ArmSpringSet> spring_sets;
+
+  double mass() const { return link1_mass + link2_mass; }
+};
+
+// The spring-damper law tau_i = -k_i (q_i - q0_i) - c_i dq_i for one arm set-up.
+struct ArmJointSprings {
+  Vec3 stiffness = Vec3::Zero();
+  Vec3 damping = Vec3::Zero();
+  Vec3 rest = Vec3::Zero();  // q0, set by preload so that the nominal pose is the equilibrium
+};
+
+enum class GaitType { Stand, BackDiagonalCrawl, CircularCrawl };
+
+struct GaitParams {
+  GaitType type = GaitType::BackDiagonalCrawl;
+  double step_frequency_hz = 0.5;
+  double duty_factor = 0.7;
+  double swing_apex_m = 0.08;
+};
+
+}  // namespace zimp

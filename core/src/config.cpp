@@ -1,0 +1,115 @@
+#include "zimp/core/config.hpp"
+
+#include <algorithm>
+
+namespace zimp {
+namespace {
+
+RigidLink parse_link(const ConfigReader& r) {
+  RigidLink l;
+  l.mass = r.positive("mass");
+  l.com = r.vec3("com");
+  l.inertia = r.positive_vec3("inertia");
+  return l;
+}
+
+}  // namespace
+
+const char* to_string(GaitType g) {
+  switch (g) {
+    case GaitType::Stand: return "stand";
+    case GaitType::BackDiagonalCrawl: return "back_diagonal_crawl";
+    case GaitType::CircularCrawl: return "circular_crawl";
+  }
+  return "?";
+}
+
+ArmRegime parse_regime(const std::string& name, const std::string& source, const std::string& field) {
+  std::string n = name;
+  std::transform(n.begin(), n.end(), n.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (n == "ud") return ArmRegime::UD;
+  if (n == "cd") return ArmRegime::CD;
+  if (n == "od") return ArmRegime::OD;
+  throw ConfigError(source, field, "unknown regime '" + name + "' (expected ud, cd or od)");
+}
+
+GaitType parse_gait_type(const std::string& name, const std::string& source, const std::string& field) {
+  for (GaitType g : {GaitType::Stand, GaitType::BackDiagonalCrawl, GaitType::CircularCrawl}) {
+    if (name == to_string(g)) return g;
+  }
+  throw ConfigError(source, field, "unknown gait '" + name + "' (expected stand, back_diagonal_crawl or circular_crawl)");
+}
+
+RobotParams parse_robot_config(const std::string& yaml_text, const std::string& source) {
+  const ConfigReader r = ConfigReader(yaml_text, source).child("robot");
+  RobotParams p;
+  p.name = r.text("name");
+  p.trunk = parse_link(r.child("trunk"));
+  const ConfigReader hips = r.child("hip_positions");
+  for (int i = 0; i < kNumLegs; ++i) p.hip_position[static_cast<std::size_t>(i)] = hips.vec3(kLegNames[static_cast<std::size_t>(i)]);
+  p.thigh_offset = r.positive("thigh_offset");
+  p.thigh_length = r.positive("thigh_length");
+  p.calf_length = r.positive("calf_length");
+  p.foot_radius = r.positive("foot_radius");
+  const ConfigReader links = r.child("links");
+  p.hip = parse_link(links.child("hip"));
+  p.thigh = parse_link(links.child("thigh"));
+  p.calf = parse_link(links.child("calf"));
+  const ConfigReader limits = r.child("joint_limits");
+  p.joint_lower = limits.vec3("lower");
+  p.joint_upper = limits.vec3("upper");
+  for (int j = 0; j < 3; ++j) {
+    if (!(p.joint_lower[j] < p.joint_upper[j])) limits.fail("upper[" + std::to_string(j) + "]", "must be above lower");
+  }
+  p.torque_limit = r.positive_vec3("torque_limits");
+  p.velocity_limit = r.positive_vec3("velocity_limits");
+  p.armature = r.non_negative_vec3("armature");
+  p.friction_loss = r.non_negative_vec3("friction_loss");
+  p.joint_damping = r.non_negative_vec3("joint_damping");
+  const ConfigReader standing = r.child("standing");
+  p.standing_height = standing.positive("height");
+  p.standing_joints = standing.vec3("joints");
+  return p;
+}
+
+ArmParams parse_arm_config(const std::string& yaml_text, const std::string& source) {
+  const ConfigReader r = ConfigReader(yaml_text, source).child("arm");
+  ArmParams a;
+  a.mount = r.vec3("mount");
+  a.link1_length = r.positive("link1_length");
+  a.link2_length = r.positive("link2_length");
+  a.link1_mass = r.positive("link1_mass");
+  a.link2_mass = r.positive("link2_mass");
+  a.link_radius = r.positive("link_radius");
+  a.nominal_ee = r.vec3("nominal_ee");
+  a.joint_lower = r.vec3("joint_lower");
+  a.joint_upper = r.vec3("joint_upper");
+  for (const ConfigReader& s : r.child("spring_sets").items()) {
+    ArmSpringSet set;
+    const std::vector<double> range = s.numbers("payload_range");
+    if (range.size() != 2 || range[0] < 0 || !(range[1] > range[0])) s.fail("payload_range", "expected [min, max] with 0 <= min < max");
+    set.payload_min = range[0];
+    set.payload_max = range[1];
+    set.stiffness = s.positive_vec3("stiffness");
+    const ConfigReader damping = s.child("damping");
+    set.damping_ud = damping.non_negative_vec3("ud");
+    set.damping_cd = damping.non_negative_vec3("cd");
+    set.damping_od = damping.non_negative_vec3("od");
+    a.spring_sets.push_back(set);
+  }
+  if (a.spring_sets.empty()) r.fail("spring_sets", "needs at least one spring set");
+  return a;
+}
+
+GaitParams parse_gait_config(const std::string& yaml_text, const std::string& source) {
+  const ConfigReader r = ConfigReader(yaml_text, source).child("gait");
+  GaitParams g;
+  g.type = parse_gait_type(r.text("type"), source, r.path("type"));
+  g.step_frequency_hz = r.positive("step_frequency_hz");
+  g.duty_factor = r.positive("duty_factor");
+  if (g.duty_factor >= 1.0) r.fail("duty_factor", "must be below 1");
+  g.swing_apex_m = r.positive("swing_apex_m");
+  return g;
+}
+
+}  // namespace zimp

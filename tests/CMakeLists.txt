@@ -1,0 +1,26 @@
+# Unit tests per folder, integration tests across processes. Every test is registered with ctest.
+zimp_add_test(lcmtypes_test
+  SOURCES lcmtypes/roundtrip_test.cpp lcmtypes/fingerprint_test.cpp
+  LIBS zimp_lcmtypes LABELS lcmtypes)
+add_executable(lcmtypes_fingerprints lcmtypes/fingerprints_main.cpp)
+target_link_libraries(lcmtypes_fingerprints PRIVATE zimp_lcmtypes)
+
+zimp_add_test(core_test
+  SOURCES
+    core/arm_model_test.cpp
+    core/arm_modes_test.cpp
+    core/config_test.cpp
+    core/leg_kinematics_test.cpp
+    core/spectrum_test.cpp
+    core/support_polygon_test.cpp
+    core/transfer_function_test.cpp
+    core/zmp_test.cpp
+  LIBS zimp_core LABELS core)
+
+foreach(part recorder sim controller checks replay deploy)
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt")
+    add_subdirectory(${part})
+  endif()
+endforeach()
+
+add_subdirectory(cli)

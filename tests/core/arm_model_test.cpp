@@ -1,0 +1,101 @@
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "test_configs.hpp"
+#include "zimp/core/arm_model.hpp"
+
+namespace zimp {
+namespace {
+
+ArmParams bare_arm() {
+  ArmParams a;  // geometry defaults: mount (0.25, 0, 0.06), links 0.3 m, rods 0.75 kg
+  return a;
+}
+
+TEST(ArmModel, ForwardKinematicsAtHandPoses) {
+  const ArmParams a = bare_arm();
+  EXPECT_TRUE(arm_forward_kinematics(a, Vec3(0, 0, 0)).end_effector.isApprox(a.mount + Vec3(0.6, 0, 0), 1e-12));
+  EXPECT_TRUE(arm_forward_kinematics(a, Vec3(M_PI / 2, 0, 0)).end_effector.isApprox(a.mount + Vec3(0, 0.6, 0), 1e-12));
+  // Positive pitch turns the link down.
+  EXPECT_TRUE(arm_forward_kinematics(a, Vec3(0, M_PI / 2, 0)).end_effector.isApprox(a.mount + Vec3(0, 0, -0.6), 1e-12));
+  const ArmPose bent = arm_forward_kinematics(a, Vec3(0, -M_PI / 2, M_PI / 2));  // up, then forward
+  EXPECT_TRUE(bent.elbow.isApprox(a.mount + Vec3(0, 0, 0.3), 1e-12));
+  EXPECT_TRUE(bent.end_effector.isApprox(a.mount + Vec3(0.3, 0, 0.3), 1e-12));
+}
+
+TEST(ArmModel, JacobianMatchesFiniteDifferences) {
+  const ArmParams a = bare_arm();
+  const Vec3 q(0.3, -0.6, 1.2);
+  const Mat3 j = arm_ee_jacobian(a, q);
+  for (int i = 0; i < 3; ++i) {
+    Vec3 dq = Vec3::Zero();
+    dq[i] = 1e-6;
+    const Vec3 fd = (arm_forward_kinematics(a, q + dq).end_effector - arm_forward_kinematics(a, q - dq).end_effector) / 2e-6;
+    EXPECT_TRUE(fd.isApprox(j.col(i), 1e-7)) << i;
+  }
+}
+
+TEST(ArmModel, InverseKinematicsIsElbowUpAndRoundTrips) {
+  const ArmParams a = bare_arm();
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> yaw(-1.0, 1.0), pitch(-1.2, 0.3), elbow(0.3, 2.5);
+  for (int n = 0; n < 200; ++n) {
+    const Vec3 q(yaw(rng), pitch(rng), elbow(rng));
+    const auto solved = arm_inverse_kinematics(a, arm_forward_kinematics(a, q).end_effector);
+    ASSERT_TRUE(solved.has_value());
+    EXPECT_TRUE(solved->isApprox(q, 1e-9));
+  }
+  EXPECT_FALSE(arm_inverse_kinematics(a, a.mount + Vec3(0.7, 0, 0)).has_value());
+}
+
+TEST(ArmModel, SpringDamperLaw) {
+  ArmJointSprings s{Vec3(5, 15, 5), Vec3(2.7, 2.7, 2.7), Vec3(0.1, -0.2, 0.3)};
+  const Vec3 tau = arm_spring_damper_torque(s, Vec3(0.2, -0.2, 0.0), Vec3(1.0, 0.0, -2.0));
+  EXPECT_TRUE(tau.isApprox(Vec3(-5 * 0.1 - 2.7, 0.0, -5 * (-0.3) + 2.7 * 2.0), 1e-12));
+}
+
+TEST(ArmModel, MassMatrixHandCaseAtFullStretch) {
+  const ArmParams a = bare_arm();
+  const double payload = 2.5, m = 0.75, l = 0.3, r = a.link_radius;
+  const Mat3 mm = arm_mass_matrix(a, payload, Vec3::Zero());
+  // Elbow joint: rod 2 about its end (m l^2/3 + m r^2/4) plus the payload at l.
+  EXPECT_NEAR(mm(2, 2), m * l * l / 3 + m * r * r / 4 + payload * l * l, 1e-12);
+  // Shoulder pitch: rod 1 about its end, rod 2 (centre at 1.5 l) and the payload at 2 l.
+  const double rod = m * (3 * r * r + l * l) / 12;
+  EXPECT_NEAR(mm(1, 1), (rod + m * l * l / 4) + (rod + m * 2.25 * l * l) + payload * 4 * l * l, 1e-12);
+  EXPECT_NEAR(mm(0, 2), 0.0, 1e-12);  // yaw and pitch decouple in a horizontal stretch
+  EXPECT_TRUE(mm.isApprox(mm.transpose(), 1e-14));
+}
+
+TEST(ArmModel, GravityTorqueIsMinusPotentialGradient) {
+  const ArmParams a = bare_arm();
+  const double payload = 2.0;
+  auto potential = [&](const Vec3& q) {
+    const ArmPose p = arm_forward_kinematics(a, q);
+    const Vec3 c1 = a.mount + p.link1_rotation * Vec3(0.15, 0, 0);
+    const Vec3 c2 = p.elbow + p.link2_rotation * Vec3(0.15, 0, 0);
+    return kGravity * (0.75 * c1.z() + 0.75 * c2.z() + payload * p.end_effector.z());
+  };
+  const Vec3 q(0.4, -0.5, 1.3);
+  const Vec3 tau = arm_gravity_torque(a, payload, q);
+  for (int i = 0; i < 3; ++i) {
+    Vec3 dq = Vec3::Zero();
+    dq[i] = 1e-6;
+    EXPECT_NEAR(tau[i], -(potential(q + dq) - potential(q - dq)) / 2e-6, 1e-6);
+  }
+}
+
+TEST(ArmModel, RestPositionsMakeNominalTheEquilibrium) {
+  const ArmParams a = test::stock_arm();
+  const auto q = arm_nominal_configuration(a);
+  ASSERT_TRUE(q.has_value());
+  EXPECT_TRUE(arm_forward_kinematics(a, *q).end_effector.isApprox(a.nominal_ee, 1e-12));
+  const Vec3 k(5, 15, 5);
+  ArmJointSprings s{k, Vec3::Zero(), arm_rest_for_equilibrium(a, 2.5, k, *q)};
+  const Vec3 net = arm_spring_damper_torque(s, *q, Vec3::Zero()) + arm_gravity_torque(a, 2.5, *q);
+  EXPECT_LT(net.norm(), 1e-12);
+}
+
+}  // namespace
+}  // namespace zimp

@@ -1,0 +1,73 @@
+// Configs parse, and every bad one is refused with the file and the field named.
+#include <gtest/gtest.h>
+
+#include "test_configs.hpp"
+
+namespace zimp {
+namespace {
+
+std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(Config, StockRobotHasTheReferenceFacts) {
+  const RobotParams r = test::stock_robot();
+  EXPECT_NEAR(r.total_mass(), 24.638, 1e-9);
+  EXPECT_DOUBLE_EQ(r.torque_limit[2], 44.4);
+  EXPECT_TRUE(r.hip_position[static_cast<int>(Leg::RL)].isApprox(Vec3(-0.2399, 0.051, 0)));
+}
+
+TEST(Config, StockArmAndGaits) {
+  const ArmParams a = test::stock_arm();
+  EXPECT_DOUBLE_EQ(a.mass(), 1.5);
+  ASSERT_FALSE(a.spring_sets.empty());
+  EXPECT_TRUE(a.spring_sets[0].stiffness.isApprox(Vec3(5, 15, 5)));
+  EXPECT_TRUE(a.spring_sets[0].damping_cd.isApprox(Vec3(2.7, 2.7, 2.7)));
+  const GaitParams g = parse_gait_config(test::read_file(test::stock_config_path("gait_circular_crawl_df08.yaml")), "g.yaml");
+  EXPECT_EQ(g.type, GaitType::CircularCrawl);
+  EXPECT_DOUBLE_EQ(g.duty_factor, 0.8);
+}
+
+TEST(Config, MalformedYamlNamesFileAndLine) {
+  const std::string e = error_of([] { parse_arm_config("arm: [1, 2\n  mount: {", "bad.yaml"); });
+  EXPECT_EQ(e.rfind("bad.yaml: (yaml): malformed YAML at line", 0), 0u) << e;
+}
+
+TEST(Config, MissingFieldIsNamedWithItsPath) {
+  std::string text = test::read_file(test::stock_config_path("aliengo.yaml"));
+  text.replace(text.find("    mass: 13.042\n"), 17, "");
+  EXPECT_EQ(error_of([&] { parse_robot_config(text, "robot.yaml"); }), "robot.yaml: robot.trunk.mass: missing");
+}
+
+TEST(Config, NegativeStiffnessIsNamedWithItsIndex) {
+  std::string text = test::read_file(test::stock_config_path("arm.yaml"));
+  text.replace(text.find("[5.0, 15.0, 5.0]"), 16, "[5.0, -15.0, 5.0]");
+  EXPECT_EQ(error_of([&] { parse_arm_config(text, "arm.yaml"); }), "arm.yaml: arm.spring_sets[0].stiffness[1]: must be > 0 (got -15)");
+}
+
+TEST(Config, NonFiniteAndNonNumericValuesAreRefused) {
+  std::string text = test::read_file(test::stock_config_path("arm.yaml"));
+  std::string nan_text = text;
+  nan_text.replace(nan_text.find("link1_length: 0.30"), 18, "link1_length: .nan");
+  EXPECT_EQ(error_of([&] { parse_arm_config(nan_text, "arm.yaml"); }), "arm.yaml: arm.link1_length: must be finite (got .nan)");
+  std::string word_text = text;
+  word_text.replace(word_text.find("link1_mass: 0.75"), 16, "link1_mass: heavy");
+  EXPECT_EQ(error_of([&] { parse_arm_config(word_text, "arm.yaml"); }), "arm.yaml: arm.link1_mass: expected a number, got 'heavy'");
+}
+
+TEST(Config, UnknownGaitAndDutyFactorOutOfRange) {
+  EXPECT_EQ(error_of([] { parse_gait_config("gait: {type: trot, step_frequency_hz: 1, duty_factor: 0.5, swing_apex_m: 0.1}", "g.yaml"); }),
+            "g.yaml: gait.type: unknown gait 'trot' (expected stand, back_diagonal_crawl or circular_crawl)");
+  EXPECT_EQ(error_of([] {
+              parse_gait_config("gait: {type: stand, step_frequency_hz: 1, duty_factor: 1.2, swing_apex_m: 0.1}", "g.yaml");
+            }),
+            "g.yaml: gait.duty_factor: must be below 1");
+}
+
+}  // namespace
+}  // namespace zimp
