@@ -4,6 +4,10 @@ zimp_add_test(lcmtypes_test
   LIBS zimp_lcmtypes LABELS lcmtypes)
 add_executable(lcmtypes_fingerprints lcmtypes/fingerprints_main.cpp)
 target_link_libraries(lcmtypes_fingerprints PRIVATE zimp_lcmtypes)
+# lcm-spy needs every type in the jar.
+add_test(NAME lcmtypes_jar_has_every_type
+  COMMAND sh -c "for f in ${PROJECT_SOURCE_DIR}/lcmtypes/*.lcm; do t=$(basename $f .lcm); ${Java_JAR_EXECUTABLE} tf ${ZIMP_LCM_JAR} | grep -qx zimp/$t.class || { echo missing zimp/$t.class; exit 1; }; done")
+set_tests_properties(lcmtypes_jar_has_every_type PROPERTIES LABELS lcmtypes)
 
 zimp_add_test(core_test
   SOURCES

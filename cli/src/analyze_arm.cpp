@@ -81,6 +81,7 @@ struct BodeOptions {
   bool regime_given = false;
   double k = std::nan(""), c = std::nan(""), z_load = std::nan(""), total_mass = std::nan("");
   int points = 400;
+  double step_frequency_hz = 0.0;  // > 0: mark the gait's fundamental and harmonics on the figure
   std::string out_dir;
   bool json = false;
 };
@@ -145,6 +146,11 @@ int run_bode(const BodeOptions& opt) {
     std::string upper = name;
     for (char& ch : upper) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
     mag.series.push_back({upper, b.frequency_hz, b.magnitude});
+  }
+  if (opt.step_frequency_hz < 0 || !std::isfinite(opt.step_frequency_hz)) throw InputError("--step-frequency: must be > 0 Hz");
+  if (opt.step_frequency_hz > 0) {
+    for (int k = 1; k <= 4; ++k) mag.vertical_markers.push_back(k * opt.step_frequency_hz);
+    out["gait_harmonics_hz"] = mag.vertical_markers;
   }
   if (!opt.out_dir.empty()) {
     make_directories(opt.out_dir);
@@ -278,6 +284,7 @@ void register_analyze_bode(CLI::App& analyze, VerbResult& result) {
   sub->add_option("--z-load", opt->z_load, "explicit load height above ground, m");
   sub->add_option("--total-mass", opt->total_mass, "explicit robot + arm + load mass, kg");
   sub->add_option("--points", opt->points, "log-spaced frequency points")->capture_default_str();
+  sub->add_option("--step-frequency", opt->step_frequency_hz, "gait step frequency, Hz: marks its first four harmonics");
   sub->add_option("--out", opt->out_dir, "write bode.png (gnuplot) and bode.csv here");
   sub->add_flag("--json", opt->json, "print one JSON document");
   sub->callback([opt, &result] { result.code = run_bode(*opt); });
