@@ -9,6 +9,7 @@ add_library(zimp_core
   src/spectrum.cpp
   src/support_polygon.cpp
   src/transfer_function.cpp
+  src/whole_body.cpp
   src/zmp.cpp)
 target_include_directories(zimp_core PUBLIC include)
 target_link_libraries(zimp_core PUBLIC Eigen3::Eigen PRIVATE yaml-cpp::yaml-cpp PkgConfig::FFTW3)

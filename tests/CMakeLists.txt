@@ -18,6 +18,7 @@ zimp_add_test(core_test
     core/spectrum_test.cpp
     core/support_polygon_test.cpp
     core/transfer_function_test.cpp
+    core/whole_body_test.cpp
     core/zmp_test.cpp
   LIBS zimp_core LABELS core)
 

@@ -23,7 +23,7 @@ struct RobotParams {
   double thigh_length = 0.25;
   double calf_length = 0.25;
   double foot_radius = 0.0265;
-  RigidLink hip, thigh, calf;               // front-right leg; other legs mirrored
+  RigidLink hip, thigh, calf;               // front-right leg; mirrored_leg_link() for the others
   Vec3 joint_lower = Vec3::Zero();          // hip, thigh, calf
   Vec3 joint_upper = Vec3::Zero();
   Vec3 torque_limit = Vec3::Zero();

@@ -1,0 +1,92 @@
+#include "zimp/core/whole_body.hpp"
+
+#include <cmath>
+
+#include "zimp/core/arm_model.hpp"
+#include "zimp/core/leg_kinematics.hpp"
+
+namespace zimp {
+namespace {
+
+Mat3 rot_x(double a) { return Eigen::AngleAxisd(a, Vec3::UnitX()).toRotationMatrix(); }
+Mat3 rot_y(double a) { return Eigen::AngleAxisd(a, Vec3::UnitY()).toRotationMatrix(); }
+
+bool is_hind(Leg leg) { return leg == Leg::RR || leg == Leg::RL; }
+
+Vec3 leg_joints(const LegJoints& q, int leg) { return q.segment<3>(3 * leg); }
+
+void add(MassPoint& total, double mass, const Vec3& com) {
+  const double m = total.mass + mass;
+  total.com = (total.com * total.mass + com * mass) / m;
+  total.mass = m;
+}
+
+MassPoint robot_com_base(const RobotParams& robot, const LegJoints& q) {
+  MassPoint total{robot.trunk.mass, robot.trunk.com};
+  for (int i = 0; i < kNumLegs; ++i) {
+    const Leg leg = static_cast<Leg>(i);
+    for (LegLink link : {LegLink::Hip, LegLink::Thigh, LegLink::Calf}) {
+      const RigidLink l = mirrored_leg_link(robot, leg, link);
+      const Frame f = leg_link_frame(robot, leg, link, leg_joints(q, i));
+      add(total, l.mass, f.origin + f.rotation * l.com);
+    }
+  }
+  return total;
+}
+
+MassPoint to_world(const MassPoint& p, const BasePose& base) {
+  return {p.mass, base.position + base.orientation.normalized() * p.com};
+}
+
+}  // namespace
+
+RigidLink mirrored_leg_link(const RobotParams& robot, Leg leg, LegLink link) {
+  RigidLink l = link == LegLink::Hip ? robot.hip : link == LegLink::Thigh ? robot.thigh : robot.calf;
+  if (leg_side(leg) > 0) l.com.y() = -l.com.y();
+  if (link == LegLink::Hip && is_hind(leg)) l.com.x() = -l.com.x();
+  return l;
+}
+
+Frame leg_link_frame(const RobotParams& robot, Leg leg, LegLink link, const Vec3& q) {
+  Frame f;
+  f.origin = robot.hip_position[static_cast<int>(leg)];
+  f.rotation = rot_x(q[0]);
+  if (link == LegLink::Hip) return f;
+  f.origin += f.rotation * Vec3(0, leg_side(leg) * robot.thigh_offset, 0);
+  f.rotation = f.rotation * rot_y(q[1]);
+  if (link == LegLink::Thigh) return f;
+  f.origin += f.rotation * Vec3(0, 0, -robot.thigh_length);
+  f.rotation = f.rotation * rot_y(q[2]);
+  return f;
+}
+
+std::array<Vec3, kNumLegs> feet_in_world(const RobotParams& robot, const BasePose& base, const LegJoints& q) {
+  std::array<Vec3, kNumLegs> feet;
+  const Quat r = base.orientation.normalized();
+  for (int i = 0; i < kNumLegs; ++i) {
+    feet[static_cast<std::size_t>(i)] = base.position + r * leg_foot_position(robot, static_cast<Leg>(i), leg_joints(q, i));
+  }
+  return feet;
+}
+
+MassPoint robot_com(const RobotParams& robot, const BasePose& base, const LegJoints& q_legs) {
+  return to_world(robot_com_base(robot, q_legs), base);
+}
+
+MassPoint whole_body_com(const RobotParams& robot, const ArmParams& arm, double payload_kg, const BasePose& base,
+                         const LegJoints& q_legs, const Vec3& q_arm) {
+  MassPoint total = robot_com_base(robot, q_legs);
+  const ArmPose pose = arm_forward_kinematics(arm, q_arm);
+  add(total, arm.link1_mass, arm.mount + pose.link1_rotation * Vec3(0.5 * arm.link1_length, 0, 0));
+  add(total, arm.link2_mass, pose.elbow + pose.link2_rotation * Vec3(0.5 * arm.link2_length, 0, 0));
+  if (payload_kg > 0) add(total, payload_kg, pose.end_effector);
+  return to_world(total, base);
+}
+
+Vec3 roll_pitch_yaw(const Quat& q) {
+  const Mat3 r = q.normalized().toRotationMatrix();
+  const double pitch = std::asin(std::clamp(-r(2, 0), -1.0, 1.0));
+  return {std::atan2(r(2, 1), r(2, 2)), pitch, std::atan2(r(1, 0), r(0, 0))};
+}
+
+}  // namespace zimp

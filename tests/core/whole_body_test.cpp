@@ -1,0 +1,70 @@
+#include <gtest/gtest.h>
+
+#include "test_configs.hpp"
+#include "zimp/core/arm_model.hpp"
+#include "zimp/core/leg_kinematics.hpp"
+#include "zimp/core/whole_body.hpp"
+
+namespace zimp {
+namespace {
+
+LegJoints standing(const RobotParams& r) {
+  LegJoints q;
+  for (int i = 0; i < 4; ++i) q.segment<3>(3 * i) = r.standing_joints;
+  return q;
+}
+
+TEST(WholeBody, MirroringRules) {
+  const RobotParams r = test::stock_robot();
+  EXPECT_DOUBLE_EQ(mirrored_leg_link(r, Leg::FL, LegLink::Hip).com.y(), -r.hip.com.y());
+  EXPECT_DOUBLE_EQ(mirrored_leg_link(r, Leg::RR, LegLink::Hip).com.x(), -r.hip.com.x());
+  EXPECT_DOUBLE_EQ(mirrored_leg_link(r, Leg::RR, LegLink::Thigh).com.x(), r.thigh.com.x());
+  EXPECT_DOUBLE_EQ(mirrored_leg_link(r, Leg::RL, LegLink::Calf).com.y(), -r.calf.com.y());
+}
+
+TEST(WholeBody, CalfFrameEndsAtTheFoot) {
+  const RobotParams r = test::stock_robot();
+  const Vec3 q(0.3, 0.8, -1.6);
+  for (int i = 0; i < 4; ++i) {
+    const Leg leg = static_cast<Leg>(i);
+    const Frame calf = leg_link_frame(r, leg, LegLink::Calf, q);
+    EXPECT_TRUE((calf.origin + calf.rotation * Vec3(0, 0, -r.calf_length)).isApprox(leg_foot_position(r, leg, q), 1e-12));
+  }
+}
+
+TEST(WholeBody, FeetInWorldFollowTheBasePose) {
+  const RobotParams r = test::stock_robot();
+  const BasePose base{Vec3(1.0, 2.0, 0.35), Quat(Eigen::AngleAxisd(M_PI / 2, Vec3::UnitZ()))};
+  const auto feet = feet_in_world(r, base, standing(r));
+  // Yawed 90 deg: the FR foot (base x 0.2399, y -0.134) lands at world (1 + 0.134, 2 + 0.2399).
+  EXPECT_TRUE(feet[0].isApprox(Vec3(1.0 + 0.134, 2.0 + 0.2399, 0.35 - 0.5 * std::cos(0.9)), 1e-9));
+}
+
+TEST(WholeBody, ComIsTheMassWeightedMeanOfTheParts) {
+  const RobotParams r = test::stock_robot();
+  const ArmParams a = test::stock_arm();
+  const BasePose base{Vec3(0, 0, 0.35), Quat::Identity()};
+  const LegJoints q = standing(r);
+  const MassPoint robot = robot_com(r, base, q);
+  EXPECT_NEAR(robot.mass, r.total_mass(), 1e-12);
+  // Left-right symmetric legs: the robot's lateral CoM is the trunk's offset scaled by its share.
+  EXPECT_NEAR(robot.com.y(), r.trunk.com.y() * r.trunk.mass / r.total_mass(), 1e-12);
+  EXPECT_LT(robot.com.z(), 0.35);  // the legs hang below the trunk
+
+  const Vec3 q_arm = *arm_nominal_configuration(a);
+  const MassPoint all = whole_body_com(r, a, 2.5, base, q, q_arm);
+  EXPECT_NEAR(all.mass, r.total_mass() + 1.5 + 2.5, 1e-12);
+  const Vec3 ee = base.position + arm_forward_kinematics(a, q_arm).end_effector;
+  const ArmPose p = arm_forward_kinematics(a, q_arm);
+  const Vec3 rods = base.position + 0.5 * (a.mount + p.link1_rotation * Vec3(0.15, 0, 0)) + 0.5 * (p.elbow + p.link2_rotation * Vec3(0.15, 0, 0));
+  EXPECT_TRUE(all.com.isApprox((robot.com * robot.mass + rods * 1.5 + ee * 2.5) / all.mass, 1e-12));
+}
+
+TEST(WholeBody, RollPitchYaw) {
+  const Quat q = Quat(Eigen::AngleAxisd(0.3, Vec3::UnitZ())) * Quat(Eigen::AngleAxisd(-0.1, Vec3::UnitY())) *
+                 Quat(Eigen::AngleAxisd(0.05, Vec3::UnitX()));
+  EXPECT_TRUE(roll_pitch_yaw(q).isApprox(Vec3(0.05, -0.1, 0.3), 1e-12));
+}
+
+}  // namespace
+}  // namespace zimp
