@@ -1,0 +1,160 @@
+#include "zimp/sim/model.hpp"
+
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+#include "zimp/core/leg_kinematics.hpp"
+
+namespace zimp::sim {
+namespace {
+
+// Numbers in the MJCF at full precision so the model is exactly the config.
+std::string num(double v) {
+  std::ostringstream s;
+  s << std::setprecision(17) << v;
+  return s.str();
+}
+std::string vec(const Vec3& v) { return num(v.x()) + " " + num(v.y()) + " " + num(v.z()); }
+
+// Collision classes: the ground collides with everything on the robot; robot geoms never
+// collide with each other (contype 1 & conaffinity 0 on both sides).
+constexpr const char* kRobotCollision = R"( contype="1" conaffinity="0")";
+constexpr const char* kVisualOnly = R"( contype="0" conaffinity="0" group="1")";
+
+struct LegMirror {
+  double x_sign;  // hind legs flip the hip CoM's x
+  double y_sign;  // left legs flip every y
+};
+LegMirror mirror(Leg leg) {
+  const bool hind = leg == Leg::RR || leg == Leg::RL;
+  return {hind ? -1.0 : 1.0, static_cast<double>(-leg_side(leg))};  // links are given for FR (right)
+}
+
+void inertial(std::ostringstream& x, const RigidLink& link, const Vec3& com, const std::string& indent) {
+  x << indent << "<inertial pos=\"" << vec(com) << "\" mass=\"" << num(link.mass) << "\" diaginertia=\""
+    << vec(link.inertia) << "\"/>\n";
+}
+
+void joint(std::ostringstream& x, const std::string& name, const char* axis, const RobotParams& r, int j,
+           const std::string& indent) {
+  x << indent << "<joint name=\"" << name << "\" type=\"hinge\" axis=\"" << axis << "\" limited=\"true\" range=\""
+    << num(r.joint_lower[j]) << " " << num(r.joint_upper[j]) << "\" armature=\"" << num(r.armature[j])
+    << "\" damping=\"" << num(r.joint_damping[j]) << "\" frictionloss=\"" << num(r.friction_loss[j]) << "\"/>\n";
+}
+
+void leg(std::ostringstream& x, const RobotParams& r, Leg l) {
+  const std::string n = kLegNames[static_cast<std::size_t>(l)];
+  const LegMirror m = mirror(l);
+  const double side = leg_side(l);
+  x << "      <body name=\"" << n << "_hip\" pos=\"" << vec(r.hip_position[static_cast<std::size_t>(l)]) << "\">\n";
+  joint(x, n + "_hip_joint", "1 0 0", r, 0, "        ");
+  inertial(x, r.hip, Vec3(m.x_sign * r.hip.com.x(), m.y_sign * r.hip.com.y(), r.hip.com.z()), "        ");
+  x << "        <body name=\"" << n << "_thigh\" pos=\"0 " << num(side * r.thigh_offset) << " 0\">\n";
+  joint(x, n + "_thigh_joint", "0 1 0", r, 1, "          ");
+  inertial(x, r.thigh, Vec3(r.thigh.com.x(), m.y_sign * r.thigh.com.y(), r.thigh.com.z()), "          ");
+  x << "          <geom type=\"capsule\" size=\"0.02\" fromto=\"0 0 0 0 0 " << num(-r.thigh_length) << "\""
+    << kVisualOnly << "/>\n";
+  x << "          <body name=\"" << n << "_calf\" pos=\"0 0 " << num(-r.thigh_length) << "\">\n";
+  joint(x, n + "_calf_joint", "0 1 0", r, 2, "            ");
+  inertial(x, r.calf, Vec3(r.calf.com.x(), m.y_sign * r.calf.com.y(), r.calf.com.z()), "            ");
+  x << "            <geom type=\"capsule\" size=\"0.015\" fromto=\"0 0 0 0 0 " << num(-r.calf_length) << "\""
+    << kVisualOnly << "/>\n";
+  x << "            <geom name=\"" << n << "_foot\" type=\"sphere\" size=\"" << num(r.foot_radius) << "\" pos=\"0 0 "
+    << num(-r.calf_length) << "\" condim=\"3\"" << kRobotCollision << "/>\n";
+  x << "          </body>\n        </body>\n      </body>\n";
+}
+
+// A uniform rod along the link's x axis (the inertia core/arm_model.cpp uses).
+void rod(std::ostringstream& x, double mass, double length, double radius, const std::string& indent) {
+  const double transverse = mass * (3.0 * radius * radius + length * length) / 12.0;
+  x << indent << "<inertial pos=\"" << num(length / 2) << " 0 0\" mass=\"" << num(mass) << "\" diaginertia=\""
+    << num(0.5 * mass * radius * radius) << " " << num(transverse) << " " << num(transverse) << "\"/>\n";
+  x << indent << "<geom type=\"capsule\" size=\"" << num(radius) << "\" fromto=\"0 0 0 " << num(length) << " 0 0\""
+    << kRobotCollision << "/>\n";
+}
+
+// Passive spring-damper joint: MuJoCo's joint stiffness acts about springref, which is the
+// preload rest position q0 of tau = -k (q - q0) - c dq.
+void arm_joint(std::ostringstream& x, const std::string& name, const char* axis, const ArmParams& a,
+               const ArmJointSprings& s, int j, const std::string& indent) {
+  x << indent << "<joint name=\"" << name << "\" type=\"hinge\" axis=\"" << axis << "\" limited=\"true\" range=\""
+    << num(a.joint_lower[j]) << " " << num(a.joint_upper[j]) << "\" stiffness=\"" << num(s.stiffness[j])
+    << "\" springref=\"" << num(s.rest[j]) << "\" damping=\"" << num(s.damping[j]) << "\"/>\n";
+}
+
+void arm(std::ostringstream& x, const ArmParams& a, const ArmSetup& setup) {
+  x << "      <body name=\"arm_link1\" pos=\"" << vec(a.mount) << "\">\n";
+  arm_joint(x, "arm_yaw", "0 0 1", a, setup.springs, 0, "        ");
+  arm_joint(x, "arm_pitch", "0 1 0", a, setup.springs, 1, "        ");
+  rod(x, a.link1_mass, a.link1_length, a.link_radius, "        ");
+  x << "        <body name=\"arm_link2\" pos=\"" << num(a.link1_length) << " 0 0\">\n";
+  arm_joint(x, "arm_elbow", "0 1 0", a, setup.springs, 2, "          ");
+  rod(x, a.link2_mass, a.link2_length, a.link_radius, "          ");
+  x << "          <site name=\"ee\" pos=\"" << num(a.link2_length) << " 0 0\" size=\"0.01\"/>\n";
+  if (setup.payload_kg > 0.0) {
+    // A point mass at the end-effector (its own body so its mass shows in subtree sums); the
+    // sphere is for collision and looks only, its inertia is negligible on purpose.
+    x << "          <body name=\"payload\" pos=\"" << num(a.link2_length) << " 0 0\">\n"
+      << "            <inertial pos=\"0 0 0\" mass=\"" << num(setup.payload_kg) << "\" diaginertia=\"1e-8 1e-8 1e-8\"/>\n"
+      << "            <geom type=\"sphere\" size=\"0.04\" mass=\"0\"" << kRobotCollision << "/>\n"
+      << "          </body>\n";
+  }
+  x << "        </body>\n      </body>\n";
+}
+
+}  // namespace
+
+double standing_base_height(const RobotParams& robot, double ground_height) {
+  const Vec3 foot = leg_foot_position(robot, Leg::FR, robot.standing_joints);
+  return ground_height - foot.z() + robot.foot_radius;
+}
+
+std::string make_mjcf(const PlantConfig& c, const HeightMap& map) {
+  const RobotParams& r = c.robot;
+  std::ostringstream x;
+  x << "<mujoco model=\"aliengo_passive_arm\">\n"
+    << "  <compiler angle=\"radian\" inertiafromgeom=\"false\"/>\n"
+    << "  <option timestep=\"" << num(c.timestep) << "\" gravity=\"0 0 " << num(-kGravity) << "\">\n"
+    << (c.fixed_base ? "    <flag contact=\"disable\"/>\n" : "") << "  </option>\n"
+    << "  <default><geom friction=\"" << num(c.ground_friction) << " 0.02 0.01\"/></default>\n";
+  const bool rough = map.rows > 0;
+  if (rough) {
+    // size: x half, y half, elevation range, base thickness; data is filled after compiling.
+    const double elevation = std::max(map.max() - map.min(), 1e-6);
+    x << "  <asset><hfield name=\"terrain\" nrow=\"" << map.rows << "\" ncol=\"" << map.cols << "\" size=\""
+      << num(map.half_size) << " " << num(map.half_size) << " " << num(elevation) << " 0.1\"/></asset>\n";
+  }
+  x << "  <worldbody>\n";
+  if (rough) {
+    x << "    <geom name=\"ground\" type=\"hfield\" hfield=\"terrain\" pos=\"0 0 " << num(map.min())
+      << "\" contype=\"1\" conaffinity=\"1\" condim=\"3\"/>\n";
+  } else {
+    x << "    <geom name=\"ground\" type=\"plane\" size=\"0 0 1\" contype=\"1\" conaffinity=\"1\" condim=\"3\"/>\n";
+  }
+  const double ground = rough ? map.height_at(0.0, 0.0) : 0.0;
+  x << "    <body name=\"trunk\" pos=\"0 0 " << num(standing_base_height(r, ground)) << "\">\n";
+  if (!c.fixed_base) x << "      <freejoint name=\"root\"/>\n";
+  inertial(x, r.trunk, r.trunk.com, "      ");
+  x << "      <geom name=\"trunk\" type=\"box\" size=\"0.18 0.075 0.056\"" << kRobotCollision << "/>\n"
+    << "      <site name=\"imu\" pos=\"0 0 0\" size=\"0.01\"/>\n";
+  for (int l = 0; l < kNumLegs; ++l) leg(x, r, static_cast<Leg>(l));
+  arm(x, c.arm, c.arm_setup);
+  x << "    </body>\n  </worldbody>\n  <actuator>\n";
+  for (int l = 0; l < kNumLegs; ++l) {
+    const std::string n = kLegNames[static_cast<std::size_t>(l)];
+    const char* parts[3] = {"hip", "thigh", "calf"};
+    for (int j = 0; j < 3; ++j) {
+      x << "    <motor name=\"" << n << "_" << parts[j] << "\" joint=\"" << n << "_" << parts[j]
+        << "_joint\" ctrllimited=\"true\" ctrlrange=\"" << num(-r.torque_limit[j]) << " " << num(r.torque_limit[j])
+        << "\"/>\n";
+    }
+  }
+  x << "  </actuator>\n  <sensor>\n"
+    << "    <accelerometer name=\"imu_accel\" site=\"imu\"/>\n"
+    << "    <gyro name=\"imu_gyro\" site=\"imu\"/>\n"
+    << "  </sensor>\n</mujoco>\n";
+  return x.str();
+}
+
+}  // namespace zimp::sim

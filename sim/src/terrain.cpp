@@ -1,0 +1,163 @@
+#include "zimp/sim/terrain.hpp"
+
+#include <octomap/OcTree.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace zimp::sim {
+namespace {
+
+// splitmix64: a fixed integer hash, so a seed means the same terrain on every machine and
+// standard library (std distributions are implementation-defined).
+std::uint64_t mix(std::uint64_t x) {
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+
+// Uniform in [-1, 1] for control point (i, j).
+double control_value(std::uint64_t seed, std::int64_t i, std::int64_t j) {
+  const std::uint64_t h = mix(seed ^ mix(static_cast<std::uint64_t>(i) * 0x100000001b3ULL ^ mix(static_cast<std::uint64_t>(j))));
+  return 2.0 * static_cast<double>(h >> 11) * 0x1.0p-53 - 1.0;
+}
+
+double smooth(double t) { return t * t * (3.0 - 2.0 * t); }
+
+// Value noise: random heights on a grid of spacing `wavelength`, smoothly interpolated.
+double value_noise(const TerrainSpec& s, double x, double y) {
+  const double u = x / s.wavelength, v = y / s.wavelength;
+  const double fu = std::floor(u), fv = std::floor(v);
+  const auto i = static_cast<std::int64_t>(fu), j = static_cast<std::int64_t>(fv);
+  const double tu = smooth(u - fu), tv = smooth(v - fv);
+  const double a = control_value(s.seed, i, j), b = control_value(s.seed, i + 1, j);
+  const double c = control_value(s.seed, i, j + 1), d = control_value(s.seed, i + 1, j + 1);
+  return (a * (1 - tu) + b * tu) * (1 - tv) + (c * (1 - tu) + d * tu) * tv;
+}
+
+constexpr double kBlendWidth = 0.3;  // m over which the flat start area blends into the rough
+
+HeightMap read_height_csv(const TerrainSpec& spec) {
+  std::ifstream in(spec.file);
+  if (!in) throw std::runtime_error(spec.file + ": cannot read the terrain height map");
+  HeightMap map;
+  std::string line;
+  int row = 0;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::stringstream cells(line);
+    std::string cell;
+    int cols = 0;
+    while (std::getline(cells, cell, ',')) {
+      try {
+        std::size_t used = 0;
+        const double h = std::stod(cell, &used);
+        if (!std::isfinite(h)) throw std::invalid_argument("not finite");
+        map.heights.push_back(h);
+      } catch (const std::exception&) {
+        throw std::runtime_error(spec.file + ": row " + std::to_string(row + 1) + ", column " + std::to_string(cols + 1) +
+                                 ": not a number");
+      }
+      ++cols;
+    }
+    if (map.cols == 0) map.cols = cols;
+    if (cols != map.cols) throw std::runtime_error(spec.file + ": row " + std::to_string(row + 1) + ": expected " +
+                                                   std::to_string(map.cols) + " columns");
+    ++row;
+  }
+  map.rows = row;
+  if (map.rows < 2 || map.rows != map.cols) {
+    throw std::runtime_error(spec.file + ": expected a square grid of at least 2 x 2 heights");
+  }
+  map.cell = spec.cell;
+  map.half_size = 0.5 * (map.cols - 1) * spec.cell;
+  return map;
+}
+
+}  // namespace
+
+const char* to_string(TerrainKind k) {
+  switch (k) {
+    case TerrainKind::Flat: return "flat";
+    case TerrainKind::Rough: return "rough";
+    case TerrainKind::File: return "file";
+  }
+  return "?";
+}
+
+double HeightMap::min() const { return heights.empty() ? 0.0 : *std::min_element(heights.begin(), heights.end()); }
+double HeightMap::max() const { return heights.empty() ? 0.0 : *std::max_element(heights.begin(), heights.end()); }
+
+double HeightMap::height_at(double x, double y) const {
+  if (rows == 0) return 0.0;
+  const double u = std::clamp((x + half_size) / cell, 0.0, cols - 1.0);
+  const double v = std::clamp((y + half_size) / cell, 0.0, rows - 1.0);
+  const int c0 = std::min(static_cast<int>(u), cols - 2), r0 = std::min(static_cast<int>(v), rows - 2);
+  const double tu = u - c0, tv = v - r0;
+  return (at(r0, c0) * (1 - tu) + at(r0, c0 + 1) * tu) * (1 - tv) + (at(r0 + 1, c0) * (1 - tu) + at(r0 + 1, c0 + 1) * tu) * tv;
+}
+
+HeightMap make_height_map(const TerrainSpec& spec) {
+  if (spec.kind == TerrainKind::Flat) return {};
+  if (spec.kind == TerrainKind::File) return read_height_csv(spec);
+  HeightMap map;
+  map.cell = spec.cell;
+  map.cols = map.rows = static_cast<int>(std::lround(2.0 * spec.half_size / spec.cell)) + 1;
+  map.half_size = 0.5 * (map.cols - 1) * spec.cell;
+  map.heights.resize(static_cast<std::size_t>(map.rows * map.cols));
+  for (int r = 0; r < map.rows; ++r) {
+    for (int c = 0; c < map.cols; ++c) {
+      const double x = -map.half_size + c * map.cell, y = -map.half_size + r * map.cell;
+      const double blend = smooth(std::clamp((std::hypot(x, y) - spec.flat_radius) / kBlendWidth, 0.0, 1.0));
+      map.heights[static_cast<std::size_t>(r * map.cols + c)] = blend * spec.amplitude * value_noise(spec, x, y);
+    }
+  }
+  return map;
+}
+
+namespace {
+octomap::OcTree make_tree(const HeightMap& map, double resolution, double flat_half_size) {
+  octomap::OcTree tree(resolution);
+  const double half = map.rows > 0 ? map.half_size : flat_half_size;
+  const double bottom = (map.rows > 0 ? map.min() : 0.0) - resolution;
+  const int n = static_cast<int>(std::floor(2.0 * half / resolution)) + 1;
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) {
+      const double x = -half + i * resolution, y = -half + j * resolution;
+      const double top = map.height_at(x, y);
+      for (double z = top - 0.5 * resolution; z >= bottom; z -= resolution) {
+        tree.updateNode(octomap::point3d(static_cast<float>(x), static_cast<float>(y), static_cast<float>(z)), true, true);
+      }
+    }
+  }
+  tree.updateInnerOccupancy();
+  return tree;
+}
+}  // namespace
+
+std::vector<std::uint8_t> terrain_octree_bytes(const HeightMap& map, double resolution, double flat_half_size) {
+  octomap::OcTree tree = make_tree(map, resolution, flat_half_size);
+  std::stringstream out;
+  tree.writeBinary(out);
+  const std::string bytes = out.str();
+  return std::vector<std::uint8_t>(bytes.begin(), bytes.end());
+}
+
+void write_terrain_octree(const HeightMap& map, double resolution, double flat_half_size, const std::string& path) {
+  octomap::OcTree tree = make_tree(map, resolution, flat_half_size);
+  if (!tree.writeBinary(path)) throw std::runtime_error(path + ": cannot write the terrain octree");
+}
+
+std::string describe(const TerrainSpec& s) {
+  std::ostringstream d;
+  d << "sim:" << to_string(s.kind);
+  if (s.kind == TerrainKind::Rough) d << " seed=" << s.seed << " amplitude=" << s.amplitude << " wavelength=" << s.wavelength;
+  if (s.kind == TerrainKind::File) d << " file=" << s.file;
+  return d.str();
+}
+
+}  // namespace zimp::sim

@@ -1,0 +1,135 @@
+// The plant against core/'s models: geometry, standing with every payload, and the ZMP of
+// core/zmp.hpp against the centre of pressure of MuJoCo's foot contacts (the sign conventions).
+#include <gtest/gtest.h>
+
+#include "sim_fixtures.hpp"
+#include "zimp/core/arm_model.hpp"
+#include "zimp/core/leg_kinematics.hpp"
+#include "zimp/core/zmp.hpp"
+
+namespace zimp::sim {
+namespace {
+
+using test::stock_plant_config;
+
+TEST(PlantModel, GeometryMatchesCoreKinematics) {
+  const Plant plant(stock_plant_config(2.5));
+  const PlantState s = make_state(plant);
+  const Vec3 base = base_position(plant, s);
+  const ArmPose arm = arm_forward_kinematics(plant.config().arm, plant.config().arm_setup.q_nominal);
+  EXPECT_LT((ee_position(plant, s) - (base + arm.end_effector)).norm(), 1e-9);
+  for (int l = 0; l < kNumLegs; ++l) {
+    const Vec3 foot = leg_foot_position(plant.config().robot, static_cast<Leg>(l), plant.config().robot.standing_joints);
+    const Vec3 sim_foot(s.data->geom_xpos + 3 * plant.foot_geom[static_cast<std::size_t>(l)]);
+    EXPECT_LT((sim_foot - (base + foot)).norm(), 1e-9) << kLegNames[static_cast<std::size_t>(l)];
+  }
+  // Feet start on the ground; robot + arm + payload mass as configured.
+  EXPECT_NEAR(base.z(), -leg_foot_position(plant.config().robot, Leg::FR, plant.config().robot.standing_joints).z() +
+                            plant.config().robot.foot_radius, 1e-12);
+  EXPECT_NEAR(plant.total_mass(), plant.config().robot.total_mass() + plant.config().arm.mass() + 2.5, 1e-9);
+}
+
+TEST(PlantModel, SpringsComeFromTheArmSetup) {
+  const Plant plant(stock_plant_config(5.0, ArmRegime::UD));
+  const ArmSetup& setup = plant.config().arm_setup;
+  const mjModel& m = plant.model();
+  for (std::size_t j = 0; j < 3; ++j) {
+    const int dof = plant.arm_dof[j];
+    const int jnt = m.dof_jntid[dof];
+    EXPECT_DOUBLE_EQ(m.jnt_stiffness[jnt], setup.springs.stiffness[static_cast<int>(j)]);
+    EXPECT_DOUBLE_EQ(m.dof_damping[dof], setup.springs.damping[static_cast<int>(j)]);
+    EXPECT_DOUBLE_EQ(m.qpos_spring[plant.arm_qpos[j]], setup.springs.rest[static_cast<int>(j)]);
+  }
+}
+
+TEST(PlantModel, MotorTorquesAreClampedToTheLimits) {
+  const Plant plant(stock_plant_config(0.0));
+  JointCommand c;
+  c.tau_ff.fill(1000.0);
+  c.tau_ff[2] = -1000.0;
+  const LegVector tau = low_level_torque(plant, c, LegVector{}, LegVector{});
+  EXPECT_DOUBLE_EQ(tau[0], 35.278);
+  EXPECT_DOUBLE_EQ(tau[2], -44.4);
+  c = limp_command();
+  c.kp[4] = 10.0;
+  c.q_des[4] = 0.5;
+  EXPECT_DOUBLE_EQ(low_level_torque(plant, c, LegVector{}, LegVector{})[4], 5.0);
+}
+
+class Standing : public ::testing::TestWithParam<double> {};
+
+// Paper set-up: the robot stands 30 s under a standing PD; the loaded arm settles at its
+// nominal configuration with the load at the CoM height.
+TEST_P(Standing, ThirtySecondsWithTheLoadAtCoMHeight) {
+  const double payload = GetParam();
+  const Plant plant(stock_plant_config(payload));
+  PlantState s = make_state(plant);
+  bool fell = false;
+  const JointCommand cmd = standing_pd_command(plant);
+  for (int k = 0; k < static_cast<int>(30.0 / plant.tick_seconds()); ++k) {
+    step_tick(plant, s, cmd, Vec3::Zero());
+    fell = fell || has_fallen(plant, s);
+  }
+  EXPECT_FALSE(fell);
+  EXPECT_NEAR(s.time(), 30.0, 1e-6);
+  const FootContacts feet = foot_contacts(plant, s);
+  for (bool t : feet.touching) EXPECT_TRUE(t);
+  EXPECT_NEAR(ee_position(plant, s).z(), system_com(s).z(), 0.03) << payload << " kg";
+  EXPECT_LT((arm_positions(plant, s) - plant.config().arm_setup.q_nominal).cwiseAbs().maxCoeff(), 0.05);
+  EXPECT_LT(arm_velocities(plant, s).norm(), 1e-3);  // settled
+  const Vec3 up = base_orientation(plant, s) * Vec3::UnitZ();
+  EXPECT_GT(up.z(), std::cos(5.0 * M_PI / 180.0));
+}
+
+INSTANTIATE_TEST_SUITE_P(Payloads, Standing, ::testing::Values(0.0, 2.5, 5.0, 8.0));
+
+// ZMP of the whole system (robot + arm + payload; f_ext = the disturbance only) from the CoM
+// motion, against the centre of pressure of the contact forces. Quasi-static: the ZMP formula
+// neglects the change of angular momentum, so it is compared once the arm has settled.
+Vec2 zmp_of(const Plant& plant, const PlantState& s) {
+  ZmpInput in;
+  in.mass = plant.total_mass();
+  in.com = system_com(s);
+  in.com_acc = s.com_acceleration;
+  in.external = {s.ee_force, ee_position(plant, s)};
+  return zmp_planar(in, 0.0);
+}
+
+TEST(ZmpAgainstContacts, StandingAndUnderSteadyPushes) {
+  const Plant plant(stock_plant_config(2.5));
+  PlantState s = make_state(plant);
+  test::stand(plant, s, 2.0, [](double) { return Vec3::Zero(); });
+  const Vec2 cop_rest = centre_of_pressure(foot_contacts(plant, s));
+  EXPECT_LT((zmp_of(plant, s) - cop_rest).norm(), 0.005);
+
+  // A push ramped in over 1 s and held: forward along world x, then left along y.
+  for (const Vec3& push : {Vec3(20, 0, 0), Vec3(-20, 0, 0), Vec3(0, 20, 0)}) {
+    PlantState p = make_state(plant);
+    test::stand(plant, p, 4.0, [&](double t) { return Vec3(std::min(t / 1.0, 1.0) * push); });
+    const Vec2 cop = centre_of_pressure(foot_contacts(plant, p));
+    const Vec2 zmp = zmp_of(plant, p);
+    EXPECT_LT((zmp - cop).norm(), 0.005) << "push " << push.transpose() << ": zmp " << zmp.transpose() << " cop "
+                                         << cop.transpose();
+    // The push must move the centre of pressure, or the comparison proves nothing: a force
+    // along +x at the end-effector (above the ground) moves it forward, f h / (m g).
+    const Vec2 shift = cop - cop_rest;
+    const double expected = push.norm() * ee_position(plant, p).z() / (plant.total_mass() * kGravity);
+    EXPECT_GT(shift.dot(push.head<2>().normalized()), 0.5 * expected) << push.transpose();
+  }
+}
+
+TEST(ZmpAgainstContacts, ContactForcesCarryTheWeight) {
+  const Plant plant(stock_plant_config(8.0));
+  PlantState s = make_state(plant);
+  test::stand(plant, s, 3.0, [](double) { return Vec3::Zero(); });
+  const FootContacts feet = foot_contacts(plant, s);
+  Vec3 total = Vec3::Zero();
+  for (const Vec3& f : feet.force) total += f;
+  EXPECT_NEAR(total.z(), plant.total_mass() * kGravity, 0.01 * plant.total_mass() * kGravity);
+  EXPECT_LT(total.head<2>().norm(), 1.0);
+  // The payload sits in front: the front feet carry more than the hind feet.
+  EXPECT_GT(feet.force[0].z() + feet.force[1].z(), feet.force[2].z() + feet.force[3].z());
+}
+
+}  // namespace
+}  // namespace zimp::sim
