@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "zimp/core/leg_kinematics.hpp"
+#include "zimp/core/whole_body.hpp"
 
 namespace zimp::sim {
 namespace {
@@ -22,15 +23,6 @@ std::string vec(const Vec3& v) { return num(v.x()) + " " + num(v.y()) + " " + nu
 constexpr const char* kRobotCollision = R"( contype="1" conaffinity="0")";
 constexpr const char* kVisualOnly = R"( contype="0" conaffinity="0" group="1")";
 
-struct LegMirror {
-  double x_sign;  // hind legs flip the hip CoM's x
-  double y_sign;  // left legs flip every y
-};
-LegMirror mirror(Leg leg) {
-  const bool hind = leg == Leg::RR || leg == Leg::RL;
-  return {hind ? -1.0 : 1.0, static_cast<double>(-leg_side(leg))};  // links are given for FR (right)
-}
-
 void inertial(std::ostringstream& x, const RigidLink& link, const Vec3& com, const std::string& indent) {
   x << indent << "<inertial pos=\"" << vec(com) << "\" mass=\"" << num(link.mass) << "\" diaginertia=\""
     << vec(link.inertia) << "\"/>\n";
@@ -45,19 +37,21 @@ void joint(std::ostringstream& x, const std::string& name, const char* axis, con
 
 void leg(std::ostringstream& x, const RobotParams& r, Leg l) {
   const std::string n = kLegNames[static_cast<std::size_t>(l)];
-  const LegMirror m = mirror(l);
   const double side = leg_side(l);
   x << "      <body name=\"" << n << "_hip\" pos=\"" << vec(r.hip_position[static_cast<std::size_t>(l)]) << "\">\n";
   joint(x, n + "_hip_joint", "1 0 0", r, 0, "        ");
-  inertial(x, r.hip, Vec3(m.x_sign * r.hip.com.x(), m.y_sign * r.hip.com.y(), r.hip.com.z()), "        ");
+  // One mirroring rule for the links of every leg (core/whole_body.hpp), as the checks use.
+  const RigidLink hip = mirrored_leg_link(r, l, LegLink::Hip), thigh = mirrored_leg_link(r, l, LegLink::Thigh);
+  const RigidLink calf = mirrored_leg_link(r, l, LegLink::Calf);
+  inertial(x, hip, hip.com, "        ");
   x << "        <body name=\"" << n << "_thigh\" pos=\"0 " << num(side * r.thigh_offset) << " 0\">\n";
   joint(x, n + "_thigh_joint", "0 1 0", r, 1, "          ");
-  inertial(x, r.thigh, Vec3(r.thigh.com.x(), m.y_sign * r.thigh.com.y(), r.thigh.com.z()), "          ");
+  inertial(x, thigh, thigh.com, "          ");
   x << "          <geom type=\"capsule\" size=\"0.02\" fromto=\"0 0 0 0 0 " << num(-r.thigh_length) << "\""
     << kVisualOnly << "/>\n";
   x << "          <body name=\"" << n << "_calf\" pos=\"0 0 " << num(-r.thigh_length) << "\">\n";
   joint(x, n + "_calf_joint", "0 1 0", r, 2, "            ");
-  inertial(x, r.calf, Vec3(r.calf.com.x(), m.y_sign * r.calf.com.y(), r.calf.com.z()), "            ");
+  inertial(x, calf, calf.com, "            ");
   x << "            <geom type=\"capsule\" size=\"0.015\" fromto=\"0 0 0 0 0 " << num(-r.calf_length) << "\""
     << kVisualOnly << "/>\n";
   x << "            <geom name=\"" << n << "_foot\" type=\"sphere\" size=\"" << num(r.foot_radius) << "\" pos=\"0 0 "

@@ -5,6 +5,7 @@
 #include "sim_fixtures.hpp"
 #include "zimp/core/arm_model.hpp"
 #include "zimp/core/leg_kinematics.hpp"
+#include "zimp/core/whole_body.hpp"
 #include "zimp/core/zmp.hpp"
 
 namespace zimp::sim {
@@ -27,6 +28,18 @@ TEST(PlantModel, GeometryMatchesCoreKinematics) {
   EXPECT_NEAR(base.z(), -leg_foot_position(plant.config().robot, Leg::FR, plant.config().robot.standing_joints).z() +
                             plant.config().robot.foot_radius, 1e-12);
   EXPECT_NEAR(plant.total_mass(), plant.config().robot.total_mass() + plant.config().arm.mass() + 2.5, 1e-9);
+}
+
+TEST(PlantModel, WholeBodyCoMMatchesCore) {
+  const Plant plant(stock_plant_config(5.0));
+  const PlantState s = make_state(plant);
+  LegJoints q;
+  const LegVector legs = leg_positions(plant, s);
+  for (int i = 0; i < 12; ++i) q[i] = legs[static_cast<std::size_t>(i)];
+  const MassPoint com = whole_body_com(plant.config().robot, plant.config().arm, 5.0,
+                                       {base_position(plant, s), base_orientation(plant, s)}, q, arm_positions(plant, s));
+  EXPECT_NEAR(com.mass, plant.total_mass(), 1e-9);
+  EXPECT_LT((com.com - system_com(s)).norm(), 1e-9);
 }
 
 TEST(PlantModel, SpringsComeFromTheArmSetup) {
