@@ -1,0 +1,7 @@
+# recorder/: log format, tools, the recording engine and the zimp record / zimp log verbs.
+zimp_add_test(recorder_log_test SOURCES log_io_test.cpp LIBS zimp_recorder LABELS recorder)
+# Damaged logs; labelled asan so that scripts/test also runs them under the sanitizers.
+zimp_add_test(recorder_corruption_test SOURCES corruption_test.cpp LIBS zimp_recorder LABELS asan)
+zimp_add_test(recorder_log_cli_test SOURCES log_cli_test.cpp LIBS zimp_recorder nlohmann_json::nlohmann_json LABELS recorder)
+target_compile_definitions(recorder_log_cli_test PRIVATE ZIMP_BINARY="$<TARGET_FILE:zimp>")
+add_dependencies(recorder_log_cli_test zimp)
