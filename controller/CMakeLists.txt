@@ -1,0 +1,33 @@
+# Gait, footholds and swing, the nominal SRBD MPC and its solvers, leg torque mapping, the safety
+# supervisor, and the zimp-controller node (README.md). Never includes MuJoCo.
+add_library(zimp_controller
+  src/body_state.cpp
+  src/controller_params.cpp
+  src/gait.cpp
+  src/ipopt_solver.cpp
+  src/messages.cpp
+  src/mpc_problem.cpp
+  src/plan_message.cpp
+  src/safety.cpp
+  src/srbd_mpc.cpp
+  src/step.cpp
+  src/swing.cpp
+  src/walk_control.cpp)
+target_include_directories(zimp_controller PUBLIC include)
+target_link_libraries(zimp_controller PUBLIC zimp_core zimp_lcmtypes PRIVATE PkgConfig::IPOPT)
+zimp_defaults(zimp_controller)
+
+# Reading config files (the shell's side; step() does no I/O).
+add_library(zimp_controller_config src/node_config.cpp)
+target_link_libraries(zimp_controller_config PUBLIC zimp_controller zimp_cli_support)
+zimp_defaults(zimp_controller_config)
+
+add_executable(zimp-controller node/main.cpp)
+target_link_libraries(zimp-controller PRIVATE zimp_controller_config CLI11::CLI11 PkgConfig::LCM)
+zimp_defaults(zimp-controller)
+
+# Solve-time distribution of the Ipopt MPC at the configured horizon (README.md "Solve time").
+add_executable(zimp_controller_bench bench/mpc_solve_benchmark.cpp)
+target_link_libraries(zimp_controller_bench PRIVATE zimp_controller_config benchmark::benchmark)
+target_compile_definitions(zimp_controller_bench PRIVATE ZIMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+zimp_defaults(zimp_controller_bench)

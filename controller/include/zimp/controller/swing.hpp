@@ -1,0 +1,29 @@
+#pragma once
+// Footholds and swing-foot trajectories (world frame, foot centres).
+
+#include "zimp/controller/controller_params.hpp"
+
+namespace zimp::controller {
+
+// Nominal stance foot under the hip: the standing pose's foot position in the base frame, moved
+// outward by the configured lateral offset.
+Vec3 nominal_foot_base(const ControllerParams& p, Leg leg);
+
+// Raibert-style foothold for a touchdown with the base at `base_xy_at_touchdown` and heading `yaw`:
+// nominal foot + v_des T_stance / 2 + k (v - v_des), on the ground at `ground_z` (+ foot radius).
+// Velocities are world-frame xy.
+Vec3 plan_foothold(const ControllerParams& p, Leg leg, const Vec3& base_at_touchdown, double yaw, const Vec2& v_des,
+                   const Vec2& v_measured, double ground_z);
+
+struct SwingPoint {
+  Vec3 position = Vec3::Zero();
+  Vec3 velocity = Vec3::Zero();
+};
+
+// From lift-off to foothold over `duration` s: smooth (zero end-velocity) horizontal motion and a
+// vertical bump of height `apex` above the straight line; the last `touchdown_depth` m below the
+// foothold make a firm contact. phase in [0, 1].
+SwingPoint swing_point(const Vec3& liftoff, const Vec3& foothold, double apex, double touchdown_depth, double phase,
+                       double duration);
+
+}  // namespace zimp::controller

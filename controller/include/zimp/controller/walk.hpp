@@ -1,0 +1,43 @@
+#pragma once
+// Walking memory: gait clock, commanded velocity, swing legs and the current MPC plan.
+
+#include <array>
+#include <cstdint>
+
+#include "zimp/controller/body_state.hpp"
+#include "zimp/controller/gait.hpp"
+#include "zimp/controller/mpc_problem.hpp"
+
+namespace zimp::controller {
+
+struct SwingLeg {
+  bool swinging = false;
+  Vec3 liftoff = Vec3::Zero();   // foot centre at lift-off, world
+  Vec3 foothold = Vec3::Zero();  // planned foot centre at touchdown, world
+};
+
+struct CurrentPlan {
+  bool valid = false;
+  double time = 0.0;              // s, when it was solved (node 0)
+  int64_t utime = 0;
+  int64_t seq = -1;               // its ZIMP_PLAN seq
+  MpcTrajectory trajectory;
+  std::vector<Contacts> contacts;  // per node
+};
+
+struct WalkState {
+  GaitClock clock;
+  Vec3 velocity_target = Vec3::Zero();   // forward, lateral, yaw rate (base frame)
+  Vec3 velocity_command = Vec3::Zero();  // the ramped value the MPC tracks
+  Vec3 reference_position = Vec3::Zero();  // world, integrates the command (CoM xy, yaw in z)
+  std::array<SwingLeg, kNumLegs> legs{};
+  std::array<Vec3, kNumLegs> stance_feet{};  // where each foot is (last touchdown), world
+  Contacts contacts{true, true, true, true};  // of the previous tick
+  double last_time = 0.0;                     // s, of the previous walking tick
+  int64_t ticks_since_solve = 0;
+  bool force_solve = false;                   // solve at the next tick (after a start)
+  CurrentPlan plan;
+  int solver_failures = 0;
+};
+
+}  // namespace zimp::controller

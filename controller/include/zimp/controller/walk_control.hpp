@@ -1,0 +1,40 @@
+#pragma once
+// Walking: gait, footholds and swing, the nominal MPC at its rate, and the leg torque mapping.
+// Called by step() (step.hpp) in Walk and Hold modes; all memory is in ControllerState::walk.
+
+#include <vector>
+
+#include "zimp/controller/srbd_mpc.hpp"
+#include "zimp/controller/step.hpp"
+
+namespace zimp::controller {
+
+// The messages the walking controller may use this tick (nullptr: absent or stale).
+struct WalkInputs {
+  const arm_state_t* arm = nullptr;
+  const wrench_t* wrench = nullptr;
+  const sim_truth_t* truth = nullptr;
+};
+
+void start_walking(const ControllerParams& p, ControllerState& state, const BodyState& body, double t, const Vec3& velocity,
+                   ControllerOutputs& out, const aliengo_state_t& s);
+void stop_walking(const ControllerParams& p, ControllerState& state, double t, ControllerOutputs& out,
+                  const aliengo_state_t& s);
+void walk_tick(const ControllerParams& p, ControllerState& state, const BodyState& body, const aliengo_state_t& s,
+               const WalkInputs& in, const MpcSolver& solver, double t, ControllerOutputs& out,
+               std::vector<input_ref_t>& refs);
+
+// Leaves control for damping (latched until ZIMP_TELEOP START), with one ZIMP_EVENT saying why.
+void enter_damping(ControllerState& state, ControllerOutputs& out, const aliengo_state_t& s, const SafeModeCause& cause);
+
+// Ground height under the stance feet: mean foot-centre height minus the foot radius.
+double ground_estimate(const RobotParams& robot, const BodyState& body, const Contacts& contact);
+
+// The disturbance wrench of the nominal MPC from the configured source (zero when it is absent),
+// and the input it came from (channel empty when none).
+Disturbance disturbance_from(const ControllerParams& p, const BodyState& body, const WalkInputs& in, input_ref_t& used);
+
+// The CoM-level state the MPC starts from.
+SrbdState srbd_state_from(const ControllerParams& p, const BodyState& body);
+
+}  // namespace zimp::controller

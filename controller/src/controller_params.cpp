@@ -1,0 +1,108 @@
+#include "zimp/controller/controller_params.hpp"
+
+#include <cmath>
+
+#include "zimp/core/config.hpp"
+
+namespace zimp::controller {
+namespace {
+
+JointGains parse_gains(const ConfigReader& r) { return {r.non_negative_vec3("kp"), r.non_negative_vec3("kd")}; }
+
+int positive_int(const ConfigReader& r, const std::string& key) {
+  const double v = r.positive(key);
+  if (v != std::floor(v) || v > 1e6) r.fail(key, "must be a positive integer");
+  return static_cast<int>(v);
+}
+
+WrenchSource parse_wrench_source(const ConfigReader& r, const std::string& key) {
+  const std::string s = r.text(key);
+  for (WrenchSource w : {WrenchSource::None, WrenchSource::SimTruth, WrenchSource::Observer}) {
+    if (s == to_string(w)) return w;
+  }
+  r.fail(key, "unknown source '" + s + "' (expected none, sim_truth or observer)");
+}
+
+}  // namespace
+
+const char* to_string(WrenchSource s) {
+  switch (s) {
+    case WrenchSource::None: return "none";
+    case WrenchSource::SimTruth: return "sim_truth";
+    case WrenchSource::Observer: return "observer";
+  }
+  return "?";
+}
+
+ControllerConfigFiles parse_controller_config_files(const std::string& yaml_text, const std::string& source) {
+  const ConfigReader r = ConfigReader(yaml_text, source).child("controller");
+  return {r.text("robot_config"), r.text("gait_config")};
+}
+
+ControllerParams parse_controller_config(const std::string& yaml_text, const std::string& source, const RobotParams& robot,
+                                         const GaitParams& gait) {
+  const ConfigReader r = ConfigReader(yaml_text, source).child("controller");
+  ControllerParams p;
+  p.robot = robot;
+  p.gait = gait;
+
+  const ConfigReader stand = r.child("stand");
+  p.stand.gains = parse_gains(stand);
+  p.stand.ramp_s = stand.non_negative("ramp_s");
+  p.stand.gravity_feedforward = stand.flag_or("gravity_feedforward", true);
+
+  const ConfigReader safety = r.child("safety");
+  p.safety.stale_after_s = safety.positive("stale_after_s");
+  p.safety.aux_stale_after_s = safety.positive("aux_stale_after_s");
+  p.safety.quaternion_tolerance = safety.positive("quaternion_tolerance");
+  p.safety.min_base_height = safety.positive("min_base_height");
+  p.safety.max_tilt_rad = safety.positive("max_tilt_deg") * M_PI / 180.0;
+  p.safety.damping_kd = safety.non_negative_vec3("damping_kd");
+  p.safety.max_solver_failures = positive_int(safety, "max_solver_failures");
+
+  const ConfigReader walk = r.child("walk");
+  p.walk.autostart_after_s = walk.number("autostart_after_s");
+  p.walk.velocity = walk.vec3("velocity");
+  p.walk.max_acceleration = walk.positive("max_acceleration");
+  p.walk.start_delay_s = walk.non_negative("start_delay_s");
+
+  const ConfigReader swing = r.child("swing");
+  p.swing.gains = parse_gains(swing);
+  p.swing.foothold_velocity_gain = swing.non_negative("foothold_velocity_gain");
+  p.swing.foothold_lateral_offset = swing.number("foothold_lateral_offset");
+  p.swing.touchdown_depth = swing.non_negative("touchdown_depth");
+
+  p.stance.gains = parse_gains(r.child("stance"));
+
+  const ConfigReader mpc = r.child("mpc");
+  p.mpc.dt = mpc.positive("dt");
+  p.mpc.horizon = positive_int(mpc, "horizon");
+  p.mpc.update_every = positive_int(mpc, "update_every");
+  p.mpc.mass = mpc.positive("mass");
+  p.mpc.inertia = mpc.positive_vec3("inertia");
+  p.mpc.com_offset = mpc.vec3("com_offset");
+  p.mpc.mu = mpc.positive("mu");
+  p.mpc.fz_min = mpc.non_negative("fz_min");
+  p.mpc.fz_max = mpc.positive("fz_max");
+  if (!(p.mpc.fz_max > p.mpc.fz_min)) mpc.fail("fz_max", "must be above fz_min");
+  p.mpc.zmp_margin = mpc.non_negative("zmp_margin");
+  p.mpc.base_height = mpc.positive("base_height");
+  const ConfigReader w = mpc.child("weights");
+  p.mpc.w_rpy = w.non_negative_vec3("rpy");
+  p.mpc.w_pos = w.non_negative_vec3("position");
+  p.mpc.w_omega = w.non_negative_vec3("angular_velocity");
+  p.mpc.w_vel = w.non_negative_vec3("linear_velocity");
+  p.mpc.w_force = w.positive("force");
+  p.mpc.slack_linear = w.non_negative("slack_linear");
+  p.mpc.slack_quadratic = w.positive("slack_quadratic");
+  p.mpc.max_position_lead = mpc.positive("max_position_lead");
+  p.mpc.sway_gain = mpc.non_negative("sway_gain");
+  if (p.mpc.sway_gain > 1.0) mpc.fail("sway_gain", "must be within [0, 1]");
+
+  p.wrench_source = parse_wrench_source(r, "wrench_source");
+  p.arm_and_payload_mass = r.non_negative("arm_and_payload_mass");
+  p.arm_mount = r.vec3("arm_mount");
+  return p;
+}
+
+}  // namespace zimp::controller

@@ -1,0 +1,81 @@
+#include "zimp/controller/safety.hpp"
+
+#include <cmath>
+
+namespace zimp::controller {
+namespace {
+
+template <std::size_t N>
+bool all_finite(const double (&v)[N]) {
+  for (double x : v) {
+    if (!std::isfinite(x)) return false;
+  }
+  return true;
+}
+
+std::optional<SafeModeCause> first_non_finite(const aliengo_state_t& s) {
+  const std::pair<const char*, bool> fields[] = {
+      {"base_position", all_finite(s.base_position)},
+      {"base_orientation", all_finite(s.base_orientation)},
+      {"base_linear_velocity", all_finite(s.base_linear_velocity)},
+      {"base_angular_velocity", all_finite(s.base_angular_velocity)},
+      {"q", all_finite(s.q)},
+      {"dq", all_finite(s.dq)},
+  };
+  for (const auto& [name, ok] : fields) {
+    if (!ok) return SafeModeCause{"non_finite_state", std::string("ALIENGO_STATE.") + name + " is not finite"};
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::optional<SafeModeCause> check_state(const SafetyParams& safety, const LastState& last, const aliengo_state_t& s) {
+  if (auto bad = first_non_finite(s)) return bad;
+  const auto& o = s.base_orientation;
+  const double norm = std::sqrt(o[0] * o[0] + o[1] * o[1] + o[2] * o[2] + o[3] * o[3]);
+  if (std::abs(norm - 1.0) > safety.quaternion_tolerance) {
+    return SafeModeCause{"bad_quaternion", "ALIENGO_STATE.base_orientation has norm " + std::to_string(norm)};
+  }
+  if (!last.valid) return std::nullopt;
+  if (s.seq <= last.seq || s.utime <= last.utime) {
+    return SafeModeCause{"out_of_order_state", "ALIENGO_STATE seq " + std::to_string(s.seq) + " utime " +
+                                                   std::to_string(s.utime) + " after seq " + std::to_string(last.seq) +
+                                                   " utime " + std::to_string(last.utime)};
+  }
+  const double gap = 1e-6 * static_cast<double>(s.utime - last.utime);
+  if (gap > safety.stale_after_s) {
+    return SafeModeCause{"stale_state", "ALIENGO_STATE gap of " + std::to_string(gap) + " s (limit " +
+                                            std::to_string(safety.stale_after_s) + " s)"};
+  }
+  return std::nullopt;
+}
+
+std::optional<SafeModeCause> check_fall(const SafetyParams& safety, double base_height_above_ground, double roll, double pitch) {
+  if (base_height_above_ground < safety.min_base_height) {
+    return SafeModeCause{"fall", "base " + std::to_string(base_height_above_ground) + " m above the ground (minimum " +
+                                     std::to_string(safety.min_base_height) + ")"};
+  }
+  if (std::abs(roll) > safety.max_tilt_rad || std::abs(pitch) > safety.max_tilt_rad) {
+    return SafeModeCause{"fall", "tilt roll " + std::to_string(roll) + " pitch " + std::to_string(pitch) + " rad (limit " +
+                                     std::to_string(safety.max_tilt_rad) + ")"};
+  }
+  return std::nullopt;
+}
+
+bool command_is_finite(const aliengo_command_t& c) {
+  return all_finite(c.q_des) && all_finite(c.dq_des) && all_finite(c.kp) && all_finite(c.kd) && all_finite(c.tau_ff);
+}
+
+void fill_damping_command(const SafetyParams& safety, const aliengo_state_t& s, aliengo_command_t& c) {
+  c.mode = aliengo_command_t::MODE_DAMPING;
+  for (int i = 0; i < 12; ++i) {
+    c.q_des[i] = std::isfinite(s.q[i]) ? s.q[i] : 0.0;
+    c.dq_des[i] = 0.0;
+    c.kp[i] = 0.0;
+    c.kd[i] = safety.damping_kd[i % 3];
+    c.tau_ff[i] = 0.0;
+  }
+}
+
+}  // namespace zimp::controller

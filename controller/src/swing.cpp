@@ -1,0 +1,42 @@
+#include "zimp/controller/swing.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "zimp/core/leg_kinematics.hpp"
+
+namespace zimp::controller {
+
+Vec3 nominal_foot_base(const ControllerParams& p, Leg leg) {
+  Vec3 f = leg_foot_position(p.robot, leg, p.robot.standing_joints);
+  f.y() += leg_side(leg) * p.swing.foothold_lateral_offset;
+  return f;
+}
+
+Vec3 plan_foothold(const ControllerParams& p, Leg leg, const Vec3& base_at_touchdown, double yaw, const Vec2& v_des,
+                   const Vec2& v_measured, double ground_z) {
+  const Vec3 nominal = nominal_foot_base(p, leg);
+  const Eigen::Rotation2Dd rz(yaw);
+  const Vec2 hip_xy = base_at_touchdown.head<2>() + rz * nominal.head<2>();
+  const double stance_time = p.gait.duty_factor / p.gait.step_frequency_hz;
+  const Vec2 xy = hip_xy + 0.5 * stance_time * v_des + p.swing.foothold_velocity_gain * (v_measured - v_des);
+  return {xy.x(), xy.y(), ground_z + p.robot.foot_radius};
+}
+
+SwingPoint swing_point(const Vec3& liftoff, const Vec3& foothold, double apex, double touchdown_depth, double phase,
+                       double duration) {
+  const double s = std::clamp(phase, 0.0, 1.0);
+  // Quintic smoothstep: zero velocity and acceleration at both ends.
+  const double h = s * s * s * (10 - 15 * s + 6 * s * s);
+  const double dh = 30 * s * s * (1 - s) * (1 - s);
+  // Bump 64 s^3 (1 - s)^3: 1 at mid-swing, flat at both ends.
+  const double bump = 64 * std::pow(s * (1 - s), 3);
+  const double dbump = 192 * std::pow(s * (1 - s), 2) * (1 - 2 * s);
+  const Vec3 target = foothold - Vec3(0, 0, touchdown_depth);
+  SwingPoint out;
+  out.position = liftoff + h * (target - liftoff) + Vec3(0, 0, apex * bump);
+  out.velocity = (dh * (target - liftoff) + Vec3(0, 0, apex * dbump)) / duration;
+  return out;
+}
+
+}  // namespace zimp::controller

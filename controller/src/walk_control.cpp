@@ -1,0 +1,381 @@
+#include "zimp/controller/walk_control.hpp"
+
+#include <cmath>
+
+#include "zimp/channels.hpp"
+#include "zimp/controller/messages.hpp"
+#include "zimp/controller/plan_message.hpp"
+#include "zimp/controller/swing.hpp"
+#include "zimp/core/config.hpp"
+#include "zimp/core/leg_kinematics.hpp"
+
+namespace zimp::controller {
+namespace {
+
+constexpr double kTimeEps = 1e-6;  // s: utime rounding
+
+std::size_t idx(int leg) { return static_cast<std::size_t>(leg); }
+
+Vec2 world_velocity(const Vec3& command_base, double yaw) { return Eigen::Rotation2Dd(yaw) * command_base.head<2>(); }
+
+// Moves p into the polygon shrunk by `inset` (approximately: a few passes pushing it along the
+// inward normals of the edges it violates). On a segment, the nearest point of the segment.
+Vec2 into_polygon(const SupportPolygon& poly, Vec2 p, double inset) {
+  const auto& v = poly.vertices;
+  if (v.size() == 1) return v[0];
+  if (v.size() == 2) {
+    const Vec2 d = v[1] - v[0];
+    const double len = d.norm();
+    const double s = std::clamp((p - v[0]).dot(d) / (len * len), std::min(0.5, inset / len), std::max(0.5, 1 - inset / len));
+    return v[0] + s * d;
+  }
+  for (int pass = 0; pass < 4; ++pass) {
+    for (std::size_t j = 0; j < v.size(); ++j) {
+      const Vec2 e = (v[(j + 1) % v.size()] - v[j]).normalized();
+      const Vec2 n(-e.y(), e.x());
+      const double depth = n.dot(p - v[j]) - inset;
+      if (depth < 0) p -= depth * n;
+    }
+  }
+  return p;
+}
+
+// Where the CoM sits so that the static centre of pressure (gravity plus the disturbance) is at
+// `cop`, for a CoM `height` above the ground: the moment balance about the CoM.
+Vec2 com_for_cop(const ControllerParams& p, const Disturbance& d, const Vec2& cop, double height) {
+  const Vec3 ground = -(Vec3(0, 0, -p.mpc.mass * kGravity) + d.force);  // ground reaction
+  const double fz = std::max(ground.z(), 1.0);
+  const double dx = (d.torque.y() - height * ground.x()) / fz;
+  const double dy = -(d.torque.x() + height * ground.y()) / fz;
+  return cop - Vec2(dx, dy);
+}
+
+struct Horizon {
+  std::vector<SrbdStage> stages;
+};
+
+Horizon plan_horizon(const ControllerParams& p, const ControllerState& state, const BodyState& body,
+                     const SrbdState& x0, const Disturbance& d, double t) {
+  const WalkState& w = state.walk;
+  const int n = p.mpc.horizon;
+  const double dt = p.mpc.dt;
+  const double yaw0 = w.reference_position.z();
+  const Vec3 omega_ref(0, 0, w.velocity_command.z());
+  const double z_ref = state.ground_height + p.mpc.base_height + p.mpc.com_offset.z();
+
+  // Foot positions as the horizon proceeds: stance feet stay; a swinging foot lands on its
+  // foothold; a swing that starts inside the horizon lands on a predicted foothold.
+  Feet feet{};
+  std::array<double, kNumLegs> swing_seen{};
+  for (int i = 0; i < kNumLegs; ++i) {
+    feet[idx(i)] = w.legs[idx(i)].swinging ? w.legs[idx(i)].foothold : body.foot_world[idx(i)];
+    swing_seen[idx(i)] = w.legs[idx(i)].swinging ? leg_timing(p.gait, w.clock, static_cast<Leg>(i), t).swing_start : -1e300;
+  }
+  Horizon h;
+  for (int k = 0; k < n; ++k) {
+    const double tk = t + k * dt;
+    SrbdStage st;
+    for (int i = 0; i < kNumLegs; ++i) {
+      const LegTiming lt = leg_timing(p.gait, w.clock, static_cast<Leg>(i), tk + 0.5 * dt);
+      st.contact[idx(i)] = lt.contact;
+      if (!lt.contact && lt.swing_start > swing_seen[idx(i)] + kTimeEps) {
+        swing_seen[idx(i)] = lt.swing_start;
+        const double t_td = lt.swing_start + lt.swing_duration;
+        const double yaw_td = yaw0 + w.velocity_command.z() * (t_td - t);
+        const Vec2 v = world_velocity(w.velocity_command, yaw_td);
+        Vec3 base_td = body.position;
+        base_td.head<2>() += world_velocity(w.velocity_command, yaw0) * (t_td - t);
+        feet[idx(i)] = plan_foothold(p, static_cast<Leg>(i), base_td, yaw_td, v, v, state.ground_height);
+      }
+    }
+    st.feet = feet;
+    const double t_next = (k + 1) * dt;
+    const double yaw = yaw0 + w.velocity_command.z() * t_next;
+    const Vec2 v_world = world_velocity(w.velocity_command, yaw);
+    Vec2 xy = w.reference_position.head<2>() + v_world * t_next;
+    // Sway: move the reference CoM so that the static ZMP sits margin inside the support of the
+    // stage (the MPC sees it a horizon ahead and shifts the body before the lift-off).
+    const SupportPolygon poly = support_polygon(feet, st.contact);
+    if (!poly.vertices.empty() && p.mpc.sway_gain > 0) {
+      const double h_com = z_ref - state.ground_height;
+      const Vec2 static_cop = xy - (com_for_cop(p, d, xy, h_com) - xy);
+      const Vec2 target_cop = into_polygon(poly, static_cop, p.mpc.zmp_margin + 0.01);
+      xy += p.mpc.sway_gain * (com_for_cop(p, d, target_cop, h_com) - com_for_cop(p, d, static_cop, h_com));
+    }
+    st.reference.position = Vec3(xy.x(), xy.y(), z_ref);
+    st.reference.rpy = Vec3(0, 0, yaw);
+    st.reference.velocity = Vec3(v_world.x(), v_world.y(), 0);
+    st.reference.omega = omega_ref;
+    st.com_linearisation = k == 0 ? x0.position : h.stages.back().reference.position;
+    h.stages.push_back(st);
+  }
+  return h;
+}
+
+void publish_gait(const ControllerParams& p, ControllerState& state, const BodyState& body, double t, int64_t utime,
+                  const std::vector<input_ref_t>& refs, ControllerOutputs& out) {
+  gait_t g;
+  g.utime = utime;
+  g.seq = state.gait_seq++;
+  g.gait = zimp::to_string(p.gait.type);
+  g.phase = gait_phase(p.gait, state.walk.clock, t);
+  g.step_frequency_hz = p.gait.step_frequency_hz;
+  g.duty_factor = p.gait.duty_factor;
+  for (int i = 0; i < kNumLegs; ++i) {
+    const LegTiming lt = leg_timing(p.gait, state.walk.clock, static_cast<Leg>(i), t);
+    g.contact[i] = lt.contact;
+    g.swing_phase[i] = lt.swing_phase;
+    const Vec3 f = state.walk.legs[idx(i)].swinging ? state.walk.legs[idx(i)].foothold : body.foot_world[idx(i)];
+    for (int j = 0; j < 3; ++j) g.footholds[i][j] = f[j];
+  }
+  set_inputs(g, refs);
+  out.gait = g;
+}
+
+// Swing-leg joint targets from the foot's world trajectory (IK in the base frame).
+void command_swing_leg(const ControllerParams& p, const BodyState& body, Leg leg, const SwingPoint& target,
+                       aliengo_command_t& c) {
+  const int l = static_cast<int>(leg);
+  const Vec3 rel = target.position - body.position;
+  const Vec3 foot_base = body.rotation.transpose() * rel;
+  const Vec3 vel_base = body.rotation.transpose() * (target.velocity - body.velocity - body.omega.cross(rel));
+  const Vec3 q_now = leg_joints(body.q, leg);
+  const std::optional<Vec3> q = leg_inverse_kinematics(p.robot, leg, foot_base);
+  const Vec3 q_des = q ? *q : q_now;
+  const Mat3 jac = leg_foot_jacobian(p.robot, leg, q_des);
+  Vec3 dq_des = Vec3::Zero();
+  if (std::abs(jac.determinant()) > 1e-6) dq_des = jac.inverse() * vel_base;
+  for (int j = 0; j < 3; ++j) {
+    c.q_des[3 * l + j] = q_des[j];
+    c.dq_des[3 * l + j] = dq_des[j];
+    c.kp[3 * l + j] = p.swing.gains.kp[j];
+    c.kd[3 * l + j] = p.swing.gains.kd[j];
+    c.tau_ff[3 * l + j] = 0.0;
+  }
+}
+
+void command_stance_leg(const ControllerParams& p, const BodyState& body, Leg leg, const Vec3& force_world,
+                        aliengo_command_t& c) {
+  const int l = static_cast<int>(leg);
+  const Vec3 q = leg_joints(body.q, leg);
+  const Vec3 tau = leg_stance_torque(p.robot, leg, q, body.rotation.transpose() * force_world);
+  for (int j = 0; j < 3; ++j) {
+    c.q_des[3 * l + j] = q[j];
+    c.dq_des[3 * l + j] = 0.0;
+    c.kp[3 * l + j] = p.stance.gains.kp[j];
+    c.kd[3 * l + j] = p.stance.gains.kd[j];
+    c.tau_ff[3 * l + j] = tau[j];
+  }
+}
+
+// The weight split evenly over the feet in contact: what the robot does without a plan.
+Eigen::VectorXd static_forces(const ControllerParams& p, const Disturbance& d, const Contacts& contact) {
+  int n = 0;
+  for (bool c : contact) n += c ? 1 : 0;
+  Eigen::VectorXd u = Eigen::VectorXd::Zero(kSrbdInputs);
+  if (n == 0) return u;
+  for (int i = 0; i < kNumLegs; ++i) {
+    if (contact[idx(i)]) u[3 * i + 2] = expected_normal_force(p.mpc, d) / n;
+  }
+  return u;
+}
+
+}  // namespace
+
+double ground_estimate(const RobotParams& robot, const BodyState& body, const Contacts& contact) {
+  double sum = 0;
+  int n = 0;
+  for (int i = 0; i < kNumLegs; ++i) {
+    if (!contact[idx(i)]) continue;
+    sum += body.foot_world[idx(i)].z();
+    ++n;
+  }
+  return n > 0 ? sum / n - robot.foot_radius : body.position.z() - robot.standing_height;
+}
+
+SrbdState srbd_state_from(const ControllerParams& p, const BodyState& body) {
+  return {body.position + body.rotation * p.mpc.com_offset, body.rpy, body.velocity, body.omega};
+}
+
+Disturbance disturbance_from(const ControllerParams& p, const BodyState& body, const WalkInputs& in, input_ref_t& used) {
+  Disturbance d;
+  const Vec3 com = body.position + body.rotation * p.mpc.com_offset;
+  if (p.wrench_source == WrenchSource::SimTruth && in.truth != nullptr) {
+    const sim_truth_t& s = *in.truth;
+    d.force = Vec3(s.arm_base_force[0], s.arm_base_force[1], s.arm_base_force[2]);
+    const Vec3 mount = body.position + body.rotation * p.arm_mount;
+    d.torque = Vec3(s.arm_base_torque[0], s.arm_base_torque[1], s.arm_base_torque[2]) + (mount - com).cross(d.force);
+    used = ref(channel::kSimTruth, s.seq, s.utime);
+  } else if (p.wrench_source == WrenchSource::Observer && in.wrench != nullptr) {
+    // The observer gives the end-effector wrench; the arm and payload's weight is added at the
+    // same point (a quasi-static approximation: the arm's own CoM sits nearer the mount).
+    const wrench_t& w = *in.wrench;
+    const Vec3 point(w.point[0], w.point[1], w.point[2]);
+    d.force = Vec3(w.force[0], w.force[1], w.force[2]) + Vec3(0, 0, -p.arm_and_payload_mass * kGravity);
+    d.torque = Vec3(w.torque[0], w.torque[1], w.torque[2]) + (point - com).cross(d.force);
+    used = ref(channel::kWrench, w.seq, w.utime);
+  }
+  if (!d.force.allFinite() || !d.torque.allFinite()) {
+    used = input_ref_t{};
+    return {};
+  }
+  return d;
+}
+
+void start_walking(const ControllerParams& p, ControllerState& state, const BodyState& body, double t, const Vec3& velocity,
+                   ControllerOutputs& out, const aliengo_state_t& s) {
+  WalkState& w = state.walk;
+  w.velocity_target = velocity;
+  const bool standing = state.mode == Mode::Stand || gait_finished(p.gait, w.clock, t);
+  if (state.mode == Mode::Stand) {
+    w = WalkState{};
+    w.velocity_target = velocity;
+    const SrbdState x0 = srbd_state_from(p, body);
+    w.reference_position = Vec3(x0.position.x(), x0.position.y(), body.rpy.z());
+    w.last_time = t;
+    state.mode = Mode::Walk;
+  }
+  if (standing) {
+    w.clock.start_time = t + p.walk.start_delay_s;
+    w.clock.stop_time = std::numeric_limits<double>::infinity();
+  } else {
+    w.clock.stop_time = std::numeric_limits<double>::infinity();  // a pending stop is cancelled
+  }
+  w.force_solve = true;
+  out.events.push_back(make_event(state.event_seq++, s.utime, "walk_start",
+                                  "gait " + std::string(zimp::to_string(p.gait.type)) + ", velocity " +
+                                      std::to_string(velocity.x()) + " " + std::to_string(velocity.y()) + " " +
+                                      std::to_string(velocity.z()),
+                                  {state_ref(s)}, velocity.x()));
+}
+
+void stop_walking(const ControllerParams& p, ControllerState& state, double t, ControllerOutputs& out,
+                  const aliengo_state_t& s) {
+  if (state.mode != Mode::Walk && state.mode != Mode::Hold) return;
+  WalkState& w = state.walk;
+  w.velocity_target = Vec3::Zero();
+  // Ramp the velocity down first; swings already started finish, no new ones start after that.
+  w.clock.stop_time = t + w.velocity_command.head<2>().norm() / p.walk.max_acceleration;
+  out.events.push_back(make_event(state.event_seq++, s.utime, "walk_stop", "stopping at t = " + std::to_string(w.clock.stop_time),
+                                  {state_ref(s)}));
+}
+
+void walk_tick(const ControllerParams& p, ControllerState& state, const BodyState& body, const aliengo_state_t& s,
+               const WalkInputs& in, const MpcSolver& solver, double t, ControllerOutputs& out,
+               std::vector<input_ref_t>& refs) {
+  WalkState& w = state.walk;
+  const double dt_tick = std::max(0.0, t - w.last_time);
+  w.last_time = t;
+
+  // Commanded velocity: ramped toward the target (smooth start and stop).
+  const Vec3 dv = w.velocity_target - w.velocity_command;
+  const double max_step = p.walk.max_acceleration * dt_tick;
+  w.velocity_command += dv.norm() > max_step ? Vec3(dv * (max_step / dv.norm())) : dv;
+  // Position reference integrates the command but never runs far from the CoM (no wind-up).
+  const SrbdState x_now = srbd_state_from(p, body);
+  w.reference_position.head<2>() += world_velocity(w.velocity_command, w.reference_position.z()) * dt_tick;
+  w.reference_position.z() += w.velocity_command.z() * dt_tick;
+  const Vec2 lead = w.reference_position.head<2>() - x_now.position.head<2>();
+  if (lead.norm() > p.mpc.max_position_lead) {
+    w.reference_position.head<2>() = x_now.position.head<2>() + lead * (p.mpc.max_position_lead / lead.norm());
+  }
+
+  // Gait: lift-offs and touchdowns.
+  const Contacts contact = contacts_at(p.gait, w.clock, t);
+  bool changed = false;
+  for (int i = 0; i < kNumLegs; ++i) {
+    SwingLeg& leg = w.legs[idx(i)];
+    if (contact[idx(i)] == w.contacts[idx(i)]) continue;
+    changed = true;
+    if (!contact[idx(i)]) {
+      const LegTiming lt = leg_timing(p.gait, w.clock, static_cast<Leg>(i), t);
+      const double remaining = lt.swing_duration * (1 - lt.swing_phase);
+      const double yaw_td = w.reference_position.z() + w.velocity_command.z() * remaining;
+      Vec3 base_td = body.position;
+      base_td.head<2>() += world_velocity(w.velocity_command, w.reference_position.z()) * remaining;
+      leg.swinging = true;
+      leg.liftoff = body.foot_world[idx(i)];
+      leg.foothold = plan_foothold(p, static_cast<Leg>(i), base_td, yaw_td, world_velocity(w.velocity_command, yaw_td),
+                                   body.velocity.head<2>(), state.ground_height);
+    } else {
+      leg.swinging = false;
+    }
+  }
+  if (changed) state.ground_height = ground_estimate(p.robot, body, contact);
+  w.contacts = contact;
+
+  // The MPC at its rate, and at every contact change (so no plan assumes a foot that lifted).
+  input_ref_t wrench_used;
+  const Disturbance d = disturbance_from(p, body, in, wrench_used);
+  if (!wrench_used.channel.empty()) refs.push_back(wrench_used);
+  if (in.arm != nullptr) refs.push_back(ref(channel::kArmState, in.arm->seq, in.arm->utime));
+  if (changed || w.force_solve || w.ticks_since_solve + 1 >= p.mpc.update_every || !w.plan.valid) {
+    w.force_solve = false;
+    w.ticks_since_solve = 0;
+    SrbdState x0 = x_now;
+    // Unwrap the measured yaw next to the reference yaw.
+    x0.rpy.z() = w.reference_position.z() + std::remainder(x0.rpy.z() - w.reference_position.z(), 2 * M_PI);
+    const Horizon h = plan_horizon(p, state, body, x0, d, t);
+    const MpcProblem prob = build_srbd_problem(p.mpc, x0, h.stages, d);
+    const SolveResult result = solver.solve(prob, w.plan.valid ? shift_solution(w.plan.trajectory) : WarmStart{});
+    out.solved = true;
+    const bool ok = result.status == SolveStatus::Ok && !result.solution.empty();
+    std::vector<input_ref_t> plan_refs = refs;
+    plan_t msg = make_plan_message(p.mpc, solver.name(), x0, h.stages, result, s.utime, state.plan_seq++);
+    set_inputs(msg, plan_refs);
+    if (ok) {
+      w.plan.valid = true;
+      w.plan.time = t;
+      w.plan.utime = s.utime;
+      w.plan.seq = msg.seq;
+      w.plan.trajectory = result.solution;
+      w.plan.contacts.clear();
+      for (const SrbdStage& st : h.stages) w.plan.contacts.push_back(st.contact);
+      w.solver_failures = 0;
+      state.mode = Mode::Walk;
+    } else {
+      ++w.solver_failures;
+      out.events.push_back(make_event(state.event_seq++, s.utime, "solver_failure",
+                                      std::string(to_string(result.status)) + " after " +
+                                          std::to_string(result.iterations) + " iterations: " + result.message,
+                                      {state_ref(s)}, w.solver_failures));
+      state.mode = Mode::Hold;
+      if (w.solver_failures > p.safety.max_solver_failures) {
+        enter_damping(state, out, s,
+                      {"solver_failure", std::to_string(w.solver_failures) + " consecutive failed MPC solves"});
+      }
+    }
+    out.plan = msg;
+  } else {
+    ++w.ticks_since_solve;
+  }
+  if (changed) publish_gait(p, state, body, t, s.utime, refs, out);
+  if (state.mode == Mode::Damping) return;
+
+  // Forces now: the plan's node for this time (held, the last one, when it runs out); the weight
+  // split over the stance feet if there has never been a plan.
+  Eigen::VectorXd u = static_forces(p, d, contact);
+  if (w.plan.valid) {
+    const int n = static_cast<int>(w.plan.trajectory.u.size());
+    const int j = std::clamp(static_cast<int>(std::floor((t - w.plan.time) / p.mpc.dt + kTimeEps)), 0, n - 1);
+    u = w.plan.trajectory.u[static_cast<std::size_t>(j)];
+    refs.push_back(ref(channel::kPlan, w.plan.seq, w.plan.utime));
+  }
+  aliengo_command_t& c = out.command;
+  c.mode = state.mode == Mode::Hold ? aliengo_command_t::MODE_HOLD : aliengo_command_t::MODE_WALK;
+  for (int i = 0; i < kNumLegs; ++i) {
+    const Leg leg = static_cast<Leg>(i);
+    if (contact[idx(i)]) {
+      command_stance_leg(p, body, leg, u.segment<3>(3 * i), c);
+    } else {
+      const LegTiming lt = leg_timing(p.gait, w.clock, leg, t);
+      const SwingLeg& sw = w.legs[idx(i)];
+      command_swing_leg(p, body, leg,
+                        swing_point(sw.liftoff, sw.foothold, p.gait.swing_apex_m, p.swing.touchdown_depth,
+                                    lt.swing_phase, lt.swing_duration),
+                        c);
+    }
+  }
+}
+
+}  // namespace zimp::controller

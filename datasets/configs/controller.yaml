@@ -1,0 +1,64 @@
+# zimp-controller: the nominal SRBD MPC with the ZMP constraint (paper's PACC baseline), crawl
+# gaits, stand and safe mode. Every field: controller/README.md. Paths are relative to this file.
+controller:
+  robot_config: aliengo.yaml
+  gait_config: gait_back_diagonal_crawl_df07.yaml
+
+  stand:                         # PD toward robot.standing.joints
+    kp: [80, 80, 80]
+    kd: [3, 3, 3]
+    ramp_s: 1.0                  # blend from the first measured pose to the standing pose
+    gravity_feedforward: true    # -J^T f with the weight split over the feet
+
+  safety:
+    stale_after_s: 0.02          # gap between ALIENGO_STATE utimes (10 ticks at 500 Hz)
+    aux_stale_after_s: 0.05      # older ARM_STATE / ZIMP_WRENCH / SIM_TRUTH are not used
+    quaternion_tolerance: 1.0e-3
+    min_base_height: 0.15        # m: below this the robot has fallen
+    max_tilt_deg: 40             # roll or pitch beyond this: fallen
+    damping_kd: [4, 4, 4]
+    max_solver_failures: 5       # consecutive failed solves held on the last plan, then damping
+
+  walk:
+    autostart_after_s: -1        # < 0: stand until ZIMP_TELEOP START; else walk this long after the first state
+    velocity: [0.1, 0.0, 0.0]    # for autostart: forward, lateral m/s, yaw rad/s (base frame)
+    max_acceleration: 0.1        # m/s^2, velocity ramp on start and stop
+    start_delay_s: 0.5           # four feet down after the start before the first lift-off
+
+  swing:
+    kp: [60, 60, 60]
+    kd: [2, 2, 2]
+    foothold_velocity_gain: 0.05 # Raibert k in p = hip + v_des T_stance/2 + k (v - v_des)
+    foothold_lateral_offset: 0.0 # m outward from the hip
+    touchdown_depth: 0.005       # m below the ground at the end of the swing
+
+  stance:                        # joint PD on top of tau = -J^T f
+    kp: [0, 0, 0]
+    kd: [1, 1, 1]
+
+  mpc:
+    dt: 0.05                     # s between nodes
+    horizon: 20                  # nodes: 1.0 s, sees the next two lift-offs
+    update_every: 25             # ALIENGO_STATE ticks between solves (50 ms at 500 Hz)
+    mass: 24.64                  # kg, robot without arm; arm and payload enter as the disturbance wrench
+    inertia: [0.2, 0.9, 0.9]     # kg m^2, trunk with legs lumped, base axes
+    com_offset: [0.008, 0.004, 0.0]
+    mu: 0.5
+    fz_min: 5.0                  # N per stance foot
+    fz_max: 250.0
+    zmp_margin: 0.04             # m (paper)
+    base_height: 0.35
+    max_position_lead: 0.1       # m the position reference may run ahead of the base
+    sway_gain: 1.0               # pull the position reference toward the support polygon's centre
+    weights:
+      rpy: [200, 200, 50]
+      position: [20, 20, 500]
+      angular_velocity: [1, 1, 1]
+      linear_velocity: [10, 10, 10]
+      force: 1.0e-5
+      slack_linear: 1.0e3        # per metre of ZMP slack per node
+      slack_quadratic: 1.0e5
+
+  wrench_source: sim_truth       # none | sim_truth (SIM_TRUTH arm_base_force/torque) | observer (ZIMP_WRENCH)
+  arm_and_payload_mass: 3.5      # kg the arm adds: its weight for wrench_source observer and the stand feed-forward
+  arm_mount: [0.25, 0.0, 0.06]   # base frame, the point SIM_TRUTH.arm_base_torque is taken about (arm.yaml mount)

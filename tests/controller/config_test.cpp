@@ -1,0 +1,63 @@
+// The controller config: the stock file loads; a bad field is named.
+#include <gtest/gtest.h>
+
+#include "controller_fixtures.hpp"
+#include "zimp/cli/verb.hpp"
+#include "zimp/core/config.hpp"
+
+namespace zimp::controller {
+namespace {
+
+const std::string kMinimal = R"(controller:
+  stand: {kp: [1, 1, 1], kd: [1, 1, 1], ramp_s: 1}
+  safety: {stale_after_s: 0.02, aux_stale_after_s: 0.05, quaternion_tolerance: 0.001, min_base_height: 0.15,
+           max_tilt_deg: 40, damping_kd: [4, 4, 4], max_solver_failures: 5}
+  walk: {autostart_after_s: -1, velocity: [0.1, 0, 0], max_acceleration: 0.1, start_delay_s: 0.5}
+  swing: {kp: [1, 1, 1], kd: [1, 1, 1], foothold_velocity_gain: 0.05, foothold_lateral_offset: 0, touchdown_depth: 0}
+  stance: {kp: [0, 0, 0], kd: [1, 1, 1]}
+  mpc: {dt: 0.05, horizon: 20, update_every: 25, mass: 24.64, inertia: [0.2, 0.9, 0.9], com_offset: [0, 0, 0],
+        mu: 0.5, fz_min: 5, fz_max: 250, zmp_margin: 0.04, base_height: 0.35, max_position_lead: 0.1, sway_gain: 1,
+        weights: {rpy: [1, 1, 1], position: [1, 1, 1], angular_velocity: [1, 1, 1], linear_velocity: [1, 1, 1],
+                  force: 1.0e-5, slack_linear: 1, slack_quadratic: 1}}
+  wrench_source: sim_truth
+  arm_and_payload_mass: 3.5
+  arm_mount: [0.25, 0, 0.06]
+)";
+
+TEST(ControllerConfig, StockFileLoads) {
+  const ControllerParams p = test::stock_controller("gait_circular_crawl_df08.yaml");
+  EXPECT_EQ(p.gait.type, GaitType::CircularCrawl);
+  EXPECT_DOUBLE_EQ(p.gait.duty_factor, 0.8);
+  EXPECT_DOUBLE_EQ(p.mpc.zmp_margin, 0.04);
+  EXPECT_EQ(p.mpc.horizon, 20);
+  EXPECT_EQ(p.wrench_source, WrenchSource::SimTruth);
+  EXPECT_NEAR(p.safety.max_tilt_rad, 40 * M_PI / 180, 1e-12);
+}
+
+TEST(ControllerConfig, BadFieldIsNamed) {
+  const RobotParams robot;
+  const GaitParams gait;
+  EXPECT_NO_THROW(parse_controller_config(kMinimal, "c.yaml", robot, gait));
+  auto message = [&](const std::string& from, const std::string& to) {
+    std::string text = kMinimal;
+    text.replace(text.find(from), from.size(), to);
+    try {
+      parse_controller_config(text, "c.yaml", robot, gait);
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message("horizon: 20", "horizon: 2.5"), "c.yaml: controller.mpc.horizon: must be a positive integer");
+  EXPECT_EQ(message("wrench_source: sim_truth", "wrench_source: magic"),
+            "c.yaml: controller.wrench_source: unknown source 'magic' (expected none, sim_truth or observer)");
+  EXPECT_EQ(message("fz_max: 250", "fz_max: 1"), "c.yaml: controller.mpc.fz_max: must be above fz_min");
+  EXPECT_NE(message("mu: 0.5,", "").find("controller.mpc.mu: missing"), std::string::npos);
+}
+
+TEST(ControllerConfig, MissingReferencedFileIsAnInputError) {
+  EXPECT_THROW(load_controller_params(test::stock_config("controller.yaml"), "/nonexistent/robot.yaml"), cli::InputError);
+}
+
+}  // namespace
+}  // namespace zimp::controller

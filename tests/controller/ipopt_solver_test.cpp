@@ -1,0 +1,80 @@
+// The Ipopt MPC solver on problems with known answers.
+#include <gtest/gtest.h>
+
+#include "zimp/controller/ipopt_solver.hpp"
+#include "zimp/controller/srbd_mpc.hpp"
+
+namespace zimp::controller {
+namespace {
+
+// x1 = x0 + u; cost q (x1 - r)^2 + w u^2; soft row u + s >= lo.
+MpcProblem scalar(double x0, double r, double q, double w, double u_max, double soft_lo) {
+  MpcProblem p;
+  p.x0 = Eigen::VectorXd::Constant(1, x0);
+  MpcStage s;
+  s.a = Eigen::MatrixXd::Identity(1, 1);
+  s.b = Eigen::MatrixXd::Identity(1, 1);
+  s.c = Eigen::VectorXd::Zero(1);
+  s.q_diag = Eigen::VectorXd::Constant(1, q);
+  s.x_ref = Eigen::VectorXd::Constant(1, r);
+  s.r_diag = Eigen::VectorXd::Constant(1, w);
+  s.u_ref = Eigen::VectorXd::Zero(1);
+  s.u_lower = Eigen::VectorXd::Constant(1, -u_max);
+  s.u_upper = Eigen::VectorXd::Constant(1, u_max);
+  s.hard = {Eigen::MatrixXd::Zero(0, 1), Eigen::MatrixXd::Zero(0, 1), Eigen::VectorXd(0), Eigen::VectorXd(0)};
+  s.soft = {Eigen::MatrixXd::Zero(1, 1), Eigen::MatrixXd::Identity(1, 1), Eigen::VectorXd::Constant(1, soft_lo),
+            Eigen::VectorXd::Constant(1, 1e20)};
+  s.slack_linear = 1.0;
+  s.slack_quadratic = 10.0;
+  p.stages = {s};
+  return p;
+}
+
+TEST(IpoptSolver, UnconstrainedScalarMatchesTheClosedForm) {
+  const SolveResult r = IpoptMpcSolver().solve(scalar(0, 1, 3, 1, 10, -10), {});
+  ASSERT_EQ(r.status, SolveStatus::Ok) << r.message;
+  EXPECT_NEAR(r.solution.u[0][0], 0.75, 1e-6);  // q r / (q + w)
+  EXPECT_NEAR(r.solution.x[0][0], 0.75, 1e-6);
+  EXPECT_NEAR(r.solution.slack[0], 0.0, 1e-6);
+  EXPECT_GT(r.iterations, 0);
+}
+
+TEST(IpoptSolver, ActiveBoundAndSoftRowUseTheSlack) {
+  // u <= 0.5 binds; the soft row u + s >= 2 needs s = 1.5 (any less costs more in the row).
+  const SolveResult r = IpoptMpcSolver().solve(scalar(0, 1, 3, 1, 0.5, 2.0), {});
+  ASSERT_EQ(r.status, SolveStatus::Ok) << r.message;
+  EXPECT_NEAR(r.solution.u[0][0], 0.5, 1e-6);
+  EXPECT_NEAR(r.solution.slack[0], 1.5, 1e-6);
+}
+
+TEST(IpoptSolver, InvalidProblemIsAFailureNotACrash) {
+  MpcProblem p = scalar(0, 1, 3, 1, 1, 0);
+  p.stages[0].b = Eigen::MatrixXd::Zero(2, 1);
+  const SolveResult r = IpoptMpcSolver().solve(p, {});
+  EXPECT_EQ(r.status, SolveStatus::Failed);
+  EXPECT_NE(r.message.find("invalid problem"), std::string::npos);
+}
+
+TEST(IpoptSolver, StandingSrbdCarriesTheWeightEvenlyWithoutSlack) {
+  MpcParams m;
+  m.com_offset = Vec3::Zero();
+  const Feet feet{Vec3(0.24, -0.134, 0), Vec3(0.24, 0.134, 0), Vec3(-0.24, -0.134, 0), Vec3(-0.24, 0.134, 0)};
+  SrbdStage st;
+  st.feet = feet;
+  st.reference.position = Vec3(0, 0, 0.35);
+  st.com_linearisation = st.reference.position;
+  const SrbdState x0{Vec3(0, 0, 0.35), {}, {}, {}};
+  const MpcProblem p = build_srbd_problem(m, x0, std::vector<SrbdStage>(static_cast<std::size_t>(m.horizon), st), {});
+  const SolveResult r = IpoptMpcSolver().solve(p, {});
+  ASSERT_EQ(r.status, SolveStatus::Ok) << r.message;
+  for (int i = 0; i < 4; ++i) EXPECT_NEAR(r.solution.u[0][3 * i + 2], m.mass * kGravity / 4, 0.5);
+  EXPECT_NEAR(r.solution.slack[0], 0.0, 1e-6);
+  EXPECT_NEAR(r.solution.x.back()[2], 0.35, 1e-3);
+  // The warm-started re-solve lands on the same answer.
+  const SolveResult again = IpoptMpcSolver().solve(p, shift_solution(r.solution));
+  ASSERT_EQ(again.status, SolveStatus::Ok);
+  EXPECT_NEAR(again.solution.u[0][2], r.solution.u[0][2], 1e-3);
+}
+
+}  // namespace
+}  // namespace zimp::controller

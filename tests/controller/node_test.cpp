@@ -1,0 +1,92 @@
+// The zimp-controller binary as the session runner uses it: --help, one-line errors, and the
+// lockstep contract (one ALIENGO_COMMAND per ALIENGO_STATE, naming it).
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <lcm/lcm-cpp.hpp>
+#include <thread>
+
+#include "cli/run_command.hpp"
+#include "zimp/channels.hpp"
+
+namespace {
+
+const std::string kController = ZIMP_CONTROLLER;
+const std::string kConfig = std::string(ZIMP_SOURCE_DIR) + "/datasets/configs/controller.yaml";
+
+TEST(ControllerNode, HelpExitsZero) {
+  const auto r = zimp::test::run_command(kController + " --help");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.out.find("--config"), std::string::npos);
+  EXPECT_NE(r.out.find("--lcm-url"), std::string::npos);
+}
+
+TEST(ControllerNode, BadInputIsOneLineAndExitTwo) {
+  const auto missing = zimp::test::run_command(kController);
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_EQ(std::count(missing.err.begin(), missing.err.end(), '\n'), 1) << missing.err;
+
+  const std::string dir = zimp::test::scratch_dir("controller_node");
+  std::string text = zimp::test::slurp(kConfig);
+  text.replace(text.find("horizon: 20"), 11, "horizon: -3");
+  zimp::test::write_file(dir + "/controller.yaml", text);
+  const auto bad = zimp::test::run_command(kController + " --config " + dir + "/controller.yaml --robot " +
+                                           ZIMP_SOURCE_DIR "/datasets/configs/aliengo.yaml --gait " + ZIMP_SOURCE_DIR
+                                           "/datasets/configs/gait_circular_crawl_df07.yaml");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("controller.mpc.horizon"), std::string::npos) << bad.err;
+  EXPECT_EQ(std::count(bad.err.begin(), bad.err.end(), '\n'), 1);
+}
+
+struct Collector {
+  std::vector<zimp::aliengo_command_t> commands;
+  void on(const lcm::ReceiveBuffer*, const std::string&, const zimp::aliengo_command_t* c) { commands.push_back(*c); }
+};
+
+TEST(ControllerNode, AnswersEachStateWithOneCommandNamingIt) {
+  // A private multicast port so that parallel tests do not hear each other.
+  const std::string url = "udpm://239.255.76.67:" + std::to_string(20000 + ::getpid() % 20000) + "?ttl=0";
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    ::execl(kController.c_str(), kController.c_str(), "--config", kConfig.c_str(), "--lcm-url", url.c_str(), nullptr);
+    ::_exit(127);
+  }
+  lcm::LCM lcm(url);
+  ASSERT_TRUE(lcm.good());
+  Collector col;
+  lcm.subscribe(zimp::channel::kAliengoCommand, &Collector::on, &col);
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));  // let the node subscribe
+
+  zimp::aliengo_state_t s{};
+  s.base_position[2] = 0.36;
+  s.base_orientation[0] = 1;
+  for (int i = 0; i < 12; ++i) s.q[i] = (i % 3 == 0) ? 0.0 : (i % 3 == 1 ? 0.9 : -1.8);
+  const int n = 5;
+  for (int k = 0; k < n; ++k) {
+    s.seq = k;
+    s.utime = 1'000'000 + 2000 * k;
+    lcm.publish(zimp::channel::kAliengoState, &s);
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+    while (col.commands.size() < static_cast<std::size_t>(k + 1) && std::chrono::steady_clock::now() < deadline) {
+      lcm.handleTimeout(50);
+    }
+  }
+  ::kill(pid, SIGTERM);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << status;
+  ASSERT_EQ(col.commands.size(), static_cast<std::size_t>(n));
+  for (int k = 0; k < n; ++k) {
+    const auto& c = col.commands[static_cast<std::size_t>(k)];
+    EXPECT_EQ(c.utime, 1'000'000 + 2000 * k);
+    ASSERT_GE(c.n_inputs, 1);
+    EXPECT_EQ(c.inputs[0].channel, zimp::channel::kAliengoState);
+    EXPECT_EQ(c.inputs[0].seq, k);
+    EXPECT_EQ(c.mode, int8_t{zimp::aliengo_command_t::MODE_STAND});
+  }
+}
+
+}  // namespace

@@ -1,0 +1,234 @@
+// The controller step: stand, the safe mode (NaN, bad quaternion, stale, out of order, fall,
+// solver failure) and the inputs every command names.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "controller_fixtures.hpp"
+#include "zimp/channels.hpp"
+#include "zimp/controller/ipopt_solver.hpp"
+#include "zimp/controller/step.hpp"
+
+namespace zimp::controller {
+namespace {
+
+constexpr int64_t kTick = 2000;  // us, 500 Hz
+
+class FailingSolver final : public MpcSolver {
+ public:
+  SolveResult solve(const MpcProblem&, const WarmStart&) const override {
+    SolveResult r;
+    r.status = SolveStatus::Failed;
+    r.message = "test failure";
+    return r;
+  }
+  std::string name() const override { return "failing"; }
+};
+
+bool has_event(const ControllerOutputs& out, const std::string& kind, const std::string& text_part = "") {
+  for (const event_t& e : out.events) {
+    if (e.kind == kind && e.text.find(text_part) != std::string::npos) return true;
+  }
+  return false;
+}
+
+bool names_input(const aliengo_command_t& c, const std::string& channel, int64_t seq) {
+  for (const input_ref_t& r : c.inputs) {
+    if (r.channel == channel && r.seq == seq) return true;
+  }
+  return false;
+}
+
+class StepTest : public ::testing::Test {
+ protected:
+  ControllerParams p = test::stock_controller();
+  ControllerState state;
+  IpoptMpcSolver solver;
+  int64_t seq = 0;
+
+  ControllerOutputs tick(aliengo_state_t s, const ControllerInputs& extra = {}) {
+    ControllerInputs in = extra;
+    in.state = &s;
+    return step(p, state, in, solver);
+  }
+  aliengo_state_t next() {
+    const int64_t k = seq++;
+    return test::standing_state(p.robot, k, 1'000'000 + k * kTick);
+  }
+  void expect_damping(const ControllerOutputs& out) {
+    EXPECT_EQ(out.command.mode, int8_t{aliengo_command_t::MODE_DAMPING});
+    EXPECT_TRUE(command_is_finite(out.command));
+    for (int i = 0; i < 12; ++i) {
+      EXPECT_EQ(out.command.kp[i], 0.0);
+      EXPECT_EQ(out.command.tau_ff[i], 0.0);
+      EXPECT_GT(out.command.kd[i], 0.0);
+    }
+  }
+};
+
+TEST_F(StepTest, StandsTowardTheStandingPoseAndNamesTheState) {
+  ControllerOutputs out;
+  for (int k = 0; k < 600; ++k) out = tick(next());  // past the 1 s ramp
+  EXPECT_EQ(out.command.mode, int8_t{aliengo_command_t::MODE_STAND});
+  for (int i = 0; i < 12; ++i) {
+    EXPECT_NEAR(out.command.q_des[i], p.robot.standing_joints[i % 3], 1e-9);
+    EXPECT_EQ(out.command.kp[i], p.stand.gains.kp[i % 3]);
+  }
+  // Gravity feed-forward: the calf pushes (non-zero torque) when standing.
+  EXPECT_GT(std::abs(out.command.tau_ff[2]), 1.0);
+  EXPECT_EQ(out.command.utime, 1'000'000 + 599 * kTick);
+  EXPECT_EQ(out.command.seq, 599);
+  ASSERT_EQ(out.command.n_inputs, static_cast<int32_t>(out.command.inputs.size()));
+  EXPECT_TRUE(names_input(out.command, channel::kAliengoState, 599));
+  EXPECT_TRUE(out.events.empty());
+}
+
+TEST_F(StepTest, NanStateGoesToDampingWithinOneTickAndSaysWhy) {
+  tick(next());
+  aliengo_state_t s = next();
+  s.q[4] = std::nan("");
+  const ControllerOutputs out = tick(s);
+  expect_damping(out);
+  EXPECT_TRUE(has_event(out, "safe_mode", "non_finite_state"));
+  EXPECT_TRUE(has_event(out, "safe_mode", "ALIENGO_STATE.q"));
+  // Damping latches, and the event is said once.
+  const ControllerOutputs later = tick(next());
+  expect_damping(later);
+  EXPECT_TRUE(later.events.empty());
+}
+
+TEST_F(StepTest, NonUnitQuaternionGoesToDamping) {
+  aliengo_state_t s = next();
+  s.base_orientation[0] = 0.9;
+  const ControllerOutputs out = tick(s);
+  expect_damping(out);
+  EXPECT_TRUE(has_event(out, "safe_mode", "bad_quaternion"));
+}
+
+TEST_F(StepTest, StaleStateGoesToDamping) {
+  tick(next());
+  aliengo_state_t s = next();
+  s.utime += 100'000;  // 0.1 s gap, limit 0.02 s
+  const ControllerOutputs out = tick(s);
+  expect_damping(out);
+  EXPECT_TRUE(has_event(out, "safe_mode", "stale_state"));
+}
+
+TEST_F(StepTest, OutOfOrderStateGoesToDamping) {
+  const aliengo_state_t first = next();
+  const aliengo_state_t second = next();
+  tick(second);
+  const ControllerOutputs out = tick(first);
+  expect_damping(out);
+  EXPECT_TRUE(has_event(out, "safe_mode", "out_of_order_state"));
+  EXPECT_TRUE(names_input(out.command, channel::kAliengoState, first.seq));
+}
+
+TEST_F(StepTest, FallGoesToDamping) {
+  tick(next());
+  aliengo_state_t s = next();
+  s.base_position[2] = 0.08;
+  const ControllerOutputs out = tick(s);
+  expect_damping(out);
+  EXPECT_TRUE(has_event(out, "safe_mode", "fall"));
+}
+
+TEST_F(StepTest, TeleopStartLeavesDampingForStand) {
+  aliengo_state_t bad = next();
+  bad.dq[0] = INFINITY;
+  tick(bad);
+  teleop_t t{};
+  t.seq = 3;
+  t.command = teleop_t::COMMAND_START;
+  ControllerInputs in;
+  in.teleop = &t;
+  const ControllerOutputs out = tick(next(), in);
+  EXPECT_TRUE(has_event(out, "safe_mode_cleared"));
+  EXPECT_EQ(out.command.mode, int8_t{aliengo_command_t::MODE_STAND});
+  EXPECT_TRUE(names_input(out.command, channel::kTeleop, 3));
+}
+
+TEST_F(StepTest, SolverFailureHoldsThenGoesToDamping) {
+  FailingSolver failing;
+  teleop_t t{};
+  t.seq = 1;
+  t.command = teleop_t::COMMAND_START;
+  t.base_velocity[0] = 0.1;
+  ControllerInputs in;
+  in.teleop = &t;
+  std::vector<ControllerOutputs> outs;
+  for (int k = 0; k < 25 * (p.safety.max_solver_failures + 2); ++k) {
+    aliengo_state_t s = next();
+    in.state = &s;
+    outs.push_back(step(p, state, in, failing));
+  }
+  ASSERT_TRUE(outs[0].plan.has_value());
+  EXPECT_EQ(outs[0].plan->solver_status, int8_t{plan_t::STATUS_FAILED});
+  EXPECT_EQ(outs[0].command.mode, int8_t{aliengo_command_t::MODE_HOLD});
+  EXPECT_TRUE(has_event(outs[0], "solver_failure", "test failure"));
+  EXPECT_TRUE(command_is_finite(outs[0].command));
+  bool damped = false;
+  for (const auto& o : outs) {
+    EXPECT_TRUE(command_is_finite(o.command));
+    if (has_event(o, "safe_mode", "solver_failure")) damped = true;
+  }
+  EXPECT_TRUE(damped);
+  EXPECT_EQ(outs.back().command.mode, int8_t{aliengo_command_t::MODE_DAMPING});
+}
+
+TEST_F(StepTest, WalkingStartsTheMpcAndNamesPlanAndTruth) {
+  teleop_t t{};
+  t.seq = 1;
+  t.command = teleop_t::COMMAND_START;
+  t.base_velocity[0] = 0.1;
+  sim_truth_t truth{};
+  truth.arm_base_force[2] = -34.3;
+  ControllerInputs in;
+  in.teleop = &t;
+  in.truth = &truth;
+  aliengo_state_t s = next();
+  truth.utime = s.utime;
+  truth.seq = 77;
+  const ControllerOutputs out = tick(s, in);
+  EXPECT_TRUE(has_event(out, "walk_start"));
+  ASSERT_TRUE(out.plan.has_value());
+  EXPECT_EQ(out.plan->solver_status, int8_t{plan_t::STATUS_OK});
+  EXPECT_EQ(out.plan->n_nodes, p.mpc.horizon);
+  EXPECT_TRUE(out.solved);
+  EXPECT_EQ(out.command.mode, int8_t{aliengo_command_t::MODE_WALK});
+  EXPECT_TRUE(names_input(out.command, channel::kSimTruth, 77));
+  EXPECT_TRUE(names_input(out.command, channel::kPlan, out.plan->seq));
+  // The plan carries the robot's weight plus the arm's: over the horizon the vertical forces
+  // average to it (node 0 lifts the base the 1.3 cm from the standing pose to the reference height).
+  double fz = 0;
+  for (int k = 0; k < out.plan->n_nodes; ++k) {
+    for (int i = 0; i < 4; ++i) fz += out.plan->grf[static_cast<std::size_t>(k)][3 * i + 2] / out.plan->n_nodes;
+  }
+  EXPECT_NEAR(fz, p.mpc.mass * kGravity + 34.3, 10.0);
+  // The next 24 ticks reuse the plan; the 25th solves again.
+  for (int k = 1; k < p.mpc.update_every; ++k) {
+    s = next();
+    truth.utime = s.utime;
+    EXPECT_FALSE(tick(s, in).plan.has_value()) << k;
+  }
+  s = next();
+  truth.utime = s.utime;
+  EXPECT_TRUE(tick(s, in).plan.has_value());
+}
+
+TEST_F(StepTest, StaleAuxiliaryInputIsNotUsed) {
+  teleop_t t{};
+  t.seq = 1;
+  t.command = teleop_t::COMMAND_START;
+  sim_truth_t truth{};
+  truth.seq = 5;
+  truth.utime = 0;  // a second older than the state
+  ControllerInputs in;
+  in.teleop = &t;
+  in.truth = &truth;
+  const ControllerOutputs out = tick(next(), in);
+  EXPECT_FALSE(names_input(out.command, channel::kSimTruth, 5));
+}
+
+}  // namespace
+}  // namespace zimp::controller
