@@ -63,7 +63,7 @@ TEST(IpoptSolver, StandingSrbdCarriesTheWeightEvenlyWithoutSlack) {
   st.feet = feet;
   st.reference.position = Vec3(0, 0, 0.35);
   st.com_linearisation = st.reference.position;
-  const SrbdState x0{Vec3(0, 0, 0.35), {}, {}, {}};
+  const SrbdState x0{Vec3(0, 0, 0.35), Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
   const MpcProblem p = build_srbd_problem(m, x0, std::vector<SrbdStage>(static_cast<std::size_t>(m.horizon), st), {});
   const SolveResult r = IpoptMpcSolver().solve(p, {});
   ASSERT_EQ(r.status, SolveStatus::Ok) << r.message;

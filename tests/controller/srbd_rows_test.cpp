@@ -98,7 +98,7 @@ TEST(SrbdRows, ProblemCarriesTheDisturbanceAndGravityInTheAffineTerm) {
   Disturbance d;
   d.force = Vec3(0, 0, -34.3);  // arm and payload hanging on the front
   d.torque = Vec3(0, 8.6, 0);
-  const MpcProblem p = build_srbd_problem(m, SrbdState{Vec3(0, 0, 0.35), {}, {}, {}}, {st, st}, d);
+  const MpcProblem p = build_srbd_problem(m, SrbdState{Vec3(0, 0, 0.35), Vec3::Zero(), Vec3::Zero(), Vec3::Zero()}, {st, st}, d);
   ASSERT_EQ(p.horizon(), 2);
   EXPECT_TRUE(validate_problem(p).empty());
   // Velocity after dt with no force: gravity plus the disturbance over the robot's mass.
