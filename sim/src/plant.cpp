@@ -136,12 +136,16 @@ void step_tick(const Plant& plant, PlantState& s, const JointCommand& command, c
   for (int k = 0; k < plant.config().substeps; ++k) {
     s.applied_torque = low_level_torque(plant, command, leg_positions(plant, s), leg_velocities(plant, s));
     for (std::size_t i = 0; i < kNumLegJoints; ++i) d->ctrl[plant.leg_actuator[i]] = s.applied_torque[i];
-    // The disturbance acts at the end-effector point, not at the link's CoM: mj_applyFT adds
-    // the moment arm. qfrc_applied holds nothing else.
-    mju_zero(d->qfrc_applied, m.nv);
-    const mjtNum force[3] = {ee_force.x(), ee_force.y(), ee_force.z()};
-    const mjtNum torque[3] = {0, 0, 0};
-    mj_applyFT(&m, d, force, torque, d->site_xpos + 3 * plant.ee_site, plant.ee_body, d->qfrc_applied);
+    // The disturbance acts at the end-effector point: a body force at the link's CoM plus the
+    // moment of its offset. (Through xfrc_applied, not qfrc_applied, so MuJoCo's interaction
+    // forces, e.g. the fixed base's support wrench, see it as an external force.)
+    mjtNum* xfrc = d->xfrc_applied + 6 * plant.ee_body;
+    const Vec3 arm_offset = to_vec3(d->site_xpos + 3 * plant.ee_site) - to_vec3(d->xipos + 3 * plant.ee_body);
+    const Vec3 moment = arm_offset.cross(ee_force);
+    for (int i = 0; i < 3; ++i) {
+      xfrc[i] = ee_force[i];
+      xfrc[3 + i] = moment[i];
+    }
     // What mj_step does, minus the work already done: the positions and velocities have not
     // changed since the last forward pass (the readout of the previous tick or the previous
     // substep's), so only the actuation, acceleration and constraint stages are recomputed.

@@ -124,10 +124,12 @@ octomap::OcTree make_tree(const HeightMap& map, double resolution, double flat_h
   octomap::OcTree tree(resolution);
   const double half = map.rows > 0 ? map.half_size : flat_half_size;
   const double bottom = (map.rows > 0 ? map.min() : 0.0) - resolution;
-  const int n = static_cast<int>(std::floor(2.0 * half / resolution)) + 1;
+  // Sample at voxel centres: points on voxel boundaries would fall on either side by rounding
+  // and leave columns empty.
+  const int n = static_cast<int>(std::ceil(2.0 * half / resolution));
   for (int i = 0; i < n; ++i) {
     for (int j = 0; j < n; ++j) {
-      const double x = -half + i * resolution, y = -half + j * resolution;
+      const double x = -half + (i + 0.5) * resolution, y = -half + (j + 0.5) * resolution;
       const double top = map.height_at(x, y);
       for (double z = top - 0.5 * resolution; z >= bottom; z -= resolution) {
         tree.updateNode(octomap::point3d(static_cast<float>(x), static_cast<float>(y), static_cast<float>(z)), true, true);

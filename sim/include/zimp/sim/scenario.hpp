@@ -1,0 +1,63 @@
+#pragma once
+// A scenario file (YAML, datasets/configs/scenarios/): what one simulated session runs. The schema
+// is documented in sim/README.md; errors name the file and the field (zimp::ConfigError).
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "zimp/core/params.hpp"
+#include "zimp/sim/disturbance.hpp"
+#include "zimp/sim/model.hpp"
+#include "zimp/sim/terrain.hpp"
+
+namespace zimp::sim {
+
+enum class TimingMode { Lockstep, Realtime };
+const char* to_string(TimingMode m);
+
+// Sensor noise (standard deviations; all zero = none), drawn from `seed`.
+struct NoiseSpec {
+  std::uint64_t seed = 0;
+  double joint_position = 0.0;  // rad
+  double joint_velocity = 0.0;  // rad/s
+  double gyro = 0.0;            // rad/s
+  double accelerometer = 0.0;   // m/s^2
+  bool any() const { return joint_position > 0 || joint_velocity > 0 || gyro > 0 || accelerometer > 0; }
+};
+
+// A config file as the scenario named it, with its text (the session records both).
+struct ConfigFile {
+  std::string name;  // path as resolved
+  std::string text;
+};
+
+struct Scenario {
+  std::string name;
+  ConfigFile file;                 // the scenario itself
+  ConfigFile robot_file, arm_file;
+  std::vector<ConfigFile> other_files;  // gait, controller config, terrain file
+  RobotParams robot;
+  ArmParams arm;
+  double payload_kg = 0.0;
+  ArmRegime regime = ArmRegime::CD;
+  std::string controller = "stand";  // "stand" or a controller config file (controller/ reads it)
+  std::string controller_config;     // resolved path when not "stand"
+  std::string gait_config;           // resolved path, empty when none
+  double forward_speed = 0.0;        // m/s asked of the controller (teleop), 0 = stand
+  TerrainSpec terrain;
+  std::vector<Disturbance> disturbances;
+  double duration = 10.0;  // s of sim time
+  TimingMode timing = TimingMode::Lockstep;
+  NoiseSpec noise;
+
+  PlantConfig plant_config() const;  // the plant this scenario runs
+};
+
+// Reads FILE and the config files it names (relative paths are relative to FILE's folder).
+// Throws ConfigError naming the file and field.
+Scenario load_scenario(const std::string& path);
+// The same from text (for tests); `source` names it in errors, `base_dir` resolves paths.
+Scenario parse_scenario(const std::string& yaml_text, const std::string& source, const std::string& base_dir);
+
+}  // namespace zimp::sim
