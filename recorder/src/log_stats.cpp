@@ -44,7 +44,7 @@ void LogStats::add(std::string_view name, std::int64_t timestamp_us, const std::
   c.last_seq = stamp->seq;
 }
 
-void LogStats::add_drop(std::string_view name) { ++channel(name).drops; }
+void LogStats::add_drops(std::string_view name, std::uint64_t n) { channel(name).drops += n; }
 
 double LogStats::duration_s() const { return first_ ? static_cast<double>(*last_ - *first_) * 1e-6 : 0.0; }
 

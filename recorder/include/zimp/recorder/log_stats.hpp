@@ -41,7 +41,7 @@ struct ChannelStats {
 class LogStats {
  public:
   void add(std::string_view channel, std::int64_t timestamp_us, const std::uint8_t* data, std::size_t size);
-  void add_drop(std::string_view channel);
+  void add_drops(std::string_view channel, std::uint64_t n);
 
   std::uint64_t events() const { return events_; }
   double duration_s() const;  // first to last receive time

@@ -1,0 +1,63 @@
+#include "session_event.hpp"
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+#include "zimp/recorder/sha256.hpp"
+
+#ifndef ZIMP_VERSION
+#define ZIMP_VERSION "unknown"
+#endif
+#ifndef ZIMP_GIT_COMMIT
+#define ZIMP_GIT_COMMIT "unknown"
+#endif
+
+namespace zimp::recorder {
+
+std::vector<ConfigText> read_configs(const std::vector<std::string>& paths) {
+  std::vector<ConfigText> out;
+  for (const std::string& path : paths) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw RecorderError(path + ": cannot read config (" + std::strerror(errno) + ")");
+    std::ostringstream text;
+    text << in.rdbuf();
+    out.push_back({path, text.str(), sha256_hex(text.str())});
+  }
+  return out;
+}
+
+std::int8_t parse_source(const std::string& name) {
+  if (name == "sim") return session_t::SOURCE_SIM;
+  if (name == "hardware") return session_t::SOURCE_HARDWARE;
+  if (name == "replay") return session_t::SOURCE_REPLAY;
+  if (name == "unknown") return session_t::SOURCE_UNKNOWN;
+  throw RecorderError("source: '" + name + "' is not one of sim, hardware, replay, unknown");
+}
+
+BuildInfo recorder_build() { return {"zimp record", ZIMP_VERSION, ZIMP_GIT_COMMIT}; }
+
+session_t make_session_event(const RecorderOptions& opt, const std::string& session_id,
+                             const std::vector<ConfigText>& configs, int piece, std::int64_t utime) {
+  session_t s{};
+  s.utime = utime;
+  s.seq = piece;
+  s.session_id = session_id;
+  s.source = parse_source(opt.source);
+  s.robot = opt.robot;
+  s.scenario = opt.scenario;
+  s.note = opt.note;
+  s.piece = piece;
+  s.channel_regex = opt.channel_regex;
+  s.channel_regex_inverted = opt.invert;
+  for (const ConfigText& c : configs) s.configs.push_back(config_file_t{c.name, c.text, c.sha256});
+  s.n_configs = static_cast<int32_t>(s.configs.size());
+  std::vector<BuildInfo> builds = opt.builds;
+  builds.insert(builds.begin(), recorder_build());
+  for (const BuildInfo& b : builds) s.builds.push_back(build_id_t{b.binary, b.version, b.git_commit});
+  s.n_builds = static_cast<int32_t>(s.builds.size());
+  return s;
+}
+
+}  // namespace zimp::recorder
