@@ -1,0 +1,86 @@
+#include "zimp/checks/verdict.hpp"
+
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+namespace zimp::checks {
+namespace {
+
+// JSON has no NaN or infinity: such values are null ("not measured").
+nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+nlohmann::json number(const std::optional<double>& v) { return v ? number(*v) : nlohmann::json(nullptr); }
+
+}  // namespace
+
+nlohmann::json to_json(const Verdict& v) {
+  const Metrics& m = v.metrics;
+  nlohmann::json metrics = {
+      {"duration_s", number(m.duration_s)},
+      {"state_ticks", m.state_ticks},
+      {"zmp_ticks", m.zmp_ticks},
+      {"violation_ticks", m.violation_ticks},
+      {"no_support_ticks", m.no_support_ticks},
+      {"violation_percent", number(m.violation_percent)},
+      {"min_margin_m", number(m.min_margin_m)},
+      {"mean_margin_m", number(m.mean_margin_m)},
+      {"two_foot_support_s", number(m.two_foot_support_s)},
+      {"two_foot_support_percent", number(m.two_foot_support_percent)},
+      {"rms_pitch_deg", number(m.rms_pitch_deg)},
+      {"rms_roll_deg", number(m.rms_roll_deg)},
+      {"grf_effort_n", number(m.grf_effort_n)},
+      {"friction_cone_violations", m.friction_cone_violations},
+      {"unilateral_violations", m.unilateral_violations},
+      {"torque_limit_violations", m.torque_limit_violations},
+      {"position_limit_violations", m.position_limit_violations},
+      {"state_gaps", m.state_gaps},
+      {"max_state_gap_s", number(m.max_state_gap_s)},
+      {"state_seq_dropped", m.state_seq_dropped},
+      {"state_out_of_order", m.state_out_of_order},
+      {"max_state_staleness_s", number(m.max_state_staleness_s)},
+      {"plans", m.plans},
+      {"deadline_misses", m.deadline_misses},
+      {"deadline_miss_percent", number(m.deadline_miss_percent)},
+      {"solver_failures", m.solver_failures},
+      {"solver_failure_percent", number(m.solver_failure_percent)},
+      {"observer_rms_error_n", number(m.observer_rms_error_n)},
+      {"controller_margin_disagreement_m", number(m.controller_margin_disagreement_m)},
+      {"fell", m.fell},
+      {"fall_time_s", number(m.fall_time_s)},
+      {"min_base_height_m", number(m.min_base_height_m)},
+      {"max_tilt_deg", number(m.max_tilt_deg)},
+      {"zmp_source", m.zmp_source},
+      {"force_source", m.force_source},
+  };
+  nlohmann::json invariants = nlohmann::json::array();
+  for (const Invariant& i : v.invariants) {
+    invariants.push_back({{"name", i.name},
+                          {"value", number(i.value)},
+                          {"threshold", number(i.threshold)},
+                          {"bound", i.upper_bound ? "max" : "min"},
+                          {"unit", i.unit},
+                          {"pass", i.pass}});
+  }
+  return {{"pass", v.pass}, {"metrics", metrics}, {"invariants", invariants}, {"warnings", v.warnings}};
+}
+
+std::string to_text(const Verdict& v) {
+  std::ostringstream out;
+  out << std::setprecision(4);
+  for (const std::string& w : v.warnings) out << "warning: " << w << "\n";
+  out << std::left << std::setw(34) << "invariant" << std::setw(14) << "value" << std::setw(16) << "threshold" << "result\n";
+  for (const Invariant& i : v.invariants) {
+    std::ostringstream bound;
+    bound << std::setprecision(4) << (i.upper_bound ? "<= " : ">= ") << i.threshold;
+    out << std::left << std::setw(34) << i.name << std::setw(14) << i.value << std::setw(16) << bound.str()
+        << (i.pass ? "pass" : "FAIL") << "\n";
+  }
+  const Metrics& m = v.metrics;
+  out << "ZMP from " << m.zmp_source << ", f_ext from " << m.force_source << "; " << m.state_ticks << " state ticks over "
+      << m.duration_s << " s, mean margin " << m.mean_margin_m << " m, two-foot support " << m.two_foot_support_percent
+      << " % of ticks\n";
+  out << (v.pass ? "PASS" : "FAIL") << "\n";
+  return out.str();
+}
+
+}  // namespace zimp::checks

@@ -1,0 +1,277 @@
+// The invariants on hand-built message sequences with known answers.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "session_builder.hpp"
+#include "zimp/checks/session_checker.hpp"
+
+namespace zimp::checks {
+namespace {
+
+using test::kTick_us;
+using test::standing_state;
+using test::still_truth;
+
+CheckParams params() {
+  CheckParams p;
+  p.robot = test::test_robot();
+  p.arm = test::test_arm();
+  p.payload_kg = 2.0;
+  return p;
+}
+
+const Invariant& invariant(const Verdict& v, const std::string& name) {
+  for (const Invariant& i : v.invariants) {
+    if (i.name == name) return i;
+  }
+  throw std::runtime_error("no invariant " + name);
+}
+
+// The CoM walks forward 1 mm a tick from 0.10 m behind the front edge: the margin is
+// 0.10 - 0.001 k, below 0.04 m from tick 61 on.
+TEST(SessionChecker, ZmpCrossingTheMarginAtKnownTicks) {
+  CheckParams p = params();
+  p.record_series = true;
+  SessionChecker c(p);
+  const double front = test::standing_front_x(p.robot);
+  for (int k = 0; k < 100; ++k) {
+    const aliengo_state_t s = standing_state(p.robot, k);
+    c.consume(s);
+    c.consume(still_truth(s.utime, k, front - 0.10 + 0.001 * k));
+  }
+  const Verdict v = c.finish();
+  EXPECT_EQ(v.metrics.state_ticks, 100);
+  EXPECT_EQ(v.metrics.zmp_ticks, 100);
+  EXPECT_EQ(v.metrics.violation_ticks, 39);
+  EXPECT_DOUBLE_EQ(v.metrics.violation_percent, 39.0);
+  EXPECT_NEAR(v.metrics.min_margin_m, 0.001, 1e-9);
+  EXPECT_EQ(v.metrics.zmp_source, "sim_truth");
+  ASSERT_EQ(c.series().ticks.size(), 100u);
+  EXPECT_GE(c.series().ticks[60].margin, 0.04 - 1e-12);
+  EXPECT_LT(c.series().ticks[61].margin, 0.04);
+  EXPECT_FALSE(invariant(v, "violation_percent").pass);  // 39 % > 10 %
+  EXPECT_TRUE(invariant(v, "min_margin_m").pass);
+  EXPECT_FALSE(v.pass);
+  EXPECT_FALSE(v.metrics.fell);
+}
+
+// A truth message logged just after its state still belongs to that tick.
+TEST(SessionChecker, TruthAfterItsStateIsMatchedToIt) {
+  CheckParams p = params();
+  SessionChecker c(p);
+  const double front = test::standing_front_x(p.robot);
+  for (int k = 0; k < 10; ++k) {
+    const aliengo_state_t s = standing_state(p.robot, k);
+    // Truth first on even ticks, after the state on odd ones; only tick 5 sits near the edge.
+    const sim_truth_t t = still_truth(s.utime, k, k == 5 ? front - 0.01 : front - 0.2);
+    if (k % 2 == 0) c.consume(t);
+    c.consume(s);
+    if (k % 2 == 1) c.consume(t);
+  }
+  const Verdict v = c.finish();
+  EXPECT_EQ(v.metrics.violation_ticks, 1);
+  EXPECT_NEAR(v.metrics.min_margin_m, 0.01, 1e-9);
+}
+
+TEST(SessionChecker, ExternalForceMovesTheZmp) {
+  // A 30 N push along +x at the end-effector, h above the ground, on 30 kg: the ZMP moves by
+  // h * 30 / (30 g), toward +x.
+  CheckParams p = params();
+  SessionChecker c(p);
+  const double front = test::standing_front_x(p.robot);
+  const aliengo_state_t s = standing_state(p.robot, 0);
+  sim_truth_t t = still_truth(s.utime, 0, front - 0.10);
+  t.ee_force[0] = 30.0;
+  c.consume(t);
+  c.consume(s);
+  const Verdict v = c.finish();
+  const double h = t.ee_position[2] - foot_contact_points(p.robot, s)[0].z();
+  EXPECT_NEAR(v.metrics.min_margin_m, 0.10 - h * 30.0 / (30.0 * kGravity), 1e-9);
+}
+
+TEST(SessionChecker, KnownFallByTilt) {
+  CheckParams p = params();
+  SessionChecker c(p);
+  for (int k = 0; k < 50; ++k) {
+    aliengo_state_t s = standing_state(p.robot, k);
+    if (k >= 30) {  // rolled by 60 degrees from tick 30
+      s.base_orientation[0] = std::cos(M_PI / 6);
+      s.base_orientation[1] = std::sin(M_PI / 6);
+    }
+    c.consume(s);
+    c.consume(still_truth(s.utime, k, 0.0));
+  }
+  const Verdict v = c.finish();
+  EXPECT_TRUE(v.metrics.fell);
+  ASSERT_TRUE(v.metrics.fall_time_s);
+  EXPECT_NEAR(*v.metrics.fall_time_s, 30 * 0.002, 1e-9);
+  EXPECT_NEAR(v.metrics.max_tilt_deg, 60.0, 1e-6);
+  EXPECT_FALSE(invariant(v, "fell").pass);
+}
+
+TEST(SessionChecker, KnownFallByHeight) {
+  // Lying pose from tick 20: the base is about 0.11 m above the feet, below the 0.15 m bound.
+  CheckParams p = params();
+  SessionChecker c(p);
+  for (int k = 0; k < 40; ++k) {
+    aliengo_state_t s = standing_state(p.robot, k);
+    if (k >= 20) {
+      for (int leg = 0; leg < kNumLegs; ++leg) {
+        s.q[3 * leg + 1] = 1.21;
+        s.q[3 * leg + 2] = -2.794;
+      }
+    }
+    c.consume(s);
+  }
+  const Verdict v = c.finish();
+  EXPECT_TRUE(v.metrics.fell);
+  EXPECT_NEAR(*v.metrics.fall_time_s, 20 * 0.002, 1e-9);
+  EXPECT_LT(v.metrics.min_base_height_m, 0.15);
+  EXPECT_EQ(v.metrics.zmp_source, "kinematics+imu");
+}
+
+TEST(SessionChecker, KnownStateGap) {
+  // Ticks 50..54 are missing: one gap of 6 ticks (12 ms > 10 ms) and 5 dropped sequence numbers.
+  CheckParams p = params();
+  SessionChecker c(p);
+  for (int k = 0; k < 100; ++k) {
+    if (k >= 50 && k < 55) continue;
+    c.consume(standing_state(p.robot, k));
+  }
+  const Verdict v = c.finish();
+  EXPECT_EQ(v.metrics.state_gaps, 1);
+  EXPECT_NEAR(v.metrics.max_state_gap_s, 0.012, 1e-12);
+  EXPECT_EQ(v.metrics.state_seq_dropped, 5);
+  EXPECT_EQ(v.metrics.state_ticks, 95);
+  EXPECT_FALSE(invariant(v, "state_gaps").pass);
+}
+
+TEST(SessionChecker, OutOfOrderStatesAreCountedNotEvaluatedAsGaps) {
+  CheckParams p = params();
+  SessionChecker c(p);
+  for (int k : {0, 1, 2, 1, 3, 4}) c.consume(standing_state(p.robot, k));
+  const Verdict v = c.finish();
+  EXPECT_EQ(v.metrics.state_out_of_order, 1);
+  EXPECT_EQ(v.metrics.state_gaps, 0);
+  EXPECT_FALSE(invariant(v, "state_out_of_order").pass);
+}
+
+TEST(SessionChecker, CommandedForcesEffortFrictionAndDeadlines) {
+  CheckParams p = params();
+  SessionChecker c(p);
+  // Node 0: FR pushes 3-4-0 (|f_xy| = 5) on 50 N; FL 0-0-50; RR outside the cone (40 > 0.6 * 50);
+  // RL pulls (-1 N). Effort = 5 + 0 + 40 + 0 = 45 N at every tick.
+  const std::array<Vec3, kNumLegs> grf = {Vec3(3, 4, 50), Vec3(0, 0, 50), Vec3(40, 0, 50), Vec3(0, 0, -1)};
+  for (int k = 0; k < 10; ++k) {
+    const aliengo_state_t s = standing_state(p.robot, k);
+    c.consume(s);
+    // One plan per 5 ticks; the second took 30 ms (> 20 ms deadline).
+    if (k % 5 == 0) c.consume(test::plan_at(s.utime, k / 5, grf, 0.1, s.utime, k == 5 ? 0.03 : 0.005));
+  }
+  const Verdict v = c.finish();
+  EXPECT_EQ(v.metrics.plans, 2);
+  ASSERT_TRUE(v.metrics.grf_effort_n);
+  EXPECT_NEAR(*v.metrics.grf_effort_n, 45.0 + 0.0, 1e-9);
+  EXPECT_EQ(v.metrics.friction_cone_violations, 2);
+  EXPECT_EQ(v.metrics.unilateral_violations, 2);
+  EXPECT_EQ(v.metrics.deadline_misses, 1);
+  EXPECT_DOUBLE_EQ(*v.metrics.deadline_miss_percent, 50.0);
+  EXPECT_FALSE(invariant(v, "friction_cone_violations").pass);
+  EXPECT_FALSE(invariant(v, "deadline_miss_percent").pass);
+}
+
+TEST(SessionChecker, ControllerDisagreementAndObserverError) {
+  CheckParams p = params();
+  SessionChecker c(p);
+  const double front = test::standing_front_x(p.robot);
+  const std::array<Vec3, kNumLegs> grf = {Vec3(0, 0, 70), Vec3(0, 0, 70), Vec3(0, 0, 70), Vec3(0, 0, 70)};
+  for (int k = 0; k < 4; ++k) {
+    const aliengo_state_t s = standing_state(p.robot, k);
+    c.consume(s);
+    c.consume(still_truth(s.utime, k, front - 0.10));  // true margin 0.10
+    wrench_t w{};
+    w.utime = s.utime;
+    w.force[1] = 3.0;  // the observer sees 3 N where there is none
+    c.consume(w);
+    // The plan believes 0.13 m (logged after the next state, as a slow solver would).
+    if (k == 1) c.consume(test::plan_at(s.utime + 100, 0, grf, 0.13, s.utime - kTick_us));
+  }
+  const Verdict v = c.finish();
+  ASSERT_TRUE(v.metrics.controller_margin_disagreement_m);
+  EXPECT_NEAR(*v.metrics.controller_margin_disagreement_m, 0.03, 1e-9);
+  ASSERT_TRUE(v.metrics.observer_rms_error_n);
+  EXPECT_NEAR(*v.metrics.observer_rms_error_n, 3.0, 1e-9);
+  EXPECT_TRUE(invariant(v, "controller_margin_disagreement_m").pass);  // 0.03 <= 0.05
+}
+
+TEST(SessionChecker, TwoFootSupportIsReportedAndViolates) {
+  // FR and RL swing on ticks 0-9 of 20: the polygon is the FL-RR diagonal, margin <= 0.
+  CheckParams p = params();
+  SessionChecker c(p);
+  for (int k = 0; k < 20; ++k) {
+    aliengo_state_t s = standing_state(p.robot, k);
+    if (k < 10) s.foot_contact[0] = s.foot_contact[3] = false;
+    c.consume(s);
+    c.consume(still_truth(s.utime, k, 0.0));
+  }
+  const Verdict v = c.finish();
+  EXPECT_DOUBLE_EQ(v.metrics.two_foot_support_percent, 50.0);
+  EXPECT_NEAR(v.metrics.two_foot_support_s, 0.5 * 19 * 0.002, 1e-12);
+  EXPECT_GE(v.metrics.violation_ticks, 10);
+}
+
+TEST(SessionChecker, WindowSkipsTheStart) {
+  CheckParams p = params();
+  p.thresholds.window_start_s = 0.1;  // 50 ticks
+  SessionChecker c(p);
+  for (int k = 0; k < 100; ++k) {
+    const aliengo_state_t s = standing_state(p.robot, k);
+    c.consume(s);
+    c.consume(still_truth(s.utime, k, k < 50 ? 10.0 : 0.0));  // outside the polygon before the window
+  }
+  const Verdict v = c.finish();
+  EXPECT_EQ(v.metrics.state_ticks, 50);
+  EXPECT_EQ(v.metrics.violation_ticks, 0);
+}
+
+TEST(SessionChecker, JointLimitsAndStaleness) {
+  CheckParams p = params();
+  SessionChecker c(p);
+  for (int k = 0; k < 10; ++k) {
+    aliengo_state_t s = standing_state(p.robot, k);
+    if (k == 3) s.tau_est[2] = 50.0;  // calf limit 44.4
+    if (k == 4 || k == 5) s.q[0] = 1.5;  // hip limit 1.22
+    c.consume(s);
+    aliengo_command_t cmd{};
+    cmd.utime = s.utime;
+    cmd.inputs = {input_ref_t{channel::kAliengoState, k, s.utime - (k == 7 ? 15000 : 0)}};
+    cmd.n_inputs = 1;
+    c.consume(cmd);
+  }
+  const Verdict v = c.finish();
+  EXPECT_EQ(v.metrics.torque_limit_violations, 1);
+  EXPECT_EQ(v.metrics.position_limit_violations, 2);
+  EXPECT_NEAR(*v.metrics.max_state_staleness_s, 0.015, 1e-12);
+  EXPECT_FALSE(invariant(v, "max_state_staleness_s").pass);
+}
+
+TEST(Thresholds, ScenarioSectionOverridesDefaultsAndNamesBadFields) {
+  const Thresholds t = parse_thresholds("name: x\nchecks:\n  max_violation_percent: 7.5\n  max_state_gaps: 2\n", "s.yaml");
+  EXPECT_DOUBLE_EQ(t.max_violation_percent, 7.5);
+  EXPECT_EQ(t.max_state_gaps, 2);
+  EXPECT_DOUBLE_EQ(t.violation_margin_m, 0.04);
+  EXPECT_DOUBLE_EQ(parse_thresholds("name: x\n", "s.yaml").max_violation_percent, Thresholds{}.max_violation_percent);
+  try {
+    parse_thresholds("checks:\n  max_violaton_percent: 3\n", "s.yaml");
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("s.yaml: checks.max_violaton_percent"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(parse_thresholds("checks:\n  max_state_gaps: 1.5\n", "s.yaml"), ConfigError);
+  EXPECT_THROW(parse_thresholds("checks:\n  max_tilt_deg: -1\n", "s.yaml"), ConfigError);
+}
+
+}  // namespace
+}  // namespace zimp::checks
