@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "zimp/checks/log_events.hpp"
+#include "zimp/checks/safe_decode.hpp"
 #include "zimp/checks/scenario_params.hpp"
 #include "zimp/cli/verb.hpp"
 #include "zimp/core/config.hpp"
@@ -22,7 +23,7 @@ const char* source_name(int8_t s) {
 // Decodes one event into T; false (and counted) when the bytes are not a T.
 template <typename T>
 bool decode(const RawEvent& e, T& out) {
-  return out.decode(e.data, 0, e.size) == e.size;
+  return safe_decode(e.data, static_cast<std::size_t>(e.size), out);
 }
 
 }  // namespace
@@ -100,10 +101,11 @@ LogCheckResult check_log(const LogCheckOptions& options) {
   if (!checker) make_checker();
   if (states == 0) throw cli::InputError(options.log_path + ": channel ALIENGO_STATE: no messages (nothing to check)");
 
-  result.stats = {raw.bytes, raw.events, decode_errors, raw.damaged, raw.stopped_at};
-  if (raw.damaged) {
-    checker->warn(options.log_path + ": damaged at byte " + std::to_string(raw.stopped_at) + " of " + std::to_string(raw.bytes) +
-                  "; checked the " + std::to_string(raw.events) + " events before it (zimp log repair recovers the rest)");
+  result.stats = {raw.bytes, raw.events, decode_errors, raw.damaged_bytes, raw.damaged_ranges};
+  if (raw.damaged_bytes > 0) {
+    checker->warn(options.log_path + ": damaged: " + std::to_string(raw.damaged_bytes) + " of " + std::to_string(raw.bytes) +
+                  " bytes in " + std::to_string(raw.damaged_ranges) + " range(s) belong to no intact event; checked the " +
+                  std::to_string(raw.events) + " intact events");
   }
   if (decode_errors) {
     checker->warn(options.log_path + ": " + std::to_string(decode_errors) + " message(s) could not be decoded (first on " +

@@ -4,6 +4,7 @@
 
 #include "zimp/channels.hpp"
 #include "zimp/checks/log_events.hpp"
+#include "zimp/checks/safe_decode.hpp"
 #include "zimp/checks/system_model.hpp"
 #include "zimp/cli/verb.hpp"
 
@@ -44,11 +45,11 @@ LogSpectrum log_spectrum(const LogSpectrumOptions& o) {
   sim_truth_t t;
   gait_t g;
   for_each_log_event(o.log_path, [&](const RawEvent& e) {
-    if (e.channel == channel::kAliengoState && state.decode(e.data, 0, e.size) == e.size) {
+    if (e.channel == channel::kAliengoState && safe_decode(e.data, static_cast<std::size_t>(e.size), state)) {
       imu.push_back({state.utime, base_state(state).acceleration_from_imu.head<2>()});
-    } else if (e.channel == channel::kSimTruth && t.decode(e.data, 0, e.size) == e.size) {
+    } else if (e.channel == channel::kSimTruth && safe_decode(e.data, static_cast<std::size_t>(e.size), t)) {
       truth.push_back({t.utime, Vec2(t.base_acceleration[0], t.base_acceleration[1])});
-    } else if (e.channel == channel::kGait && g.decode(e.data, 0, e.size) == e.size && g.gait != "stand" &&
+    } else if (e.channel == channel::kGait && safe_decode(e.data, static_cast<std::size_t>(e.size), g) && g.gait != "stand" &&
                g.step_frequency_hz > 0) {
       if (!walk_start) walk_start = g.utime;
       gait = g.gait;

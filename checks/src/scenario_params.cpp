@@ -24,7 +24,10 @@ std::string stem(const std::string& name) { return std::filesystem::path(name).s
 }  // namespace
 
 double scenario_payload_kg(const std::string& yaml_text, const std::string& source) {
-  const ConfigReader r(yaml_text, source);
+  const ConfigReader root(yaml_text, source);
+  // sim/'s schema nests everything under `scenario:` (sim/README.md); flat files are accepted too.
+  if (root.has("scenario") && root.child("scenario").has("payload")) return root.child("scenario").non_negative("payload");
+  const ConfigReader& r = root;
   if (r.has("payload_kg")) return r.non_negative("payload_kg");
   if (!r.has("payload")) return 0.0;
   if (has_key(yaml_text, "payload", "mass_kg")) return r.child("payload").non_negative("mass_kg");
@@ -42,7 +45,7 @@ SessionParams resolve_session_params(const std::vector<ConfigText>& session_conf
     if (!robot && has_key(c.text, "robot", "trunk")) robot = &c;
     if (!arm && has_key(c.text, "arm", "mount")) arm = &c;
     const bool named = !scenario_name.empty() && (c.name == scenario_name || stem(c.name) == stem(scenario_name));
-    if (!scenario && (named || has_key(c.text, "checks"))) scenario = &c;
+    if (!scenario && (named || has_key(c.text, "checks") || has_key(c.text, "scenario", "payload"))) scenario = &c;
   }
   p.robot = robot ? parse_robot_config(robot->text, "ZIMP_SESSION: configs[" + robot->name + "]")
                   : parse_robot_config(cli::read_text_file(config_dir + "/aliengo.yaml"), config_dir + "/aliengo.yaml");

@@ -11,8 +11,10 @@ namespace zimp::checks {
 Thresholds parse_thresholds(const std::string& scenario_yaml, const std::string& source) {
   Thresholds t;
   const ConfigReader root(scenario_yaml, source);
-  if (!root.has("checks")) return t;
-  const ConfigReader c = root.child("checks");
+  // Top-level `checks:` beside sim/'s `scenario:` mapping, or inside it.
+  const bool nested = root.has("scenario") && root.child("scenario").has("checks");
+  if (!root.has("checks") && !nested) return t;
+  const ConfigReader c = nested ? root.child("scenario").child("checks") : root.child("checks");
   using Reader = std::function<void(const ConfigReader&, const std::string&)>;
   auto real = [](double& field) -> Reader { return [&field](const ConfigReader& r, const std::string& k) { field = r.number(k); }; };
   auto non_neg = [](double& field) -> Reader {

@@ -28,7 +28,7 @@ int run_check(const CheckOptions& o) {
   nlohmann::json doc = to_json(r.verdict);
   doc["log"] = o.log;
   doc["session"] = {{"id", r.session.session_id}, {"scenario", r.session.scenario}, {"source", r.session.source}};
-  doc["log_stats"] = {{"bytes", r.stats.bytes}, {"events", r.stats.events}, {"damaged", r.stats.damaged}};
+  doc["log_stats"] = {{"bytes", r.stats.bytes}, {"events", r.stats.events}, {"damaged_bytes", r.stats.damaged_bytes}};
   if (!o.report_dir.empty()) doc["report"] = write_report(r, o.log, o.report_dir);
   if (o.json) {
     cli::print_json(doc);

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "../cli/run_command.hpp"
@@ -100,7 +101,7 @@ TEST(CliCheck, ThresholdsFromTheSessionAndFromTheCommandLine) {
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1);
 }
 
-TEST(CliCheck, TruncatedLogIsCheckedUpToTheDamage) {
+TEST(CliCheck, DamagedLogIsCheckedAroundTheDamage) {
   const std::string dir = test::scratch_dir("check_truncated");
   const std::string log = write_crossing_log(dir);
   const auto size = std::filesystem::file_size(log);
@@ -113,7 +114,27 @@ TEST(CliCheck, TruncatedLogIsCheckedUpToTheDamage) {
   EXPECT_GT(ticks, 40);
   EXPECT_LT(ticks, 60);
   ASSERT_FALSE(j["warnings"].empty());
-  EXPECT_NE(j["warnings"][0].get<std::string>().find("damaged at byte"), std::string::npos);
+  EXPECT_NE(j["warnings"][0].get<std::string>().find("damaged"), std::string::npos);
+  EXPECT_GT(j["log_stats"]["damaged_bytes"].get<long>(), 0);
+
+  // Bytes overwritten in the middle: the events after the damage are still checked.
+  std::filesystem::create_directories(dir + "/overwritten");
+  const std::string log2 = write_crossing_log(dir + "/overwritten");
+  {
+    std::fstream f(log2, std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(static_cast<std::streamoff>(std::filesystem::file_size(log2) / 3));
+    // Zeros over several events, headers included. (0x5a bytes make recorder::LogReader's
+    // decodes_exactly allocate for a huge count and throw bad_alloc: reported to recorder/.)
+    const std::string junk(3000, '\0');
+    f.write(junk.data(), static_cast<std::streamsize>(junk.size()));
+  }
+  const auto r2 = run_command(kZimp + " check " + log2 + " --json");
+  EXPECT_EQ(r2.exit_code, 1) << r2.err;
+  const auto j2 = parse(r2);
+  EXPECT_GT(j2["metrics"]["state_ticks"].get<long>(), 90);
+  EXPECT_LT(j2["metrics"]["state_ticks"].get<long>(), 100);
+  EXPECT_GT(j2["metrics"]["violation_ticks"].get<long>(), 30);  // the late, violating ticks are there
+  EXPECT_FALSE(j2["warnings"].empty());
 }
 
 TEST(CliCheck, BadInputExitsTwoWithOneLine) {

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "session_builder.hpp"
+#include "zimp/checks/scenario_params.hpp"
 #include "zimp/checks/session_checker.hpp"
 
 namespace zimp::checks {
@@ -270,8 +271,22 @@ TEST(Thresholds, ScenarioSectionOverridesDefaultsAndNamesBadFields) {
     EXPECT_NE(std::string(e.what()).find("s.yaml: checks.max_violaton_percent"), std::string::npos) << e.what();
   }
   EXPECT_THROW(parse_thresholds("checks:\n  max_state_gaps: 1.5\n", "s.yaml"), ConfigError);
+  // Inside sim/'s `scenario:` mapping too.
+  EXPECT_DOUBLE_EQ(parse_thresholds("scenario:\n  name: x\n  checks: {min_margin_m: 0.01}\n", "s.yaml").min_margin_m, 0.01);
   EXPECT_THROW(parse_thresholds("checks:\n  max_tilt_deg: -1\n", "s.yaml"), ConfigError);
 }
 
+}  // namespace
+}  // namespace zimp::checks
+
+namespace zimp::checks {
+namespace {
+TEST(ScenarioParams, PayloadFromSimSchemaOrFlatKeys) {
+  EXPECT_DOUBLE_EQ(scenario_payload_kg("scenario:\n  name: a\n  payload: 2.5\n", "a.yaml"), 2.5);
+  EXPECT_DOUBLE_EQ(scenario_payload_kg("payload_kg: 5\n", "b.yaml"), 5.0);
+  EXPECT_DOUBLE_EQ(scenario_payload_kg("payload: {mass_kg: 8}\n", "c.yaml"), 8.0);
+  EXPECT_DOUBLE_EQ(scenario_payload_kg("name: none\n", "d.yaml"), 0.0);
+  EXPECT_THROW(scenario_payload_kg("scenario:\n  payload: -1\n", "e.yaml"), ConfigError);
+}
 }  // namespace
 }  // namespace zimp::checks

@@ -1,5 +1,5 @@
 #pragma once
-// `zimp check` over a log file: reads the log (up to any damage), decodes the channels the
+// `zimp check` over a log file: reads the log (past any damage, with the recorder's reader), decodes the channels the
 // checks use and streams them through a SessionChecker. Parameters come from the session's own
 // configs (ZIMP_SESSION) where it carries them, else from datasets/configs; thresholds from the
 // scenario named on the command line, else the one in the session, else the defaults.
@@ -23,8 +23,8 @@ struct LogReadStats {
   long long bytes = 0;     // file size
   long long events = 0;    // events read
   long long decode_errors = 0;
-  bool damaged = false;    // stopped before the end of the file
-  long long damaged_at = 0;  // byte offset where reading stopped
+  long long damaged_bytes = 0;  // skipped: they belong to no intact event
+  long long damaged_ranges = 0;
 };
 
 struct SessionInfo {
