@@ -98,6 +98,8 @@ ControllerParams parse_controller_config(const std::string& yaml_text, const std
   p.mpc.max_position_lead = mpc.positive("max_position_lead");
   p.mpc.sway_gain = mpc.non_negative("sway_gain");
   if (p.mpc.sway_gain > 1.0) mpc.fail("sway_gain", "must be within [0, 1]");
+  p.mpc.sway_lead_s = mpc.non_negative("sway_lead_s");
+  p.mpc.sway_time_constant_s = mpc.non_negative("sway_time_constant_s");
 
   p.wrench_source = parse_wrench_source(r, "wrench_source");
   p.arm_and_payload_mass = r.non_negative("arm_and_payload_mass");

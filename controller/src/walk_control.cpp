@@ -1,6 +1,8 @@
 #include "zimp/controller/walk_control.hpp"
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 
 #include "zimp/channels.hpp"
 #include "zimp/controller/messages.hpp"
@@ -50,6 +52,14 @@ Vec2 com_for_cop(const ControllerParams& p, const Disturbance& d, const Vec2& co
   return cop - Vec2(dx, dy);
 }
 
+// Where the base would be without the sway: the position reference (which integrates the
+// commanded velocity) less the CoM offset. Footholds are placed from it, not from the swayed
+// body, or each step would ratchet the feet ahead of a body that keeps shifting back over them.
+Vec3 unswayed_base(const ControllerParams& p, const WalkState& w) {
+  const Vec2 offset = Eigen::Rotation2Dd(w.reference_position.z()) * p.mpc.com_offset.head<2>();
+  return {w.reference_position.x() - offset.x(), w.reference_position.y() - offset.y(), 0.0};
+}
+
 struct Horizon {
   std::vector<SrbdStage> stages;
 };
@@ -71,6 +81,8 @@ Horizon plan_horizon(const ControllerParams& p, const ControllerState& state, co
     feet[idx(i)] = w.legs[idx(i)].swinging ? w.legs[idx(i)].foothold : body.foot_world[idx(i)];
     swing_seen[idx(i)] = w.legs[idx(i)].swinging ? leg_timing(p.gait, w.clock, static_cast<Leg>(i), t).swing_start : -1e300;
   }
+  Vec2 sway = x0.position.head<2>() - w.reference_position.head<2>();
+  if (sway.norm() > p.mpc.max_position_lead) sway *= p.mpc.max_position_lead / sway.norm();
   Horizon h;
   for (int k = 0; k < n; ++k) {
     const double tk = t + k * dt;
@@ -83,7 +95,7 @@ Horizon plan_horizon(const ControllerParams& p, const ControllerState& state, co
         const double t_td = lt.swing_start + lt.swing_duration;
         const double yaw_td = yaw0 + w.velocity_command.z() * (t_td - t);
         const Vec2 v = world_velocity(w.velocity_command, yaw_td);
-        Vec3 base_td = body.position;
+        Vec3 base_td = unswayed_base(p, w);
         base_td.head<2>() += world_velocity(w.velocity_command, yaw0) * (t_td - t);
         feet[idx(i)] = plan_foothold(p, static_cast<Leg>(i), base_td, yaw_td, v, v, state.ground_height);
       }
@@ -95,13 +107,24 @@ Horizon plan_horizon(const ControllerParams& p, const ControllerState& state, co
     Vec2 xy = w.reference_position.head<2>() + v_world * t_next;
     // Sway: move the reference CoM so that the static ZMP sits margin inside the support of the
     // stage (the MPC sees it a horizon ahead and shifts the body before the lift-off).
-    const SupportPolygon poly = support_polygon(feet, st.contact);
+    // The support to sway into: the feet down now and throughout the next sway_lead_s, so the
+    // body moves over the coming support before a lift-off, not after it.
+    Contacts staying = st.contact;
+    for (double ahead = dt; ahead <= p.mpc.sway_lead_s + kTimeEps; ahead += dt) {
+      const Contacts later = contacts_at(p.gait, w.clock, tk + 0.5 * dt + ahead);
+      for (int i = 0; i < kNumLegs; ++i) staying[idx(i)] = staying[idx(i)] && later[idx(i)];
+    }
+    const SupportPolygon poly = support_polygon(feet, staying);
+    Vec2 target = Vec2::Zero();
     if (!poly.vertices.empty() && p.mpc.sway_gain > 0) {
       const double h_com = z_ref - state.ground_height;
       const Vec2 static_cop = xy - (com_for_cop(p, d, xy, h_com) - xy);
-      const Vec2 target_cop = into_polygon(poly, static_cop, p.mpc.zmp_margin + 0.01);
-      xy += p.mpc.sway_gain * (com_for_cop(p, d, target_cop, h_com) - com_for_cop(p, d, static_cop, h_com));
+      target = p.mpc.sway_gain * (into_polygon(poly, static_cop, p.mpc.zmp_margin + 0.01) - static_cop);
     }
+    // The sway moves from where the body is now toward each node's target with a first-order
+    // lag: a smooth reference instead of steps at every change of support.
+    sway += (dt / (dt + p.mpc.sway_time_constant_s)) * (target - sway);
+    xy += sway;
     st.reference.position = Vec3(xy.x(), xy.y(), z_ref);
     st.reference.rpy = Vec3(0, 0, yaw);
     st.reference.velocity = Vec3(v_world.x(), v_world.y(), 0);
@@ -291,7 +314,7 @@ void walk_tick(const ControllerParams& p, ControllerState& state, const BodyStat
       const LegTiming lt = leg_timing(p.gait, w.clock, static_cast<Leg>(i), t);
       const double remaining = lt.swing_duration * (1 - lt.swing_phase);
       const double yaw_td = w.reference_position.z() + w.velocity_command.z() * remaining;
-      Vec3 base_td = body.position;
+      Vec3 base_td = unswayed_base(p, w);
       base_td.head<2>() += world_velocity(w.velocity_command, w.reference_position.z()) * remaining;
       leg.swinging = true;
       leg.liftoff = body.foot_world[idx(i)];
@@ -317,6 +340,16 @@ void walk_tick(const ControllerParams& p, ControllerState& state, const BodyStat
     x0.rpy.z() = w.reference_position.z() + std::remainder(x0.rpy.z() - w.reference_position.z(), 2 * M_PI);
     const Horizon h = plan_horizon(p, state, body, x0, d, t);
     const MpcProblem prob = build_srbd_problem(p.mpc, x0, h.stages, d);
+    if (std::getenv("ZIMP_CTL_DEBUG") && t > 0.5 + 1.5 && t < 0.56 + 1.5) {  // DEBUG
+      std::fprintf(stderr, "x0 p %.3f %.3f %.3f rpy %.3f %.3f %.3f d %.1f %.1f %.1f / %.1f %.1f %.1f\n", x0.position.x(), x0.position.y(), x0.position.z(),
+                   x0.rpy.x(), x0.rpy.y(), x0.rpy.z(), d.force.x(), d.force.y(), d.force.z(), d.torque.x(), d.torque.y(), d.torque.z());
+      for (const SrbdStage& st : h.stages) {
+        std::fprintf(stderr, "  c %d%d%d%d ref %.3f %.3f %.3f  feet", st.contact[0], st.contact[1], st.contact[2], st.contact[3],
+                     st.reference.position.x(), st.reference.position.y(), st.reference.position.z());
+        for (const Vec3& f : st.feet) std::fprintf(stderr, " (%.3f %.3f %.3f)", f.x(), f.y(), f.z());
+        std::fprintf(stderr, "\n");
+      }
+    }
     const SolveResult result = solver.solve(prob, w.plan.valid ? shift_solution(w.plan.trajectory) : WarmStart{});
     out.solved = true;
     const bool ok = result.status == SolveStatus::Ok && !result.solution.empty();

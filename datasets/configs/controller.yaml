@@ -23,7 +23,7 @@ controller:
     autostart_after_s: -1        # < 0: stand until ZIMP_TELEOP START; else walk this long after the first state
     velocity: [0.1, 0.0, 0.0]    # for autostart: forward, lateral m/s, yaw rad/s (base frame)
     max_acceleration: 0.1        # m/s^2, velocity ramp on start and stop
-    start_delay_s: 0.5           # four feet down after the start before the first lift-off
+    start_delay_s: 1.0           # four feet down after the start before the first lift-off
 
   swing:
     kp: [60, 60, 60]
@@ -39,7 +39,7 @@ controller:
   mpc:
     dt: 0.05                     # s between nodes
     horizon: 20                  # nodes: 1.0 s, sees the next two lift-offs
-    update_every: 25             # ALIENGO_STATE ticks between solves (50 ms at 500 Hz)
+    update_every: 10             # ALIENGO_STATE ticks between solves (20 ms at 500 Hz)
     mass: 24.64                  # kg, robot without arm; arm and payload enter as the disturbance wrench
     inertia: [0.2, 0.9, 0.9]     # kg m^2, trunk with legs lumped, base axes
     com_offset: [0.008, 0.004, 0.0]
@@ -48,13 +48,15 @@ controller:
     fz_max: 250.0
     zmp_margin: 0.04             # m (paper)
     base_height: 0.35
-    max_position_lead: 0.1       # m the position reference may run ahead of the base
-    sway_gain: 1.0               # pull the position reference toward the support polygon's centre
+    max_position_lead: 0.25      # m the position reference may run ahead of the CoM (sway included)
+    sway_gain: 1.0               # 0..1: how far the reference moves the static ZMP into the coming support
+    sway_lead_s: 0.3             # s: that support is the feet that stay down this long
+    sway_time_constant_s: 0.15   # s: first-order lag of the sway reference along the horizon
     weights:
-      rpy: [200, 200, 50]
-      position: [20, 20, 500]
-      angular_velocity: [1, 1, 1]
-      linear_velocity: [10, 10, 10]
+      rpy: [300, 300, 50]
+      position: [200, 200, 1000]
+      angular_velocity: [2, 2, 2]
+      linear_velocity: [2, 2, 20]
       force: 1.0e-5
       slack_linear: 1.0e3        # per metre of ZMP slack per node
       slack_quadratic: 1.0e5

@@ -8,3 +8,17 @@ zimp_add_test(controller_node_test SOURCES node_test.cpp LIBS zimp_lcmtypes LABE
 target_compile_definitions(controller_node_test PRIVATE ZIMP_CONTROLLER="$<TARGET_FILE:zimp-controller>")
 target_include_directories(controller_node_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 add_dependencies(controller_node_test zimp-controller)
+
+# Closed loop on the MuJoCo plant, in-process (tests may link sim/; controller/ never does).
+if(TARGET zimp_sim)
+  add_library(zimp_controller_closed_loop STATIC closed_loop.cpp)
+  target_link_libraries(zimp_controller_closed_loop PUBLIC zimp_controller_config zimp_sim)
+  zimp_defaults(zimp_controller_closed_loop)
+  target_compile_definitions(zimp_controller_closed_loop PRIVATE ZIMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+  # The "Must show" experiment: controller_walk --gait ... --payload ... --duration 60 (README).
+  add_executable(controller_walk walk_main.cpp)
+  target_link_libraries(controller_walk PRIVATE zimp_controller_closed_loop CLI11::CLI11 nlohmann_json::nlohmann_json)
+  target_compile_definitions(controller_walk PRIVATE ZIMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  zimp_defaults(controller_walk)
+endif()

@@ -71,7 +71,9 @@ struct MpcParams {
   double slack_linear = 1e3;   // cost per metre of ZMP slack per node
   double slack_quadratic = 1e5;
   double max_position_lead = 0.1;  // m: the position reference never runs further ahead than this
-  double sway_gain = 1.0;      // 0..1: pull the position reference toward the support polygon's centre
+  double sway_gain = 1.0;      // 0..1: how far the position reference moves the static ZMP into the support
+  double sway_time_constant_s = 0.15;  // s: lag of the sway reference along the horizon
+  double sway_lead_s = 0.3;    // s: sway into the support of the feet that stay down this long
 };
 
 struct ControllerParams {
