@@ -223,7 +223,7 @@ SolveResult IpoptMpcSolver::solve(const MpcProblem& problem, const WarmStart& wa
   try {
     Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
     auto opt = app->Options();
-    opt->SetIntegerValue("print_level", std::getenv("ZIMP_IPOPT_DEBUG") ? 5 : 0);
+    opt->SetIntegerValue("print_level", options_.print_level);
     opt->SetStringValue("sb", "yes");
     opt->SetStringValue("linear_solver", "mumps");
     opt->SetStringValue("hessian_constant", "yes");

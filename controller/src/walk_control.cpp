@@ -1,8 +1,6 @@
 #include "zimp/controller/walk_control.hpp"
 
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 
 #include "zimp/channels.hpp"
 #include "zimp/controller/messages.hpp"
@@ -340,16 +338,6 @@ void walk_tick(const ControllerParams& p, ControllerState& state, const BodyStat
     x0.rpy.z() = w.reference_position.z() + std::remainder(x0.rpy.z() - w.reference_position.z(), 2 * M_PI);
     const Horizon h = plan_horizon(p, state, body, x0, d, t);
     const MpcProblem prob = build_srbd_problem(p.mpc, x0, h.stages, d);
-    if (std::getenv("ZIMP_CTL_DEBUG") && t > 0.5 + 1.5 && t < 0.56 + 1.5) {  // DEBUG
-      std::fprintf(stderr, "x0 p %.3f %.3f %.3f rpy %.3f %.3f %.3f d %.1f %.1f %.1f / %.1f %.1f %.1f\n", x0.position.x(), x0.position.y(), x0.position.z(),
-                   x0.rpy.x(), x0.rpy.y(), x0.rpy.z(), d.force.x(), d.force.y(), d.force.z(), d.torque.x(), d.torque.y(), d.torque.z());
-      for (const SrbdStage& st : h.stages) {
-        std::fprintf(stderr, "  c %d%d%d%d ref %.3f %.3f %.3f  feet", st.contact[0], st.contact[1], st.contact[2], st.contact[3],
-                     st.reference.position.x(), st.reference.position.y(), st.reference.position.z());
-        for (const Vec3& f : st.feet) std::fprintf(stderr, " (%.3f %.3f %.3f)", f.x(), f.y(), f.z());
-        std::fprintf(stderr, "\n");
-      }
-    }
     const SolveResult result = solver.solve(prob, w.plan.valid ? shift_solution(w.plan.trajectory) : WarmStart{});
     out.solved = true;
     const bool ok = result.status == SolveStatus::Ok && !result.solution.empty();

@@ -21,4 +21,6 @@ if(TARGET zimp_sim)
   target_link_libraries(controller_walk PRIVATE zimp_controller_closed_loop CLI11::CLI11 nlohmann_json::nlohmann_json)
   target_compile_definitions(controller_walk PRIVATE ZIMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   zimp_defaults(controller_walk)
+
+  zimp_add_test(controller_walk_test SOURCES walk_test.cpp LIBS zimp_controller_closed_loop LABELS controller)
 endif()

@@ -11,6 +11,7 @@ struct IpoptOptions {
   int max_iterations = 100;
   double tolerance = 1e-6;
   double max_cpu_time_s = 1.0;
+  int print_level = 0;  // Ipopt's own log on stdout (5 to debug a problem)
 };
 
 class IpoptMpcSolver final : public MpcSolver {
