@@ -4,7 +4,10 @@
 
 namespace zimp::checks {
 
-void register_verbs(CLI::App& app, cli::VerbResult& result) { register_check(app, result); }
+void register_verbs(CLI::App& app, cli::VerbResult& result) {
+  register_check(app, result);
+  register_campaign(app, result);
+}
 
 void register_analyze_verbs(CLI::App& analyze, cli::VerbResult& result) { register_analyze_fft(analyze, result); }
 

@@ -3,3 +3,12 @@ zimp_add_test(checks_test SOURCES session_checker_test.cpp safe_decode_test.cpp 
 zimp_add_test(checks_cli_test SOURCES check_cli_test.cpp LIBS zimp_checks nlohmann_json::nlohmann_json LABELS checks)
 target_compile_definitions(checks_cli_test PRIVATE ZIMP_BINARY="$<TARGET_FILE:zimp>")
 add_dependencies(checks_cli_test zimp)
+
+# A stand-in for `zimp session` with known margins, for the campaign tests.
+add_executable(checks_fake_session fake_session.cpp)
+target_link_libraries(checks_fake_session PRIVATE zimp_checks yaml-cpp::yaml-cpp)
+target_compile_definitions(checks_fake_session PRIVATE ZIMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+zimp_defaults(checks_fake_session)
+zimp_add_test(checks_campaign_test SOURCES campaign_test.cpp LIBS zimp_checks nlohmann_json::nlohmann_json LABELS checks)
+target_compile_definitions(checks_campaign_test PRIVATE ZIMP_BINARY="$<TARGET_FILE:zimp>" FAKE_SESSION="$<TARGET_FILE:checks_fake_session>")
+add_dependencies(checks_campaign_test zimp checks_fake_session)

@@ -1,0 +1,40 @@
+#pragma once
+// `zimp campaign`: runs every session of a campaign grid as a process (`zimp session` or the
+// file's session_command), checks each log, keeps everything under OUT/runs/<id>/, and writes
+// the aggregates. Resumable: a run whose verdict.json exists is not run again.
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "zimp/checks/campaign_file.hpp"
+
+namespace zimp::checks {
+
+struct CampaignOptions {
+  std::string out_dir;
+  int jobs = 1;
+  std::string zimp_path;        // replaces {zimp} in the session command
+  std::string session_command;  // overrides the campaign file's when not empty
+  bool progress = true;         // progress bar on stderr
+};
+
+struct RunOutcome {
+  CampaignRun run;
+  bool reused = false;       // verdict.json was already there
+  bool checked = false;      // a verdict exists
+  std::string error;         // why the session or its check failed
+  nlohmann::json verdict;    // the check's JSON (with "run" and "labels")
+  std::vector<double> margins;  // per state tick, for the distribution figures
+};
+
+// Runs (or reuses) every run in `runs`; never throws for a failing session (its error is kept).
+std::vector<RunOutcome> run_campaign(const CampaignFile& campaign, const std::vector<CampaignRun>& runs,
+                                     const CampaignOptions& options);
+
+// Aggregates per group_by cell: OUT/aggregate.md, .csv, .json; OUT/violin.png when the file asks.
+// Returns the JSON written.
+nlohmann::json write_campaign_aggregates(const CampaignFile& campaign, const std::vector<RunOutcome>& outcomes,
+                                         const std::string& out_dir);
+
+}  // namespace zimp::checks

@@ -1,0 +1,197 @@
+#include "zimp/checks/campaign_file.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <functional>
+
+#include "zimp/cli/verb.hpp"
+#include "zimp/core/config.hpp"
+
+namespace zimp::checks {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string flow(const YAML::Node& n) {
+  YAML::Emitter e;
+  e << YAML::Flow << n;
+  return e.c_str();
+}
+
+bool looks_like_path(const std::string& v) {
+  return v.find('/') != std::string::npos || v.ends_with(".yaml") || v.ends_with(".yml");
+}
+
+// Strings that name an existing file relative to `dir` become absolute, so that the expanded
+// scenario can live in the run's folder (its `robot: ../aliengo.yaml` still resolves).
+void absolutise_paths(YAML::Node n, const fs::path& dir) {
+  if (n.IsScalar()) {
+    const std::string v = n.Scalar();
+    if (!looks_like_path(v)) return;
+    std::error_code ec;
+    const fs::path p = dir / v;
+    if (fs::path(v).is_relative() && fs::is_regular_file(p, ec)) n = fs::weakly_canonical(p).string();
+    return;
+  }
+  if (n.IsMap()) {
+    for (auto it = n.begin(); it != n.end(); ++it) absolutise_paths(it->second, dir);
+  } else if (n.IsSequence()) {
+    for (std::size_t i = 0; i < n.size(); ++i) absolutise_paths(n[i], dir);
+  }
+}
+
+// Sets `dotted.key` in `root` to `value`, creating mappings on the way.
+void set_path(YAML::Node root, const std::string& dotted, const YAML::Node& value, const std::string& source,
+              const std::string& field) {
+  std::vector<std::string> parts;
+  std::size_t start = 0;
+  for (std::size_t dot; (dot = dotted.find('.', start)) != std::string::npos; start = dot + 1) parts.push_back(dotted.substr(start, dot - start));
+  parts.push_back(dotted.substr(start));
+  YAML::Node node = root;
+  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+    if (parts[i].empty()) throw ConfigError(source, field, "empty part in key '" + dotted + "'");
+    YAML::Node next = node[parts[i]];
+    if (next.IsDefined() && !next.IsMap() && !next.IsNull()) {
+      throw ConfigError(source, field, "'" + parts[i] + "' in '" + dotted + "' is not a mapping in the base scenario");
+    }
+    if (!next.IsDefined() || next.IsNull()) node[parts[i]] = YAML::Node(YAML::NodeType::Map);
+    node.reset(node[parts[i]]);
+  }
+  node[parts.back()] = YAML::Clone(value);
+}
+
+std::string sanitise(const std::string& s) {
+  std::string out;
+  for (char c : s) out += (std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-') ? c : '-';
+  return out;
+}
+
+}  // namespace
+
+CampaignFile parse_campaign(const std::string& yaml_text, const std::string& source, const std::string& base_dir) {
+  const ConfigReader root(yaml_text, source);
+  const ConfigReader c = root.child("campaign");
+  CampaignFile f;
+  f.path = source;
+  f.name = c.text("name");
+  const fs::path base = fs::path(base_dir) / c.text("base_scenario");
+  f.base_scenario = fs::weakly_canonical(base).string();
+  try {
+    f.base_text = cli::read_text_file(f.base_scenario);
+  } catch (const cli::InputError& e) {
+    c.fail("base_scenario", e.what());
+  }
+  const YAML::Node doc = YAML::Load(yaml_text)["campaign"];
+  if (doc["set"]) {
+    if (!doc["set"].IsMap()) c.fail("set", "must be a mapping of dotted keys to values");
+    for (auto it = doc["set"].begin(); it != doc["set"].end(); ++it) {
+      YAML::Node v = YAML::Clone(it->second);
+      absolutise_paths(v, base_dir);
+      f.set.push_back({it->first.as<std::string>(), flow(v)});
+    }
+  }
+  const YAML::Node ax = doc["axes"];
+  if (!ax || !ax.IsSequence() || ax.size() == 0) c.fail("axes", "needs a non-empty list of axes");
+  for (std::size_t i = 0; i < ax.size(); ++i) {
+    const std::string field = "axes[" + std::to_string(i) + "]";
+    const YAML::Node a = ax[i];
+    if (!a.IsMap() || !a["name"] || !a["key"] || !a["values"] || !a["values"].IsSequence() || a["values"].size() == 0) {
+      c.fail(field, "needs name, key and a non-empty list of values");
+    }
+    CampaignAxis axis;
+    axis.name = a["name"].as<std::string>();
+    axis.key = a["key"].as<std::string>();
+    for (const auto& existing : f.axes) {
+      if (existing.name == axis.name) c.fail(field + ".name", "'" + axis.name + "' is used twice");
+    }
+    for (std::size_t k = 0; k < a["values"].size(); ++k) {
+      YAML::Node v = YAML::Clone(a["values"][k]);
+      absolutise_paths(v, base_dir);
+      axis.values.push_back(flow(v));
+      axis.labels.push_back(v.IsScalar() && looks_like_path(v.Scalar()) ? fs::path(v.Scalar()).stem().string() : flow(v));
+    }
+    if (a["labels"]) {
+      if (!a["labels"].IsSequence() || a["labels"].size() != axis.values.size()) {
+        c.fail(field + ".labels", "needs one label per value (" + std::to_string(axis.values.size()) + ")");
+      }
+      for (std::size_t k = 0; k < axis.values.size(); ++k) axis.labels[k] = a["labels"][k].as<std::string>();
+    }
+    for (std::size_t k = 0; k < axis.labels.size(); ++k) {
+      if (std::count(axis.labels.begin(), axis.labels.end(), axis.labels[k]) > 1) {
+        c.fail(field + ".labels", "label '" + axis.labels[k] + "' names two values (give labels:)");
+      }
+    }
+    f.axes.push_back(axis);
+  }
+  auto axis_named = [&f](const std::string& n) {
+    return std::any_of(f.axes.begin(), f.axes.end(), [&n](const CampaignAxis& a) { return a.name == n; });
+  };
+  if (doc["group_by"]) {
+    for (std::size_t i = 0; i < doc["group_by"].size(); ++i) {
+      const std::string n = doc["group_by"][i].as<std::string>();
+      if (!axis_named(n)) c.fail("group_by[" + std::to_string(i) + "]", "no axis named '" + n + "'");
+      f.group_by.push_back(n);
+    }
+  } else {
+    for (const CampaignAxis& a : f.axes) {
+      if (a.name != "seed") f.group_by.push_back(a.name);
+    }
+  }
+  if (doc["violin"]) {
+    const ConfigReader v = c.child("violin");
+    f.violin_x = v.text("x");
+    if (!axis_named(f.violin_x)) v.fail("x", "no axis named '" + f.violin_x + "'");
+    if (doc["violin"]["panels"]) {
+      for (std::size_t i = 0; i < doc["violin"]["panels"].size(); ++i) {
+        const std::string n = doc["violin"]["panels"][i].as<std::string>();
+        if (!axis_named(n)) v.fail("panels[" + std::to_string(i) + "]", "no axis named '" + n + "'");
+        f.violin_panels.push_back(n);
+      }
+      if (f.violin_panels.size() > 2) v.fail("panels", "at most two axes (rows, columns)");
+    }
+  }
+  f.session_command = c.text_or("session_command", "{zimp} session --scenario {scenario} --out {out} --json");
+  return f;
+}
+
+CampaignFile load_campaign(const std::string& path) {
+  return parse_campaign(cli::read_text_file(path), path, fs::path(path).parent_path().string());
+}
+
+std::vector<CampaignRun> expand_campaign(const CampaignFile& f) {
+  YAML::Node base;
+  try {
+    base = YAML::Load(f.base_text);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(f.base_scenario, "(document)", std::string("malformed YAML: ") + e.what());
+  }
+  absolutise_paths(base, fs::path(f.base_scenario).parent_path());
+  for (const auto& [key, value] : f.set) set_path(base, key, YAML::Load(value), f.path, "campaign.set." + key);
+
+  std::vector<CampaignRun> runs;
+  std::vector<std::size_t> index(f.axes.size(), 0);
+  while (true) {
+    YAML::Node doc = YAML::Clone(base);
+    CampaignRun run;
+    for (std::size_t a = 0; a < f.axes.size(); ++a) {
+      const CampaignAxis& axis = f.axes[a];
+      set_path(doc, axis.key, YAML::Load(axis.values[index[a]]), f.path, "campaign.axes[" + std::to_string(a) + "].key");
+      run.labels.push_back(axis.labels[index[a]]);
+      if (a) run.id.push_back('_');
+      run.id.append(sanitise(axis.name)).append("-").append(sanitise(axis.labels[index[a]]));
+    }
+    YAML::Emitter e;
+    e << doc;
+    run.scenario_yaml = std::string(e.c_str()) + "\n";
+    runs.push_back(std::move(run));
+    // Odometer over the axes, last axis fastest.
+    std::size_t a = f.axes.size();
+    while (a > 0 && ++index[a - 1] == f.axes[a - 1].values.size()) index[--a] = 0;
+    if (a == 0) break;
+  }
+  return runs;
+}
+
+}  // namespace zimp::checks

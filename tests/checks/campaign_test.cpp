@@ -1,0 +1,129 @@
+// Campaign grids, the parallel resumable runner and the aggregates, with a fake session command.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "../cli/run_command.hpp"
+#include "zimp/checks/campaign_file.hpp"
+#include "zimp/core/config.hpp"
+
+namespace zimp {
+namespace {
+
+namespace fs = std::filesystem;
+using test::run_command;
+const std::string kZimp = ZIMP_BINARY;
+const std::string kFake = FAKE_SESSION;
+
+// A base scenario in sim/'s schema beside the campaign file, naming a config by a relative path.
+std::string write_campaign(const std::string& dir, const std::string& extra = "") {
+  fs::create_directories(dir + "/scenarios");
+  test::write_file(dir + "/robot.yaml", "robot: {}\n");
+  test::write_file(dir + "/scenarios/base.yaml",
+                   "scenario:\n  name: base\n  robot: ../robot.yaml\n  payload: 2.0\n  regime: cd\n  duration: 10\n"
+                   "  noise: {seed: 0}\n");
+  test::write_file(dir + "/c.yaml", "campaign:\n  name: test\n  base_scenario: scenarios/base.yaml\n"
+                                    "  set: {scenario.duration: 1.5}\n"
+                                    "  axes:\n"
+                                    "    - {name: regime, key: scenario.regime, values: [ud, cd]}\n"
+                                    "    - {name: payload, key: scenario.payload, values: [2, 5]}\n"
+                                    "    - {name: seed, key: scenario.noise.seed, values: [1, 2]}\n"
+                                    "  violin: {x: regime, panels: [payload]}\n" +
+                                        extra);
+  return dir + "/c.yaml";
+}
+
+TEST(CampaignFile, ExpandsTheGridInOrderWithOverridesAndAbsolutePaths) {
+  const std::string dir = test::scratch_dir("campaign_expand");
+  const auto c = checks::load_campaign(write_campaign(dir));
+  EXPECT_EQ(c.group_by, (std::vector<std::string>{"regime", "payload"}));  // seed left out by default
+  const auto runs = checks::expand_campaign(c);
+  ASSERT_EQ(runs.size(), 8u);
+  EXPECT_EQ(runs[0].id, "regime-ud_payload-2_seed-1");
+  EXPECT_EQ(runs[1].id, "regime-ud_payload-2_seed-2");
+  EXPECT_EQ(runs[7].id, "regime-cd_payload-5_seed-2");
+  const ConfigReader s = ConfigReader(runs[7].scenario_yaml, "run").child("scenario");
+  EXPECT_EQ(s.text("regime"), "cd");
+  EXPECT_DOUBLE_EQ(s.number("payload"), 5.0);
+  EXPECT_DOUBLE_EQ(s.number("duration"), 1.5);
+  EXPECT_DOUBLE_EQ(s.child("noise").number("seed"), 2.0);
+  EXPECT_EQ(s.text("robot"), fs::weakly_canonical(dir + "/robot.yaml").string());
+}
+
+TEST(CampaignFile, ErrorsNameTheField) {
+  const std::string dir = test::scratch_dir("campaign_errors");
+  try {
+    checks::load_campaign(write_campaign(dir, "  group_by: [regime, terrain]\n"));
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("campaign.group_by[1]"), std::string::npos) << e.what();
+  }
+  test::write_file(dir + "/bad.yaml", "campaign:\n  name: x\n  base_scenario: nowhere.yaml\n  axes: []\n");
+  const auto r = run_command(kZimp + " campaign " + dir + "/bad.yaml");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("campaign.base_scenario"), std::string::npos) << r.err;
+}
+
+nlohmann::json row(const nlohmann::json& agg, const std::string& regime, const std::string& payload) {
+  for (const auto& r : agg["rows"]) {
+    if (r["regime"] == regime && r["payload"] == payload) return r;
+  }
+  ADD_FAILURE() << "no row " << regime << " " << payload;
+  return {};
+}
+
+TEST(Campaign, RunsInParallelAggregatesAndResumes) {
+  const std::string dir = test::scratch_dir("campaign_run");
+  const std::string file = write_campaign(dir);
+  const std::string counter = dir + "/count.txt";
+  const std::string cmd = "FAKE_SESSION_COUNTER=" + counter + " " + kZimp + " campaign " + file + " --jobs 2 --out " + dir +
+                          "/out --json --session-command '" + kFake + " --scenario {scenario} --out {out}'";
+  auto r = run_command(cmd);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto agg = nlohmann::json::parse(r.out);
+  EXPECT_EQ(agg["sessions"], 8);
+  ASSERT_EQ(agg["rows"].size(), 4u);
+  // CD holds 0.10 - 0.01 p: no violations, minimum exactly that.
+  EXPECT_DOUBLE_EQ(row(agg, "cd", "2")["violation_percent"].get<double>(), 0.0);
+  EXPECT_NEAR(row(agg, "cd", "5")["min_margin_m"].get<double>(), 0.05, 1e-9);
+  // UD swings 0.06 about it: min 0.02 (2 kg), -0.01 (5 kg); violations where sin < (0.04 - m0) / A.
+  EXPECT_NEAR(row(agg, "ud", "2")["min_margin_m"].get<double>(), 0.02, 1e-9);
+  EXPECT_NEAR(row(agg, "ud", "5")["min_margin_m"].get<double>(), -0.01, 1e-9);
+  EXPECT_GT(row(agg, "ud", "5")["violation_percent"].get<double>(), row(agg, "ud", "2")["violation_percent"].get<double>());
+  EXPECT_EQ(row(agg, "ud", "5")["sessions"], 2);
+  EXPECT_NEAR(row(agg, "ud", "2")["margin_iqr_m"].get<double>(), 2 * 0.06 * std::sin(M_PI / 4), 0.01);
+  for (const char* f : {"aggregate.md", "aggregate.csv", "aggregate.json", "violin.png"}) EXPECT_TRUE(fs::exists(dir + "/out/" + f)) << f;
+  EXPECT_TRUE(fs::exists(dir + "/out/runs/regime-ud_payload-5_seed-2/verdict.json"));
+  EXPECT_TRUE(fs::exists(dir + "/out/runs/regime-ud_payload-5_seed-2/session.lcmlog"));
+  const std::string first_calls = test::slurp(counter);
+  EXPECT_EQ(std::count(first_calls.begin(), first_calls.end(), '\n'), 8);
+
+  // Again: nothing runs, the same aggregate. Then one run's verdict is lost: only it runs.
+  r = run_command(cmd);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["rows"], agg["rows"]);
+  fs::remove(dir + "/out/runs/regime-cd_payload-2_seed-1/verdict.json");
+  r = run_command(cmd);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["rows"], agg["rows"]);
+  const std::string calls = test::slurp(counter);
+  EXPECT_EQ(std::count(calls.begin(), calls.end(), '\n'), 9);
+  EXPECT_NE(r.err.find("8/8 sessions"), std::string::npos) << r.err;  // the progress line
+}
+
+TEST(Campaign, AFailingSessionIsReportedAndTheRestAggregated) {
+  const std::string dir = test::scratch_dir("campaign_fail");
+  const auto r = run_command("FAKE_SESSION_FAIL_PAYLOAD=5 " + kZimp + " campaign " + write_campaign(dir) + " --jobs 2 --out " + dir +
+                             "/out --json --session-command '" + kFake + " --scenario {scenario} --out {out}'");
+  EXPECT_EQ(r.exit_code, 1);
+  const auto agg = nlohmann::json::parse(r.out);
+  EXPECT_EQ(agg["failures"].size(), 4u);
+  EXPECT_NE(agg["failures"][0]["error"].get<std::string>().find("asked to fail"), std::string::npos);
+  EXPECT_EQ(row(agg, "cd", "2")["checked"], 2);
+  EXPECT_EQ(row(agg, "cd", "5")["checked"], 0);
+  EXPECT_TRUE(fs::exists(dir + "/out/runs/regime-cd_payload-5_seed-1/failed.json"));
+}
+
+}  // namespace
+}  // namespace zimp
