@@ -1,0 +1,23 @@
+# Paper Fig. 7: the ZMP margin of the nominal MPC walking the back-diagonal crawl at 0.1 m/s with
+# UD, CD and OD arms carrying 2.5, 5 and 8 kg, on flat and rough ground (violins of the margin).
+#   zimp campaign datasets/campaigns/damping.yaml [--jobs N]
+campaign:
+  name: damping
+  base_scenario: ../configs/scenarios/stand_2p5kg_cd.yaml
+  set:
+    scenario.name: damping
+    scenario.controller: ../configs/controller.yaml
+    scenario.gait: ../configs/gait_back_diagonal_crawl_df07.yaml
+    scenario.forward_speed: 0.1
+    scenario.duration: 30.0
+    checks: {window_start_s: 3.0}   # after the stand-up and the start of walking
+  axes:
+    - {name: regime, key: scenario.regime, values: [ud, cd, od]}
+    - {name: payload, key: scenario.payload, values: [2.5, 5.0, 8.0]}
+    - name: terrain
+      key: scenario.terrain
+      values: [{type: flat}, {type: rough, seed: 3, amplitude: 0.03, wavelength: 0.4}]
+      labels: [flat, rough]
+    - {name: seed, key: scenario.noise.seed, values: [1]}
+  group_by: [regime, payload, terrain]
+  violin: {x: regime, panels: [terrain, payload]}

@@ -1,0 +1,28 @@
+# Paper Table I: violations, RMS pitch and roll and horizontal GRF effort of each controller with
+# 2 kg (CD arm), back-diagonal crawl at 0.1 m/s: flat, 8 impulses of 30 N for 0.2 s, a 20 N 1 Hz
+# sinusoid along world x at the end-effector. Controllers: the nominal MPC (ARMPC joins the
+# `controller` axis once it lands).
+#   zimp campaign datasets/campaigns/table1.yaml [--jobs N]
+campaign:
+  name: table1
+  base_scenario: ../configs/scenarios/stand_2p5kg_cd.yaml
+  set:
+    scenario.name: table1
+    scenario.payload: 2.0
+    scenario.regime: cd
+    scenario.gait: ../configs/gait_back_diagonal_crawl_df07.yaml
+    scenario.forward_speed: 0.1
+    scenario.duration: 20.0
+    checks: {window_start_s: 2.0}
+  axes:
+    - {name: controller, key: scenario.controller, values: [../configs/controller.yaml], labels: [nominal]}
+    - name: disturbance
+      key: scenario.disturbances
+      values:
+        - []
+        - [{type: impulse_train, start: 2.0, amplitude: 30.0, count: 8, pulse_width: 0.2, period: 2.0, direction: [1, 0, 0]}]
+        - [{type: sinusoid, start: 2.0, amplitude: 20.0, frequency: 1.0, duration: 17.0}]
+      labels: [flat, impulse, sinusoid]
+    - {name: seed, key: scenario.noise.seed, values: [1]}
+  group_by: [disturbance, controller]
+  violin: {x: controller, panels: [disturbance]}
