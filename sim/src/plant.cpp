@@ -52,7 +52,7 @@ void observe(const Plant& plant, PlantState& s, double dt, bool first) {
   mjData* d = s.data.get();
   mj_forward(&m, d);
   mj_subtreeVel(&m, d);
-  if (plant.config().fixed_base) mj_rnePostConstraint(&m, d);
+  mj_rnePostConstraint(&m, d);  // interaction forces: the arm's wrench on the trunk, the fixed base's support
   const Vec3 v = to_vec3(d->subtree_linvel);  // world body: the whole system
   s.com_acceleration = first ? Vec3::Zero() : Vec3((v - s.com_velocity) / dt);
   s.com_velocity = v;
@@ -95,6 +95,7 @@ Plant::Plant(PlantConfig config) : config_(std::move(config)) {
     arm_dof[j] = m.jnt_dofadr[jid];
   }
   trunk_body = id_of(m, mjOBJ_BODY, "trunk");
+  arm_body = id_of(m, mjOBJ_BODY, "arm_link1");
   ee_body = id_of(m, mjOBJ_BODY, "arm_link2");
   ee_site = id_of(m, mjOBJ_SITE, "ee");
   imu_site = id_of(m, mjOBJ_SITE, "imu");
@@ -247,6 +248,16 @@ Wrench base_support_wrench(const Plant& plant, const PlantState& s) {
   out.force = Vec3(w[3], w[4], w[5]);
   out.torque = Vec3(w[0], w[1], w[2]) + c.cross(out.force);
   return out;
+}
+
+Wrench arm_mount_wrench(const Plant& plant, const PlantState& s) {
+  // cfrc_int of the arm's first link: the trunk's force on the arm, about the root's subtree CoM.
+  const mjtNum* w = s.data->cfrc_int + 6 * plant.arm_body;
+  const Vec3 c = to_vec3(s.data->subtree_com + 3 * plant.model().body_rootid[plant.arm_body]);
+  const Vec3 mount = to_vec3(s.data->xpos + 3 * plant.arm_body);
+  const Vec3 f(w[3], w[4], w[5]);
+  const Vec3 torque_at_mount = Vec3(w[0], w[1], w[2]) + (c - mount).cross(f);
+  return {-f, -torque_at_mount};
 }
 
 bool has_fallen(const Plant& plant, const PlantState& s) {

@@ -130,8 +130,7 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source,
   } catch (const std::exception& e) {
     s.fail("payload", e.what());
   }
-  sc.controller = s.text_or("controller", "stand");
-  if (sc.controller != "stand") {
+  {
     const ConfigFile f = read_named(s, "controller", base_dir);
     sc.controller_config = f.name;
     sc.other_files.push_back(f);
@@ -143,6 +142,7 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source,
     sc.other_files.push_back(f);
   }
   sc.forward_speed = s.number_or("forward_speed", 0.0);
+  sc.walk_start = s.has("walk_start") ? s.non_negative("walk_start") : 1.0;
   sc.terrain = parse_terrain(s, base_dir, sc.other_files);
   if (s.has("disturbances")) {
     for (const ConfigReader& d : s.child("disturbances").items()) sc.disturbances.push_back(parse_disturbance(d));

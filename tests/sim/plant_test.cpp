@@ -140,6 +140,11 @@ TEST(ZmpAgainstContacts, ContactForcesCarryTheWeight) {
   for (const Vec3& f : feet.force) total += f;
   EXPECT_NEAR(total.z(), plant.total_mass() * kGravity, 0.01 * plant.total_mass() * kGravity);
   EXPECT_LT(total.head<2>().norm(), 1.0);
+  // At rest the arm pushes down on the trunk with its own and the payload's weight, and pitches
+  // it nose down (weights ahead of the mount: a positive moment about +y).
+  const Wrench arm = arm_mount_wrench(plant, s);
+  EXPECT_NEAR(arm.force.z(), -(plant.config().arm.mass() + 8.0) * kGravity, 0.05);
+  EXPECT_GT(arm.torque.y(), 0.0);
   // The payload sits in front: the front feet carry more than the hind feet.
   EXPECT_GT(feet.force[0].z() + feet.force[1].z(), feet.force[2].z() + feet.force[3].z());
 }

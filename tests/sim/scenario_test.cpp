@@ -20,7 +20,7 @@ const std::string kConfigs = std::string(ZIMP_SOURCE_DIR) + "/datasets/configs";
 
 std::string scenario_text(const std::string& extra, const std::string& arm = "arm.yaml") {
   return "scenario:\n  name: t\n  robot: aliengo.yaml\n  arm: " + arm +
-         "\n  payload: 2.5\n  regime: cd\n  duration: 5\n" + extra;
+         "\n  controller: controller.yaml\n  payload: 2.5\n  regime: cd\n  duration: 5\n" + extra;
 }
 
 std::string error_of(const std::string& text, const std::string& dir = kConfigs) {
@@ -62,7 +62,9 @@ TEST(Scenario, BadInputNamesTheField) {
   std::string arm = test::read_file(kConfigs + "/arm.yaml");
   arm.replace(arm.find("stiffness: [5.0, 15.0, 5.0]"), 27, "stiffness: [5.0, -15.0, 5.0]");
   std::ofstream(dir + "/arm.yaml") << arm;
-  std::filesystem::copy_file(kConfigs + "/aliengo.yaml", dir + "/aliengo.yaml", std::filesystem::copy_options::overwrite_existing);
+  for (const char* name : {"aliengo.yaml", "controller.yaml"}) {
+    std::filesystem::copy_file(kConfigs + "/" + name, dir + "/" + name, std::filesystem::copy_options::overwrite_existing);
+  }
   const std::string err = error_of(scenario_text(""), dir);
   EXPECT_NE(err.find("arm.yaml: arm.spring_sets[0].stiffness"), std::string::npos) << err;
 }

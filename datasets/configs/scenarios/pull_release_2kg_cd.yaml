@@ -5,7 +5,7 @@ scenario:
   arm: ../arm.yaml
   payload: 2.0
   regime: cd
-  controller: stand
+  controller: ../controller.yaml
   terrain: {type: flat}
   disturbances:
     - {type: pull_release, start: 2.0, amplitude: 20.0, ramp: 1.0, hold: 3.0, direction: [1, 0, 0]}

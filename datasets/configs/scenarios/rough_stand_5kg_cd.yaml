@@ -5,7 +5,7 @@ scenario:
   arm: ../arm.yaml
   payload: 5.0
   regime: cd
-  controller: stand
+  controller: ../controller.yaml
   terrain: {type: rough, seed: 3, amplitude: 0.03, wavelength: 0.4}
   duration: 10.0
   timing: lockstep

@@ -5,7 +5,7 @@ scenario:
   arm: ../arm.yaml
   payload: 2.0
   regime: cd
-  controller: stand
+  controller: ../controller.yaml
   gait: ../gait_back_diagonal_crawl_df07.yaml
   forward_speed: 0.1
   terrain: {type: flat}

@@ -5,7 +5,7 @@ scenario:
   arm: ../arm.yaml
   payload: 2.5
   regime: cd
-  controller: stand
+  controller: ../controller.yaml
   terrain: {type: flat}
   duration: 10.0
   timing: lockstep

@@ -46,6 +46,7 @@ class Plant {
   std::array<int, kNumArmJoints> arm_qpos{}, arm_dof{};
   std::array<int, kNumLegs> foot_geom{};
   int trunk_body = -1;
+  int arm_body = -1;  // the arm's first link (its origin is the mount)
   int ee_body = -1;   // the arm's last link; the end-effector point is ee_site
   int ee_site = -1;
   int imu_site = -1;
@@ -121,6 +122,8 @@ struct Wrench {
   Vec3 torque = Vec3::Zero();
 };
 Wrench base_support_wrench(const Plant& plant, const PlantState& state);
+// The wrench the arm exerts on the trunk at the mount (world frame; moment about the mount).
+Wrench arm_mount_wrench(const Plant& plant, const PlantState& state);
 
 // Fell: base below 0.15 m above the ground under it, or tilted more than 60 degrees, or
 // the trunk touches the ground.

@@ -41,10 +41,10 @@ struct Scenario {
   ArmParams arm;
   double payload_kg = 0.0;
   ArmRegime regime = ArmRegime::CD;
-  std::string controller = "stand";  // "stand" or a controller config file (controller/ reads it)
-  std::string controller_config;     // resolved path when not "stand"
+  std::string controller_config;     // zimp-controller's config file (controller/ reads it)
   std::string gait_config;           // resolved path, empty when none
-  double forward_speed = 0.0;        // m/s asked of the controller (teleop), 0 = stand
+  double forward_speed = 0.0;        // m/s asked of the controller (ZIMP_TELEOP START), 0 = stand
+  double walk_start = 1.0;           // s of sim time when it is asked
   TerrainSpec terrain;
   std::vector<Disturbance> disturbances;
   double duration = 10.0;  // s of sim time

@@ -1,0 +1,158 @@
+// zimp-sim: the LCM shell around the sim node's step machine (sim_node.hpp). Lockstep: publish a
+// tick's messages, wait for the ALIENGO_COMMAND answering its ALIENGO_STATE, apply it, advance.
+// Realtime: advance every 2 ms of wall clock with whatever command arrived last.
+#include <lcm/lcm-cpp.hpp>
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <csignal>
+#include <iostream>
+#include <thread>
+
+#include "zimp/cli/verb.hpp"
+#include "zimp/core/config.hpp"
+#include "zimp/sim/sim_node.hpp"
+
+namespace {
+
+volatile std::sig_atomic_t g_stop = 0;
+void on_signal(int) { g_stop = 1; }
+
+using namespace zimp;
+using namespace zimp::sim;
+
+class Shell {
+ public:
+  Shell(lcm::LCM& lcm, const SimNode& node) : lcm_(lcm), node_(node), state_(make_node_state(node)) {
+    lcm_.subscribe(channel::kAliengoCommand, &Shell::on_command, this);
+  }
+
+  int run_lockstep(double timeout_s) {
+    publish(sim_node_observe(node_, state_));
+    while (!sim_node_done(node_, state_)) {
+      answered_ = false;
+      const auto waited_from = std::chrono::steady_clock::now();
+      while (!answered_) {
+        if (g_stop != 0) return finish();
+        lcm_.handleTimeout(50);
+        const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - waited_from).count();
+        if (!answered_ && waited > timeout_s) {
+          std::cerr << "zimp-sim: " << channel::kAliengoCommand << ": no command answered " << channel::kAliengoState
+                    << " seq " << state_.seq_state - 1 << " within " << timeout_s << " s (lockstep)\n";
+          finish();
+          return cli::kExitCheckFailed;
+        }
+      }
+      sim_node_advance(node_, state_);
+      publish(sim_node_observe(node_, state_));
+    }
+    return finish();
+  }
+
+  int run_realtime() {
+    using clock = std::chrono::steady_clock;
+    const auto tick = std::chrono::microseconds(2000);
+    auto next = clock::now();
+    publish(sim_node_observe(node_, state_));
+    while (!sim_node_done(node_, state_) && g_stop == 0) {
+      while (lcm_.handleTimeout(0) > 0) {
+      }
+      sim_node_advance(node_, state_);
+      publish(sim_node_observe(node_, state_));
+      next += tick;
+      if (clock::now() > next + 10 * tick) next = clock::now();  // far behind: do not try to catch up
+      std::this_thread::sleep_until(next);
+    }
+    return finish();
+  }
+
+ private:
+  void on_command(const lcm::ReceiveBuffer*, const std::string&, const aliengo_command_t* cmd) {
+    // In lockstep only the answer to the last state counts (its utime is the state's).
+    const bool answers = cmd->utime == sim_utime(state_);
+    if (node_.scenario.timing == TimingMode::Lockstep && !answers) return;
+    std::vector<event_t> events;
+    sim_node_accept_command(node_, state_, *cmd, events);
+    for (const event_t& e : events) lcm_.publish(channel::kEvent, &e);
+    answered_ = true;
+  }
+
+  void publish(const SimOutputs& out) {
+    for (const terrain_t& t : out.terrain) lcm_.publish(channel::kTerrain, &t);
+    for (const event_t& e : out.events) lcm_.publish(channel::kEvent, &e);
+    for (const teleop_t& t : out.teleop) lcm_.publish(channel::kTeleop, &t);
+    lcm_.publish(channel::kArmState, &out.arm);
+    lcm_.publish(channel::kSimTruth, &out.truth);
+    lcm_.publish(channel::kAliengoState, &out.state);  // last: in lockstep it asks for the command
+  }
+
+  int finish() {
+    std::ostringstream text;
+    text << "sim time " << static_cast<double>(sim_utime(state_)) * 1e-6 << " s, commands accepted "
+         << state_.commands_accepted << ", rejected " << state_.commands_rejected << (state_.fell ? ", fell" : "");
+    event_t e;
+    e.utime = sim_utime(state_);
+    e.seq = state_.seq_event++;
+    e.source = kNodeName;
+    e.kind = "sim_end";
+    e.text = text.str();
+    e.value = static_cast<double>(state_.commands_rejected);
+    e.n_inputs = 0;
+    lcm_.publish(channel::kEvent, &e);
+    return cli::kExitOk;
+  }
+
+  lcm::LCM& lcm_;
+  const SimNode& node_;
+  SimNodeState state_;
+  bool answered_ = false;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "zimp-sim: the MuJoCo plant of the Aliengo with the passive arm, for one scenario. Publishes ALIENGO_STATE, "
+      "ARM_STATE and SIM_TRUTH at 500 Hz (sim time in utime), ZIMP_TERRAIN once, ZIMP_EVENT at disturbance edges, "
+      "falls and rejected commands; applies ALIENGO_COMMAND as the Unitree low level does. See sim/README.md."};
+  std::string config_path, url, timing;
+  double lockstep_timeout = 10.0;
+  double duration = -1.0;
+  app.add_option("--config", config_path, "scenario YAML (datasets/configs/scenarios/)")->required();
+  app.add_option("--lcm-url", url, "LCM provider URL (default: LCM's own default)");
+  app.add_option("--timing", timing, "lockstep or realtime, instead of the scenario's");
+  app.add_option("--duration", duration, "seconds of sim time, instead of the scenario's");
+  app.add_option("--lockstep-timeout", lockstep_timeout, "wall seconds to wait for a command in lockstep")
+      ->capture_default_str();
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help
+    std::cerr << "zimp-sim: " << e.what() << "\n";
+    return cli::kExitBadInput;
+  }
+  try {
+    Scenario scenario = load_scenario(config_path);
+    if (!timing.empty()) {
+      if (timing != "lockstep" && timing != "realtime") throw cli::InputError("--timing: expected lockstep or realtime");
+      scenario.timing = timing == "lockstep" ? TimingMode::Lockstep : TimingMode::Realtime;
+    }
+    if (duration > 0) scenario.duration = duration;
+    const SimNode node(scenario);
+    lcm::LCM lcm(url);
+    if (!lcm.good()) throw cli::InputError("--lcm-url '" + url + "': cannot open LCM");
+    std::signal(SIGINT, on_signal);
+    std::signal(SIGTERM, on_signal);
+    Shell shell(lcm, node);
+    return scenario.timing == TimingMode::Lockstep ? shell.run_lockstep(lockstep_timeout) : shell.run_realtime();
+  } catch (const ConfigError& e) {
+    std::cerr << "zimp-sim: " << e.what() << "\n";
+    return cli::kExitBadInput;
+  } catch (const cli::InputError& e) {
+    std::cerr << "zimp-sim: " << e.what() << "\n";
+    return cli::kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "zimp-sim: " << config_path << ": " << e.what() << "\n";
+    return cli::kExitBadInput;
+  }
+}

@@ -1,0 +1,36 @@
+#pragma once
+// `zimp session`: one scenario end to end. Starts the recorder, the controller and the sim as
+// processes on a private LCM URL, publishes ZIMP_SESSION, waits for the sim to finish (end of
+// the scenario or a fall), stops the others cleanly, and leaves one log and its manifest.
+
+#include <string>
+
+namespace zimp::sim {
+
+struct SessionOptions {
+  std::string scenario_path;
+  std::string out_dir;
+  std::string lcm_url;  // empty: a private udpm URL (group and port from the process id), ttl 0
+};
+
+struct SessionResult {
+  std::string log_path;
+  std::string manifest_path;
+  bool fell = false;
+  double sim_time_s = 0.0;
+  double wall_time_s = 0.0;
+  double mean_forward_speed_mps = 0.0;  // base displacement along the start heading / sim time
+  std::string lcm_url;
+  std::string recorder;    // what wrote the log
+  std::string controller;  // what answered the states
+  long commands_rejected = 0;
+};
+
+// Throws zimp::ConfigError (bad scenario) or std::runtime_error (a process failed to start or
+// exited badly; the message names it).
+SessionResult run_session(const SessionOptions& options);
+
+// A private LCM URL for this process: udpm://239.255.76.N:PORT?ttl=0.
+std::string private_lcm_url();
+
+}  // namespace zimp::sim

@@ -1,0 +1,75 @@
+#pragma once
+// The zimp-sim node as a deterministic step machine (the shell in apps/ only moves messages):
+//   outputs = sim_node_observe(node, state)        messages for the current sim time
+//   sim_node_accept_command(node, state, command)  validate, then apply from the next tick
+//   sim_node_advance(node, state)                  one 500 Hz tick of the plant
+// All memory is in SimNodeState; every message's utime is sim time; noise comes from the
+// scenario's seed. In lockstep the shell calls advance only after the command answering the
+// last ALIENGO_STATE arrived, so two runs give identical messages.
+
+#include <cstdint>
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "zimp/channels.hpp"
+#include "zimp/sim/plant.hpp"
+#include "zimp/sim/scenario.hpp"
+
+namespace zimp::sim {
+
+inline constexpr const char* kNodeName = "zimp-sim";
+inline constexpr double kFootContactThreshold = 10.0;  // N: the foot sensor's contact flag
+
+// Immutable: the plant, what acts on it, and the scenario's teleop.
+struct SimNode {
+  explicit SimNode(const Scenario& scenario);
+  Scenario scenario;
+  Plant plant;
+  std::vector<DisturbanceEdge> edges;
+};
+
+struct SimNodeState {
+  PlantState plant;
+  JointCommand applied;                // the command in force (limp until the first good one)
+  std::optional<input_ref_t> applied_ref;  // which ALIENGO_COMMAND that was
+  std::int64_t tick = 0;
+  std::int64_t seq_state = 0, seq_arm = 0, seq_truth = 0, seq_event = 0, seq_teleop = 0, seq_terrain = 0;
+  std::size_t next_edge = 0;
+  bool teleop_sent = false;
+  bool terrain_sent = false;
+  bool fell = false;
+  std::int64_t commands_accepted = 0;
+  std::int64_t commands_rejected = 0;
+  std::mt19937_64 noise;
+};
+
+SimNodeState make_node_state(const SimNode& node);
+
+struct SimOutputs {
+  std::vector<terrain_t> terrain;  // once, at the first observation
+  std::vector<event_t> events;     // disturbance edges crossed, fall, rejected commands
+  std::vector<teleop_t> teleop;    // the scenario's walk request, once
+  arm_state_t arm;
+  sim_truth_t truth;
+  aliengo_state_t state;  // publish last: in lockstep it is what the controller answers
+};
+
+std::int64_t sim_utime(const SimNodeState& s);  // microseconds of sim time
+SimOutputs sim_node_observe(const SimNode& node, SimNodeState& state);
+
+// Rejects (and counts, with a ZIMP_EVENT `command_rejected` in `events`) a command with a
+// non-finite value, a gain outside [0, kMaxKp] / [0, kMaxKd], a position target outside the
+// joint range or a velocity target above the limit where its gain is on, or a feed-forward beyond
+// the motor's torque limit. A rejected command is never applied: the previous one stays.
+inline constexpr double kMaxKp = 1000.0;  // N m/rad
+inline constexpr double kMaxKd = 100.0;   // N m s/rad
+bool sim_node_accept_command(const SimNode& node, SimNodeState& state, const aliengo_command_t& command,
+                             std::vector<event_t>& events);
+
+void sim_node_advance(const SimNode& node, SimNodeState& state);
+
+bool sim_node_done(const SimNode& node, const SimNodeState& state);  // duration reached or fell
+
+}  // namespace zimp::sim

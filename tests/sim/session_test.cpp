@@ -1,0 +1,109 @@
+// `zimp session` as a user runs it: two lockstep sessions at once (private LCM URLs) give
+// identical logs, and bad scenarios stop with exit code 2 naming the field.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "../cli/run_command.hpp"
+#include "zimp/channels.hpp"
+#include "zimp/recorder/log_reader.hpp"
+
+namespace zimp::test {
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kConfigs = std::string(ZIMP_SOURCE_DIR) + "/datasets/configs";
+
+std::string write_scenario(const std::string& dir, const std::string& extra) {
+  fs::create_directories(dir);
+  const std::string path = dir + "/scenario.yaml";
+  std::ofstream(path) << "scenario:\n  name: test_session\n  robot: " << kConfigs << "/aliengo.yaml\n  arm: " << kConfigs
+                      << "/arm.yaml\n  controller: " << kConfigs
+                      << "/controller.yaml\n  payload: 2.5\n  regime: cd\n  duration: 3.0\n  timing: lockstep\n"
+                      << extra;
+  return path;
+}
+
+struct Message {
+  std::string channel;
+  std::string bytes;
+};
+
+// Every message except LCM's own self-test; ZIMP_SESSION without its session id (it names the
+// output folder, so two sessions differ there by design).
+std::vector<Message> messages(const std::string& log) {
+  recorder::LogReader reader(log);
+  std::vector<Message> out;
+  while (const recorder::LogEvent* ev = reader.next()) {
+    if (ev->channel == "LCM_SELF_TEST") continue;
+    std::string bytes(reinterpret_cast<const char*>(ev->data), ev->size);
+    if (ev->channel == channel::kSession) {
+      session_t s;
+      s.decode(ev->data, 0, static_cast<int>(ev->size));
+      s.session_id.clear();
+      bytes.assign(static_cast<std::size_t>(s.getEncodedSize()), '\0');
+      s.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
+    }
+    out.push_back({std::string(ev->channel), bytes});
+  }
+  return out;
+}
+
+TEST(Session, TwoLockstepRunsAtOnceGiveIdenticalLogs) {
+  const std::string dir = scratch_dir("session_determinism");
+  const std::string scenario = write_scenario(
+      dir, "  disturbances:\n    - {type: impulse_train, start: 0.5, amplitude: 30, count: 3, pulse_width: 0.2, period: 0.8}\n"
+           "  noise: {seed: 5, joint_position: 0.001, gyro: 0.002}\n");
+  const std::string zimp = ZIMP_BINARY;
+  const CommandResult r = run_command("(" + zimp + " session --scenario " + scenario + " --out " + dir + "/a --json > " + dir +
+                                      "/a.json & " + zimp + " session --scenario " + scenario + " --out " + dir + "/b --json > " +
+                                      dir + "/b.json; wait)");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto a = nlohmann::json::parse(slurp(dir + "/a.json"));
+  const auto b = nlohmann::json::parse(slurp(dir + "/b.json"));
+  EXPECT_NE(a["lcm_url"], b["lcm_url"]);
+  EXPECT_EQ(a["fell"], false);
+  EXPECT_DOUBLE_EQ(a["sim_time_s"].get<double>(), 3.0);
+  EXPECT_GT(a["wall_time_s"].get<double>(), 0.0);
+  EXPECT_TRUE(a.contains("mean_forward_speed_mps"));
+
+  const std::vector<Message> ma = messages(a["log"]), mb = messages(b["log"]);
+  ASSERT_EQ(ma.size(), mb.size());
+  std::size_t states = 0, commands = 0, events = 0;
+  for (std::size_t i = 0; i < ma.size(); ++i) {
+    ASSERT_EQ(ma[i].channel, mb[i].channel) << "message " << i;
+    ASSERT_TRUE(ma[i].bytes == mb[i].bytes) << "message " << i << " on " << ma[i].channel;
+    states += ma[i].channel == channel::kAliengoState;
+    commands += ma[i].channel == channel::kAliengoCommand;
+    events += ma[i].channel == channel::kEvent;
+  }
+  EXPECT_EQ(ma.front().channel, channel::kSession);
+  EXPECT_EQ(states, 1501u);  // 3 s at 500 Hz and the initial state
+  EXPECT_EQ(commands, 1501u);
+  EXPECT_GE(events, 6u);  // three pulses, each start and end
+  EXPECT_TRUE(fs::exists(dir + "/a/manifest.json"));
+  EXPECT_TRUE(fs::exists(dir + "/a/terrain.bt"));
+}
+
+TEST(Session, BadScenariosExitTwoNamingTheField) {
+  const std::string dir = scratch_dir("session_bad");
+  const std::string zimp = ZIMP_BINARY;
+  struct Case {
+    std::string extra;
+    std::string field;
+  };
+  for (const Case& c : {Case{"  disturbances:\n    - {type: shove, start: 1}\n", "scenario.disturbances[0].type"},
+                        Case{"  terrain: {type: file, file: missing_map.csv}\n", "scenario.terrain.file"}}) {
+    const std::string scenario = write_scenario(dir, c.extra);
+    const CommandResult r = run_command(zimp + " session --scenario " + scenario + " --out " + dir + "/out --json");
+    EXPECT_EQ(r.exit_code, 2) << c.field;
+    EXPECT_TRUE(r.out.empty());
+    EXPECT_NE(r.err.find(c.field), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
+}
+
+}  // namespace
+}  // namespace zimp::test
