@@ -29,20 +29,13 @@ class Shell {
 
   int run_lockstep(double timeout_s) {
     publish(sim_node_observe(node_, state_));
-    while (!sim_node_done(node_, state_)) {
-      answered_ = false;
-      const auto waited_from = std::chrono::steady_clock::now();
-      while (!answered_) {
-        if (g_stop != 0) return finish();
-        lcm_.handleTimeout(50);
-        const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - waited_from).count();
-        if (!answered_ && waited > timeout_s) {
-          std::cerr << "zimp-sim: " << channel::kAliengoCommand << ": no command answered " << channel::kAliengoState
-                    << " seq " << state_.seq_state - 1 << " within " << timeout_s << " s (lockstep)\n";
-          finish();
-          return cli::kExitCheckFailed;
-        }
+    while (true) {
+      // Every state is answered, the last one too, so the log ends the same way every run.
+      if (!wait_for_answer(timeout_s)) {
+        finish();
+        return g_stop != 0 ? cli::kExitOk : cli::kExitCheckFailed;
       }
+      if (sim_node_done(node_, state_)) break;
       sim_node_advance(node_, state_);
       publish(sim_node_observe(node_, state_));
     }
@@ -67,6 +60,22 @@ class Shell {
   }
 
  private:
+  bool wait_for_answer(double timeout_s) {
+    answered_ = false;
+    const auto waited_from = std::chrono::steady_clock::now();
+    while (!answered_) {
+      if (g_stop != 0) return false;
+      lcm_.handleTimeout(50);
+      const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - waited_from).count();
+      if (!answered_ && waited > timeout_s) {
+        std::cerr << "zimp-sim: " << channel::kAliengoCommand << ": no command answered " << channel::kAliengoState
+                  << " seq " << state_.seq_state - 1 << " within " << timeout_s << " s (lockstep)\n";
+        return false;
+      }
+    }
+    return true;
+  }
+
   void on_command(const lcm::ReceiveBuffer*, const std::string&, const aliengo_command_t* cmd) {
     // In lockstep only the answer to the last state counts (its utime is the state's).
     const bool answers = cmd->utime == sim_utime(state_);

@@ -18,6 +18,7 @@
 
 #include "zimp/channels.hpp"
 #include "zimp/recorder/log_reader.hpp"
+#include "zimp/recorder/recorder.hpp"
 #include "zimp/recorder/sha256.hpp"
 #include "zimp/sim/scenario.hpp"
 #include "zimp/sim/sim_node.hpp"
@@ -30,10 +31,7 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-// The log is written by LCM's own lcm-logger until recorder/'s in-process Recorder lands (the
-// recorder engineer owns recording; this part does not write its own).
-constexpr const char* kRecorderBinary = "lcm-logger";
-constexpr double kStartupPause = 0.5;  // s for the recorder and the controller to subscribe
+constexpr double kStartupPause = 0.5;  // s for the controller to subscribe before the sim starts
 constexpr double kDrainPause = 0.3;    // s for the recorder to receive the sim's last messages
 
 std::string binary_path(const char* env, const char* built, const char* name) {
@@ -103,42 +101,6 @@ void stop(Process& p) {
   wait_for(p, 5.0);
 }
 
-config_file_t config_entry(const ConfigFile& f) {
-  config_file_t c;
-  c.name = f.name;
-  c.text = f.text;
-  c.sha256 = recorder::sha256_hex(f.text);
-  return c;
-}
-
-session_t session_message(const Scenario& sc, const std::string& session_id, const std::vector<Process>& procs) {
-  session_t s;
-  s.utime = 0;
-  s.seq = 0;
-  s.session_id = session_id;
-  s.source = session_t::SOURCE_SIM;
-  s.robot = sc.robot.name;
-  s.scenario = sc.name;
-  s.note = "";
-  s.piece = 0;
-  s.channel_regex = ".*";
-  s.channel_regex_inverted = false;
-  s.configs.push_back(config_entry(sc.file));
-  s.configs.push_back(config_entry(sc.robot_file));
-  s.configs.push_back(config_entry(sc.arm_file));
-  for (const ConfigFile& f : sc.other_files) s.configs.push_back(config_entry(f));
-  s.n_configs = static_cast<std::int32_t>(s.configs.size());
-  for (const Process& p : procs) {
-    build_id_t b;
-    b.binary = p.argv[0];
-    b.version = ZIMP_PROJECT_VERSION;
-    b.git_commit = ZIMP_GIT_COMMIT;
-    s.builds.push_back(b);
-  }
-  s.n_builds = static_cast<std::int32_t>(s.builds.size());
-  return s;
-}
-
 template <typename T>
 bool decode(const recorder::LogEvent& ev, T& msg) {
   return msg.decode(ev.data, 0, static_cast<int>(ev.size)) == static_cast<int>(ev.size);
@@ -178,54 +140,67 @@ std::string private_lcm_url() {
   return "udpm://239.255.76." + std::to_string(1 + pid % 250) + ":" + std::to_string(20000 + pid % 20000) + "?ttl=0";
 }
 
+// The ZIMP_SESSION event's configs: every file the scenario names.
+std::vector<std::string> config_paths(const Scenario& sc) {
+  std::vector<std::string> paths = {sc.file.name, sc.robot_file.name, sc.arm_file.name};
+  for (const ConfigFile& f : sc.other_files) paths.push_back(f.name);
+  return paths;
+}
+
 SessionResult run_session(const SessionOptions& o) {
   const Scenario sc = load_scenario(o.scenario_path);
   fs::create_directories(o.out_dir);
   SessionResult r;
-  r.lcm_url = o.lcm_url.empty() ? private_lcm_url() : o.lcm_url;
   r.log_path = (fs::path(o.out_dir) / "session.lcmlog").string();
-  r.manifest_path = (fs::path(o.out_dir) / "manifest.json").string();
-  r.recorder = std::string(kRecorderBinary) + " (LCM's logger; recorder/'s Recorder has not landed yet)";
+  r.manifest_path = r.log_path + ".json";  // the recorder's manifest
+  r.recorder = "recorder::Recorder (in-process)";
   r.controller = "zimp-controller";
   const std::string terrain_path = (fs::path(o.out_dir) / "terrain.bt").string();
   {
     const Plant plant(sc.plant_config());  // the terrain the sim will have, for the checks
     write_terrain_octree(plant.height_map(), 0.05, 3.0, terrain_path);
   }
-  const std::string session_id =
-      sc.name + "-" + recorder::sha256_hex(sc.file.text).substr(0, 12) + "-" + fs::path(o.out_dir).filename().string();
 
-  std::vector<Process> procs(3);
-  Process& rec = procs[0];
-  Process& ctl = procs[1];
-  Process& sim = procs[2];
-  rec = {"recorder", {kRecorderBinary, "-q", "-f", "--lcm-url=" + r.lcm_url, r.log_path}, o.out_dir + "/recorder.out"};
+  recorder::RecorderOptions ro;
+  ro.lcm_url = o.lcm_url.empty() ? private_lcm_url() : o.lcm_url;
+  ro.output = r.log_path;
+  ro.config_paths = config_paths(sc);
+  ro.scenario = sc.name;
+  ro.source = "sim";
+  ro.robot = sc.robot.name;
+  // Names the scenario and the output folder, so a rerun into the same folder has the same id.
+  ro.session_id = sc.name + "-" + recorder::sha256_hex(sc.file.text).substr(0, 12) + "-" +
+                  fs::path(o.out_dir).lexically_normal().filename().string();
+
+  std::vector<Process> procs(2);
+  Process& ctl = procs[0];
+  Process& sim = procs[1];
   ctl = {"controller", {binary_path("ZIMP_CONTROLLER_BIN", kBuiltController, "zimp-controller"), "--config",
-                        sc.controller_config, "--robot", sc.robot_file.name, "--lcm-url", r.lcm_url},
+                        sc.controller_config, "--robot", sc.robot_file.name, "--lcm-url", ""},
          o.out_dir + "/controller.out"};
   if (!sc.gait_config.empty()) {
     ctl.argv.push_back("--gait");
     ctl.argv.push_back(sc.gait_config);
   }
-  sim = {"sim", {binary_path("ZIMP_SIM_BIN", kBuiltSim, "zimp-sim"), "--config", o.scenario_path, "--lcm-url", r.lcm_url},
+  sim = {"sim", {binary_path("ZIMP_SIM_BIN", kBuiltSim, "zimp-sim"), "--config", o.scenario_path, "--lcm-url", ""},
          o.out_dir + "/sim.out"};
+  for (const Process& p : procs) ro.builds.push_back({p.argv[0], ZIMP_PROJECT_VERSION, ZIMP_GIT_COMMIT});
 
   const auto wall_start = Clock::now();
+  recorder::Recorder rec(ro);
+  rec.start();  // subscribes and writes ZIMP_SESSION first
+  r.lcm_url = rec.lcm_url();
+  ctl.argv[6] = r.lcm_url;  // the "--lcm-url" values, known once the recorder has opened it
+  sim.argv[4] = r.lcm_url;
   auto cleanup = [&] {
     for (auto it = procs.rbegin(); it != procs.rend(); ++it) stop(*it);
   };
   try {
-    start(rec);
     start(ctl);
     std::this_thread::sleep_for(std::chrono::duration<double>(kStartupPause));
-    for (Process* p : {&rec, &ctl}) {
-      if (wait_for(*p, 0.0)) throw std::runtime_error(p->name + ": exited at start with code " + std::to_string(p->exit_code) + " (see " + p->output + ")");
-    }
-    {
-      lcm::LCM lcm(r.lcm_url);
-      if (!lcm.good()) throw std::runtime_error("LCM URL '" + r.lcm_url + "': cannot open");
-      const session_t s = session_message(sc, session_id, procs);
-      lcm.publish(channel::kSession, &s);
+    if (wait_for(ctl, 0.0)) {
+      throw std::runtime_error("controller: exited at start with code " + std::to_string(ctl.exit_code) + " (see " +
+                               ctl.output + ")");
     }
     start(sim);
     // Lockstep runs as fast as the machine allows; realtime takes the scenario's duration.
@@ -234,24 +209,32 @@ SessionResult run_session(const SessionOptions& o) {
     std::this_thread::sleep_for(std::chrono::duration<double>(kDrainPause));
   } catch (...) {
     cleanup();
+    rec.stop();
     throw;
   }
   cleanup();
+  const nlohmann::json recorder_manifest = rec.stop();
+  const recorder::RecorderStatus status = rec.status();
   r.wall_time_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
   if (sim.exit_code != 0) {
     throw std::runtime_error("sim: exited with code " + std::to_string(sim.exit_code) + " (see " + sim.output + ")");
   }
   summarize(r.log_path, r);
+  r.recorder_drops = static_cast<long>(status.drops);
+  r.recorder_gaps = static_cast<long>(status.gaps);
 
-  nlohmann::json manifest = {
-      {"session_id", session_id},
+  // The runner's own record beside the recorder's manifest: how the session was run.
+  nlohmann::json run = {
+      {"session_id", ro.session_id},
       {"scenario", o.scenario_path},
       {"log", r.log_path},
-      {"log_sha256", recorder::sha256_file(r.log_path)},
+      {"manifest", r.manifest_path},
       {"terrain_octree", terrain_path},
       {"lcm_url", r.lcm_url},
       {"timing", to_string(sc.timing)},
       {"recorder", r.recorder},
+      {"recorder_drops", r.recorder_drops},
+      {"recorder_gaps", r.recorder_gaps},
       {"controller", r.controller},
       {"observer", "none (zimp-observer has not landed)"},
       {"fell", r.fell},
@@ -261,8 +244,9 @@ SessionResult run_session(const SessionOptions& o) {
       {"commands_rejected", r.commands_rejected}};
   nlohmann::json processes = nlohmann::json::array();
   for (const Process& p : procs) processes.push_back({{"name", p.name}, {"argv", p.argv}, {"exit_code", p.exit_code}, {"output", p.output}});
-  manifest["processes"] = processes;
-  std::ofstream(r.manifest_path) << manifest.dump(2) << "\n";
+  run["processes"] = processes;
+  (void)recorder_manifest;  // written by the recorder beside the log
+  std::ofstream(fs::path(o.out_dir) / "session.json") << run.dump(2) << "\n";
   return r;
 }
 

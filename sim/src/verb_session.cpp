@@ -35,7 +35,9 @@ int run_session_verb(const SessionVerbOptions& opt) {
                      {"lcm_url", r.lcm_url},
                      {"controller", r.controller},
                      {"recorder", r.recorder},
-                     {"commands_rejected", r.commands_rejected}});
+                     {"commands_rejected", r.commands_rejected},
+                     {"recorder_drops", r.recorder_drops},
+                     {"recorder_gaps", r.recorder_gaps}});
   } else {
     std::cout << "session: " << r.sim_time_s << " s of sim in " << r.wall_time_s << " s" << (r.fell ? ", FELL" : "")
               << ", mean forward speed " << r.mean_forward_speed_mps << " m/s\n  log " << r.log_path << "\n  manifest "

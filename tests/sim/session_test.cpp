@@ -32,7 +32,8 @@ struct Message {
 };
 
 // Every message except LCM's own self-test; ZIMP_SESSION without its session id (it names the
-// output folder, so two sessions differ there by design).
+// output folder, so two sessions differ there by design) and its utime (the recorder writes the
+// event and stamps it with its wall clock, like a receive timestamp).
 std::vector<Message> messages(const std::string& log) {
   recorder::LogReader reader(log);
   std::vector<Message> out;
@@ -43,6 +44,7 @@ std::vector<Message> messages(const std::string& log) {
       session_t s;
       s.decode(ev->data, 0, static_cast<int>(ev->size));
       s.session_id.clear();
+      s.utime = 0;
       bytes.assign(static_cast<std::size_t>(s.getEncodedSize()), '\0');
       s.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
     }
@@ -83,7 +85,8 @@ TEST(Session, TwoLockstepRunsAtOnceGiveIdenticalLogs) {
   EXPECT_EQ(states, 1501u);  // 3 s at 500 Hz and the initial state
   EXPECT_EQ(commands, 1501u);
   EXPECT_GE(events, 6u);  // three pulses, each start and end
-  EXPECT_TRUE(fs::exists(dir + "/a/manifest.json"));
+  EXPECT_TRUE(fs::exists(a["manifest"].get<std::string>()));
+  EXPECT_TRUE(fs::exists(dir + "/a/session.json"));
   EXPECT_TRUE(fs::exists(dir + "/a/terrain.bt"));
 }
 
