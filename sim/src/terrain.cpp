@@ -139,19 +139,31 @@ octomap::OcTree make_tree(const HeightMap& map, double resolution, double flat_h
   tree.updateInnerOccupancy();
   return tree;
 }
+// The .bt format as octomap::OcTree::writeBinary writes it (header lines, then the nodes), done
+// here because Debian's OctoMap reports progress on stderr from inside writeBinary.
+void write_bt(octomap::OcTree& tree, std::ostream& s) {
+  tree.toMaxLikelihood();
+  tree.prune();
+  s << "# Octomap OcTree binary file\n# (feel free to add / change comments, but leave the first line as it is!)\n#\n"
+    << "id " << tree.getTreeType() << "\nsize " << tree.size() << "\nres " << tree.getResolution() << "\ndata\n";
+  if (tree.getRoot() != nullptr) tree.writeBinaryNode(s, tree.getRoot());
+}
+
 }  // namespace
 
 std::vector<std::uint8_t> terrain_octree_bytes(const HeightMap& map, double resolution, double flat_half_size) {
   octomap::OcTree tree = make_tree(map, resolution, flat_half_size);
   std::stringstream out;
-  tree.writeBinary(out);
+  write_bt(tree, out);
   const std::string bytes = out.str();
   return std::vector<std::uint8_t>(bytes.begin(), bytes.end());
 }
 
 void write_terrain_octree(const HeightMap& map, double resolution, double flat_half_size, const std::string& path) {
   octomap::OcTree tree = make_tree(map, resolution, flat_half_size);
-  if (!tree.writeBinary(path)) throw std::runtime_error(path + ": cannot write the terrain octree");
+  std::ofstream out(path, std::ios::binary);
+  write_bt(tree, out);
+  if (!out.flush()) throw std::runtime_error(path + ": cannot write the terrain octree");
 }
 
 std::string describe(const TerrainSpec& s) {

@@ -5,5 +5,5 @@ zimp_add_test(sim_scenario_test SOURCES scenario_test.cpp LIBS zimp_sim ${OCTOMA
 target_include_directories(sim_scenario_test SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 zimp_add_test(sim_node_test SOURCES sim_node_test.cpp LIBS zimp_sim LABELS sim)
 zimp_add_test(sim_session_test SOURCES session_test.cpp LIBS zimp_recorder nlohmann_json::nlohmann_json LABELS sim)
-target_compile_definitions(sim_session_test PRIVATE ZIMP_BINARY="$<TARGET_FILE:zimp>")
+target_compile_definitions(sim_session_test PRIVATE ZIMP_BINARY="$<TARGET_FILE:zimp>" ZIMP_SIM_BINARY="$<TARGET_FILE:zimp-sim>")
 add_dependencies(sim_session_test zimp zimp-sim zimp-controller)

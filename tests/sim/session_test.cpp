@@ -110,3 +110,46 @@ TEST(Session, BadScenariosExitTwoNamingTheField) {
 
 }  // namespace
 }  // namespace zimp::test
+
+namespace zimp::test {
+namespace {
+
+TEST(SimCli, NodeHelpAndBadArmExitTwo) {
+  const std::string sim = ZIMP_SIM_BINARY;
+  const CommandResult help = run_command(sim + " --help");
+  EXPECT_EQ(help.exit_code, 0);
+  EXPECT_NE(help.out.find("--lcm-url"), std::string::npos);
+  // An arm with negative stiffness: the arm file's field, exit 2, one line.
+  const std::string dir = scratch_dir("sim_bad_arm");
+  std::string arm = slurp(kConfigs + "/arm.yaml");
+  arm.replace(arm.find("stiffness: [5.0, 15.0, 5.0]"), 27, "stiffness: [5.0, -15.0, 5.0]");
+  std::ofstream(dir + "/arm.yaml") << arm;
+  std::ofstream(dir + "/s.yaml") << "scenario:\n  name: bad\n  robot: " << kConfigs << "/aliengo.yaml\n  arm: arm.yaml\n  controller: "
+                                 << kConfigs << "/controller.yaml\n  payload: 2.5\n  regime: cd\n  duration: 1\n";
+  for (const std::string& cmd : {sim + " --config " + dir + "/s.yaml", std::string(ZIMP_BINARY) + " session --scenario " + dir +
+                                                                           "/s.yaml --out " + dir + "/out --json"}) {
+    const CommandResult r = run_command(cmd);
+    EXPECT_EQ(r.exit_code, 2) << cmd;
+    EXPECT_NE(r.err.find("arm.spring_sets[0].stiffness"), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_TRUE(r.out.empty());
+  }
+}
+
+TEST(SimCli, TfValidatePrintsOneJsonDocument) {
+  const std::string dir = scratch_dir("tf_validate_cli");
+  const CommandResult r = run_command(std::string(ZIMP_BINARY) + " analyze tf-validate --payload 2.5 --regime cd --sweep-seconds 6 --out " +
+                                      dir + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(j["match_percent"].is_number());
+  EXPECT_EQ(j["bands"].size(), 10u);
+  EXPECT_DOUBLE_EQ(j["paper_match_percent"].get<double>(), 75.0);
+  EXPECT_TRUE(fs::exists(dir + "/tf_validate.png"));
+  const CommandResult bad = run_command(std::string(ZIMP_BINARY) + " analyze tf-validate --payload 2.5 --regime xd --json");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("--regime"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace zimp::test
