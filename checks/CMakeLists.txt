@@ -1,8 +1,10 @@
-# checks/: invariants over session logs, verdicts, reports, campaigns (README.md).
+# checks/: invariants over session logs, verdicts, reports, campaigns, catalog (README.md).
+find_package(SQLite3 REQUIRED)
 add_library(zimp_checks
   src/campaign_aggregate.cpp
   src/campaign_file.cpp
   src/campaign_runner.cpp
+  src/catalog.cpp
   src/log_check.cpp
   src/log_events.cpp
   src/log_spectrum.cpp
@@ -14,10 +16,10 @@ add_library(zimp_checks
   src/thresholds.cpp
   src/verdict.cpp)
 target_include_directories(zimp_checks PUBLIC include)
-target_link_libraries(zimp_checks PUBLIC zimp_core zimp_cli_support zimp_lcmtypes zimp_recorder PRIVATE yaml-cpp::yaml-cpp Threads::Threads)
+target_link_libraries(zimp_checks PUBLIC zimp_core zimp_cli_support zimp_lcmtypes zimp_recorder PRIVATE yaml-cpp::yaml-cpp Threads::Threads SQLite::SQLite3)
 zimp_defaults(zimp_checks)
 
-add_library(zimp_checks_verbs src/verbs.cpp src/verb_campaign.cpp src/verb_check.cpp src/verb_fft.cpp)
+add_library(zimp_checks_verbs src/verbs.cpp src/verb_campaign.cpp src/verb_catalog.cpp src/verb_check.cpp src/verb_fft.cpp)
 target_link_libraries(zimp_checks_verbs PUBLIC zimp_checks zimp_cli_support)
 zimp_defaults(zimp_checks_verbs)
 

@@ -5,5 +5,6 @@
 namespace zimp::checks {
 void register_check(CLI::App& app, cli::VerbResult& result);
 void register_campaign(CLI::App& app, cli::VerbResult& result);
+void register_catalog(CLI::App& app, cli::VerbResult& result);
 void register_analyze_fft(CLI::App& analyze, cli::VerbResult& result);
 }  // namespace zimp::checks

@@ -112,6 +112,46 @@ TEST(Campaign, RunsInParallelAggregatesAndResumes) {
   EXPECT_NE(r.err.find("8/8 sessions"), std::string::npos) << r.err;  // the progress line
 }
 
+TEST(Catalog, IndexesAFolderOfLogsIncrementallyAndAnswersQueries) {
+  const std::string dir = test::scratch_dir("catalog");
+  const std::string session = " --session-command '" + kFake + " --scenario {scenario} --out {out}'";
+  ASSERT_EQ(run_command(kZimp + " campaign " + write_campaign(dir) + " --out " + dir + "/logs" + session).exit_code, 0);
+  // A log with no verdict beside it is checked by the catalog itself.
+  fs::create_directories(dir + "/logs/loose");
+  const std::string loose = dir + "/logs/runs/regime-ud_payload-5_seed-1/scenario.yaml";
+  ASSERT_EQ(run_command(kFake + " --scenario " + loose + " --out " + dir + "/logs/loose").exit_code, 0);
+
+  auto r = run_command(kZimp + " catalog " + dir + "/logs --json --query "
+                       "\"SELECT regime, payload_kg, COUNT(*) AS n, SUM(pass) AS passed FROM sessions WHERE regime IS NOT NULL GROUP BY regime, payload_kg ORDER BY regime, payload_kg\"");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["logs"], 9);
+  EXPECT_EQ(j["indexed"], 9);
+  ASSERT_EQ(j["rows"].size(), 4u);
+  EXPECT_EQ(j["rows"][0]["regime"], "cd");
+  EXPECT_EQ(j["rows"][0]["n"], 2);
+  EXPECT_EQ(j["rows"][0]["passed"], 2);
+  EXPECT_EQ(j["rows"][3]["regime"], "ud");
+  EXPECT_DOUBLE_EQ(j["rows"][3]["payload_kg"].get<double>(), 5.0);
+  EXPECT_EQ(j["rows"][3]["n"], 2);
+  // The loose log has no scenario beside it (its regime is unknown) but was checked.
+  r = run_command(kZimp + " catalog " + dir + "/logs --json --query \"SELECT pass, violation_percent FROM sessions WHERE path LIKE 'loose/%'\"");
+  j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["rows"].size(), 1u);
+  EXPECT_EQ(j["rows"][0]["pass"], 0);
+  EXPECT_DOUBLE_EQ(j["rows"][0]["violation_percent"].get<double>(), 42.5);
+  // Second time: nothing re-read.
+  r = run_command(kZimp + " catalog " + dir + "/logs --json --query \"SELECT COUNT(*) AS n FROM sessions WHERE error IS NULL\"");
+  j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["logs"], 9);
+  EXPECT_EQ(j["indexed"], 0);
+  EXPECT_EQ(j["unchanged"], 9);
+  EXPECT_EQ(j["rows"][0]["n"], 9);
+  r = run_command(kZimp + " catalog " + dir + "/logs --query \"SELEC nonsense\"");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("catalog.sqlite: query"), std::string::npos) << r.err;
+}
+
 TEST(Campaign, AFailingSessionIsReportedAndTheRestAggregated) {
   const std::string dir = test::scratch_dir("campaign_fail");
   const auto r = run_command("FAKE_SESSION_FAIL_PAYLOAD=5 " + kZimp + " campaign " + write_campaign(dir) + " --jobs 2 --out " + dir +
