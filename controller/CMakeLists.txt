@@ -12,9 +12,11 @@ add_library(zimp_controller
   src/srbd_mpc.cpp
   src/step.cpp
   src/swing.cpp
+  src/terrain_map.cpp
   src/walk_control.cpp)
 target_include_directories(zimp_controller PUBLIC include)
-target_link_libraries(zimp_controller PUBLIC zimp_core zimp_lcmtypes PRIVATE PkgConfig::IPOPT)
+target_link_libraries(zimp_controller PUBLIC zimp_core zimp_lcmtypes PRIVATE PkgConfig::IPOPT ${OCTOMAP_LIBRARIES})
+target_include_directories(zimp_controller SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 zimp_defaults(zimp_controller)
 
 # Reading config files (the shell's side; step() does no I/O).

@@ -31,6 +31,7 @@ class ControllerNode {
     lcm_.subscribe(zimp::channel::kWrench, &ControllerNode::keep<zimp::wrench_t, &ControllerNode::wrench_>, this);
     lcm_.subscribe(zimp::channel::kSimTruth, &ControllerNode::keep<zimp::sim_truth_t, &ControllerNode::truth_>, this);
     lcm_.subscribe(zimp::channel::kTeleop, &ControllerNode::keep<zimp::teleop_t, &ControllerNode::teleop_>, this);
+    lcm_.subscribe(zimp::channel::kTerrain, &ControllerNode::keep<zimp::terrain_t, &ControllerNode::terrain_>, this);
   }
 
  private:
@@ -45,7 +46,7 @@ class ControllerNode {
   }
 
   void on_state(const lcm::ReceiveBuffer*, const std::string&, const zimp::aliengo_state_t* msg) {
-    const zimp::controller::ControllerInputs in{msg, ptr(arm_), ptr(wrench_), ptr(truth_), ptr(teleop_)};
+    const zimp::controller::ControllerInputs in{msg, ptr(arm_), ptr(wrench_), ptr(truth_), ptr(teleop_), ptr(terrain_)};
     const auto t0 = std::chrono::steady_clock::now();
     zimp::controller::ControllerOutputs out = zimp::controller::step(params_, state_, in, solver_);
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -66,6 +67,7 @@ class ControllerNode {
   std::optional<zimp::wrench_t> wrench_;
   std::optional<zimp::sim_truth_t> truth_;
   std::optional<zimp::teleop_t> teleop_;
+  std::optional<zimp::terrain_t> terrain_;
 };
 
 }  // namespace

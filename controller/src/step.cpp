@@ -127,6 +127,17 @@ ControllerOutputs step(const ControllerParams& p, ControllerState& state, const 
     state.ground_height = ground_estimate(p.robot, body, {true, true, true, true});
   }
   if (in.teleop != nullptr) refs.push_back(ref(channel::kTeleop, in.teleop->seq, in.teleop->utime));
+  if (in.terrain != nullptr && in.terrain->seq != state.last_terrain_seq) {
+    state.last_terrain_seq = in.terrain->seq;
+    std::string error;
+    if (auto map = TerrainMap::from_message(*in.terrain, error)) {
+      state.terrain = std::move(map);
+      state.terrain_ref = ref(channel::kTerrain, in.terrain->seq, in.terrain->utime);
+    } else {
+      out.events.push_back(make_event(state.event_seq++, s.utime, "terrain_rejected", error, {state_ref(s)}));
+    }
+  }
+  if (state.terrain) refs.push_back(state.terrain_ref);
 
   if (state.mode != Mode::Damping) {
     if (auto fall = check_fall(p.safety, body.position.z() - state.ground_height, body.rpy.x(), body.rpy.y())) {

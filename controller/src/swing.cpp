@@ -14,13 +14,14 @@ Vec3 nominal_foot_base(const ControllerParams& p, Leg leg) {
 }
 
 Vec3 plan_foothold(const ControllerParams& p, Leg leg, const Vec3& base_at_touchdown, double yaw, const Vec2& v_des,
-                   const Vec2& v_measured, double ground_z) {
+                   const Vec2& v_measured, double ground_z, const TerrainMap* terrain) {
   const Vec3 nominal = nominal_foot_base(p, leg);
   const Eigen::Rotation2Dd rz(yaw);
   const Vec2 hip_xy = base_at_touchdown.head<2>() + rz * nominal.head<2>();
   const double stance_time = p.gait.duty_factor / p.gait.step_frequency_hz;
   const Vec2 xy = hip_xy + 0.5 * stance_time * v_des + p.swing.foothold_velocity_gain * (v_measured - v_des);
-  return {xy.x(), xy.y(), ground_z + p.robot.foot_radius};
+  const double ground = terrain != nullptr ? terrain->height_at(xy.x(), xy.y()).value_or(ground_z) : ground_z;
+  return {xy.x(), xy.y(), ground + p.robot.foot_radius};
 }
 
 SwingPoint swing_point(const Vec3& liftoff, const Vec3& foothold, double apex, double touchdown_depth, double phase,

@@ -58,6 +58,8 @@ Vec3 unswayed_base(const ControllerParams& p, const WalkState& w) {
   return {w.reference_position.x() - offset.x(), w.reference_position.y() - offset.y(), 0.0};
 }
 
+const TerrainMap* terrain(const ControllerState& state) { return state.terrain ? &*state.terrain : nullptr; }
+
 struct Horizon {
   std::vector<SrbdStage> stages;
 };
@@ -95,7 +97,7 @@ Horizon plan_horizon(const ControllerParams& p, const ControllerState& state, co
         const Vec2 v = world_velocity(w.velocity_command, yaw_td);
         Vec3 base_td = unswayed_base(p, w);
         base_td.head<2>() += world_velocity(w.velocity_command, yaw0) * (t_td - t);
-        feet[idx(i)] = plan_foothold(p, static_cast<Leg>(i), base_td, yaw_td, v, v, state.ground_height);
+        feet[idx(i)] = plan_foothold(p, static_cast<Leg>(i), base_td, yaw_td, v, v, state.ground_height, terrain(state));
       }
     }
     st.feet = feet;
@@ -317,7 +319,7 @@ void walk_tick(const ControllerParams& p, ControllerState& state, const BodyStat
       leg.swinging = true;
       leg.liftoff = body.foot_world[idx(i)];
       leg.foothold = plan_foothold(p, static_cast<Leg>(i), base_td, yaw_td, world_velocity(w.velocity_command, yaw_td),
-                                   body.velocity.head<2>(), state.ground_height);
+                                   body.velocity.head<2>(), state.ground_height, terrain(state));
     } else {
       leg.swinging = false;
     }

@@ -11,6 +11,7 @@
 #include "zimp/arm_state_t.hpp"
 #include "zimp/controller/controller_params.hpp"
 #include "zimp/controller/safety.hpp"
+#include "zimp/controller/terrain_map.hpp"
 #include "zimp/controller/walk.hpp"
 #include "zimp/event_t.hpp"
 #include "zimp/gait_t.hpp"
@@ -30,6 +31,7 @@ struct ControllerInputs {
   const wrench_t* wrench = nullptr;
   const sim_truth_t* truth = nullptr;
   const teleop_t* teleop = nullptr;
+  const terrain_t* terrain = nullptr;
 };
 
 enum class Mode { Stand, Walk, Hold, Damping };
@@ -45,6 +47,9 @@ struct ControllerState {
   int64_t last_teleop_seq = -1;
   bool autostart_done = false;
   WalkState walk;
+  std::optional<TerrainMap> terrain;  // from the last accepted ZIMP_TERRAIN
+  input_ref_t terrain_ref;             // which one (channel empty: none)
+  int64_t last_terrain_seq = -1;
   // Per-channel publish counters.
   int64_t command_seq = 0, plan_seq = 0, gait_seq = 0, event_seq = 0;
 };

@@ -2,6 +2,7 @@
 // Footholds and swing-foot trajectories (world frame, foot centres).
 
 #include "zimp/controller/controller_params.hpp"
+#include "zimp/controller/terrain_map.hpp"
 
 namespace zimp::controller {
 
@@ -10,10 +11,10 @@ namespace zimp::controller {
 Vec3 nominal_foot_base(const ControllerParams& p, Leg leg);
 
 // Raibert-style foothold for a touchdown with the base at `base_xy_at_touchdown` and heading `yaw`:
-// nominal foot + v_des T_stance / 2 + k (v - v_des), on the ground at `ground_z` (+ foot radius).
-// Velocities are world-frame xy.
+// nominal foot + v_des T_stance / 2 + k (v - v_des), on the ground (+ foot radius): the terrain
+// map's height there when there is a map covering it, else `ground_z`. Velocities are world xy.
 Vec3 plan_foothold(const ControllerParams& p, Leg leg, const Vec3& base_at_touchdown, double yaw, const Vec2& v_des,
-                   const Vec2& v_measured, double ground_z);
+                   const Vec2& v_measured, double ground_z, const TerrainMap* terrain = nullptr);
 
 struct SwingPoint {
   Vec3 position = Vec3::Zero();
