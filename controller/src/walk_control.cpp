@@ -50,12 +50,21 @@ Vec2 com_for_cop(const ControllerParams& p, const Disturbance& d, const Vec2& co
   return cop - Vec2(dx, dy);
 }
 
-// Where the base would be without the sway: the position reference (which integrates the
-// commanded velocity) less the CoM offset. Footholds are placed from it, not from the swayed
-// body, or each step would ratchet the feet ahead of a body that keeps shifting back over them.
-Vec3 unswayed_base(const ControllerParams& p, const WalkState& w) {
+// Where the static ZMP sits relative to the CoM under gravity and the disturbance (the arm and
+// payload pull it forward, 8 cm with 2 kg).
+Vec2 static_zmp_offset(const ControllerParams& p, const Disturbance& d) {
+  return -(com_for_cop(p, d, Vec2::Zero(), p.mpc.base_height + p.mpc.com_offset.z()));
+}
+
+// The base position footholds are placed from: the position reference (which integrates the
+// commanded velocity, without the sway) less the CoM offset, moved by a share of the static ZMP
+// offset so that the feet surround the ZMP rather than the trunk (the front legs would otherwise
+// carry the payload alone). Not the swayed body: each step would ratchet the feet ahead of a body
+// that keeps shifting back over them.
+Vec3 foothold_base(const ControllerParams& p, const WalkState& w, const Disturbance& d) {
   const Vec2 offset = Eigen::Rotation2Dd(w.reference_position.z()) * p.mpc.com_offset.head<2>();
-  return {w.reference_position.x() - offset.x(), w.reference_position.y() - offset.y(), 0.0};
+  const Vec2 xy = w.reference_position.head<2>() - offset + p.swing.foothold_zmp_shift * static_zmp_offset(p, d);
+  return {xy.x(), xy.y(), 0.0};
 }
 
 const TerrainMap* terrain(const ControllerState& state) { return state.terrain ? &*state.terrain : nullptr; }
@@ -95,7 +104,7 @@ Horizon plan_horizon(const ControllerParams& p, const ControllerState& state, co
         const double t_td = lt.swing_start + lt.swing_duration;
         const double yaw_td = yaw0 + w.velocity_command.z() * (t_td - t);
         const Vec2 v = world_velocity(w.velocity_command, yaw_td);
-        Vec3 base_td = unswayed_base(p, w);
+        Vec3 base_td = foothold_base(p, w, d);
         base_td.head<2>() += world_velocity(w.velocity_command, yaw0) * (t_td - t);
         feet[idx(i)] = plan_foothold(p, static_cast<Leg>(i), base_td, yaw_td, v, v, state.ground_height, terrain(state));
       }
@@ -119,7 +128,12 @@ Horizon plan_horizon(const ControllerParams& p, const ControllerState& state, co
     if (!poly.vertices.empty() && p.mpc.sway_gain > 0) {
       const double h_com = z_ref - state.ground_height;
       const Vec2 static_cop = xy - (com_for_cop(p, d, xy, h_com) - xy);
-      target = p.mpc.sway_gain * (into_polygon(poly, static_cop, p.mpc.zmp_margin + 0.01) - static_cop);
+      // Toward the support's centroid (sway_centering shares the load between the feet), then at
+      // least margin + 1 cm inside it.
+      Vec2 centroid = Vec2::Zero();
+      for (const Vec2& v : poly.vertices) centroid += v / static_cast<double>(poly.vertices.size());
+      const Vec2 aim = static_cop + p.mpc.sway_centering * (centroid - static_cop);
+      target = p.mpc.sway_gain * (into_polygon(poly, aim, p.mpc.zmp_margin + 0.01) - static_cop);
     }
     // The sway moves from where the body is now toward each node's target with a first-order
     // lag: a smooth reference instead of steps at every change of support.
@@ -303,6 +317,9 @@ void walk_tick(const ControllerParams& p, ControllerState& state, const BodyStat
     w.reference_position.head<2>() = x_now.position.head<2>() + lead * (p.mpc.max_position_lead / lead.norm());
   }
 
+  input_ref_t wrench_used;
+  const Disturbance d = disturbance_from(p, body, in, wrench_used);
+
   // Gait: lift-offs and touchdowns.
   const Contacts contact = contacts_at(p.gait, w.clock, t);
   bool changed = false;
@@ -314,7 +331,7 @@ void walk_tick(const ControllerParams& p, ControllerState& state, const BodyStat
       const LegTiming lt = leg_timing(p.gait, w.clock, static_cast<Leg>(i), t);
       const double remaining = lt.swing_duration * (1 - lt.swing_phase);
       const double yaw_td = w.reference_position.z() + w.velocity_command.z() * remaining;
-      Vec3 base_td = unswayed_base(p, w);
+      Vec3 base_td = foothold_base(p, w, d);
       base_td.head<2>() += world_velocity(w.velocity_command, w.reference_position.z()) * remaining;
       leg.swinging = true;
       leg.liftoff = body.foot_world[idx(i)];
@@ -328,8 +345,6 @@ void walk_tick(const ControllerParams& p, ControllerState& state, const BodyStat
   w.contacts = contact;
 
   // The MPC at its rate, and at every contact change (so no plan assumes a foot that lifted).
-  input_ref_t wrench_used;
-  const Disturbance d = disturbance_from(p, body, in, wrench_used);
   if (!wrench_used.channel.empty()) refs.push_back(wrench_used);
   if (in.arm != nullptr) refs.push_back(ref(channel::kArmState, in.arm->seq, in.arm->utime));
   if (changed || w.force_solve || w.ticks_since_solve + 1 >= p.mpc.update_every || !w.plan.valid) {

@@ -31,6 +31,7 @@ controller:
     foothold_velocity_gain: 0.05 # Raibert k in p = hip + v_des T_stance/2 + k (v - v_des)
     foothold_lateral_offset: 0.0 # m outward from the hip
     touchdown_depth: 0.005       # m below the ground at the end of the swing
+    foothold_zmp_shift: 0.5      # 0..1: footholds move by this share of the arm's static ZMP offset
 
   stance:                        # joint PD on top of tau = -J^T f
     kp: [0, 0, 0]
@@ -52,6 +53,7 @@ controller:
     sway_gain: 1.0               # 0..1: how far the reference moves the static ZMP into the coming support
     sway_lead_s: 0.3             # s: that support is the feet that stay down this long
     sway_time_constant_s: 0.15   # s: first-order lag of the sway reference along the horizon
+    sway_centering: 0.5          # 0..1: aim the static ZMP this far toward the support's centroid (load sharing)
     weights:
       rpy: [300, 300, 50]
       position: [200, 200, 1000]

@@ -45,6 +45,7 @@ struct SwingParams {
   JointGains gains{Vec3(60, 60, 60), Vec3(2, 2, 2)};
   double foothold_velocity_gain = 0.05;  // Raibert term k (v - v_des), s
   double foothold_lateral_offset = 0.0;  // m, outward from the hip, widens the support polygon
+  double foothold_zmp_shift = 0.5;       // 0..1: share of the static ZMP offset the footholds move by
   double touchdown_depth = 0.005;        // m below the ground at the end of swing, for a firm contact
 };
 
@@ -73,7 +74,8 @@ struct MpcParams {
   double max_position_lead = 0.1;  // m: the position reference never runs further ahead than this
   double sway_gain = 1.0;      // 0..1: how far the position reference moves the static ZMP into the support
   double sway_time_constant_s = 0.15;  // s: lag of the sway reference along the horizon
-  double sway_lead_s = 0.3;    // s: sway into the support of the feet that stay down this long
+  double sway_lead_s = 0.3;
+  double sway_centering = 0.5;  // 0..1: how far the static ZMP is aimed from where it is toward the support's centroid    // s: sway into the support of the feet that stay down this long
 };
 
 struct ControllerParams {
