@@ -173,8 +173,8 @@ bool sim_node_accept_command(const SimNode& node, SimNodeState& s, const aliengo
       why << "q_des[" << i << "] outside the joint range";
     } else if (c.kd[i] > 0 && std::abs(c.dq_des[i]) > r.velocity_limit[j]) {
       why << "dq_des[" << i << "] above the velocity limit";
-    } else if (std::abs(c.tau_ff[i]) > r.torque_limit[j]) {
-      why << "tau_ff[" << i << "] beyond the torque limit";
+    } else if (std::abs(c.tau_ff[i]) > kMaxFeedForwardOverLimit * r.torque_limit[j]) {
+      why << "tau_ff[" << i << "] beyond " << kMaxFeedForwardOverLimit << " x the torque limit";
     }
   }
   if (why.tellp() > 0) {

@@ -68,7 +68,7 @@ TEST(SimNode, BadCommandsAreRejectedCountedAndNeverApplied) {
   aliengo_command_t q_cmd = standing_command(node, s);
   q_cmd.q_des[2] = 0.5;  // calf range is -2.775 .. -0.646
   aliengo_command_t tau_cmd = standing_command(node, s);
-  tau_cmd.tau_ff[1] = 500.0;
+  tau_cmd.tau_ff[1] = 500.0;  // a limit of 35 N m: far beyond what the motor can give
   for (const aliengo_command_t& bad : {nan_cmd, kp_cmd, q_cmd, tau_cmd}) {
     EXPECT_FALSE(sim_node_accept_command(node, s, bad, events));
   }
@@ -83,6 +83,11 @@ TEST(SimNode, BadCommandsAreRejectedCountedAndNeverApplied) {
   EXPECT_DOUBLE_EQ(events[3].value, 4.0);
   EXPECT_EQ(s.applied.tau_ff, good.tau_ff);  // the good command stays in force
   EXPECT_EQ(s.applied.kp, good.kp);
+  // A feed-forward somewhat above the limit is applied, and the motor saturates (as on the robot).
+  aliengo_command_t saturating = standing_command(node, s);
+  saturating.tau_ff[2] = 50.0;  // calf limit 44.4
+  EXPECT_TRUE(sim_node_accept_command(node, s, saturating, events));
+  EXPECT_DOUBLE_EQ(low_level_torque(node.plant, s.applied, s.applied.q_des, LegVector{})[2], 44.4);
   // Damping commands (kp = 0) may leave q_des anywhere.
   aliengo_command_t damping = standing_command(node, s);
   for (std::size_t i = 0; i < kNumLegJoints; ++i) damping.kp[i] = damping.q_des[i] = damping.tau_ff[i] = 0.0;

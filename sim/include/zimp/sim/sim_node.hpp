@@ -62,9 +62,12 @@ SimOutputs sim_node_observe(const SimNode& node, SimNodeState& state);
 // Rejects (and counts, with a ZIMP_EVENT `command_rejected` in `events`) a command with a
 // non-finite value, a gain outside [0, kMaxKp] / [0, kMaxKd], a position target outside the
 // joint range or a velocity target above the limit where its gain is on, or a feed-forward beyond
-// the motor's torque limit. A rejected command is never applied: the previous one stays.
+// kMaxFeedForwardOverLimit x the motor's torque limit (a value no controller means). A rejected
+// command is never applied: the previous one stays. Within that, the motor saturates as the
+// robot's does: the total torque is clamped to the limit.
 inline constexpr double kMaxKp = 1000.0;  // N m/rad
 inline constexpr double kMaxKd = 100.0;   // N m s/rad
+inline constexpr double kMaxFeedForwardOverLimit = 2.0;
 bool sim_node_accept_command(const SimNode& node, SimNodeState& state, const aliengo_command_t& command,
                              std::vector<event_t>& events);
 
