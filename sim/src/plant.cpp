@@ -56,6 +56,9 @@ void observe(const Plant& plant, PlantState& s, double dt, bool first) {
   const Vec3 v = to_vec3(d->subtree_linvel);  // world body: the whole system
   s.com_acceleration = first ? Vec3::Zero() : Vec3((v - s.com_velocity) / dt);
   s.com_velocity = v;
+  const Vec3 l = to_vec3(d->subtree_angmom);
+  s.angular_momentum_rate = first ? Vec3::Zero() : Vec3((l - s.angular_momentum) / dt);
+  s.angular_momentum = l;
   const Vec3 vb = base_linear_velocity(plant, s);
   s.base_acceleration = first ? Vec3::Zero() : Vec3((vb - s.base_velocity) / dt);
   s.base_velocity = vb;

@@ -2,6 +2,8 @@
 // core/zmp.hpp against the centre of pressure of MuJoCo's foot contacts (the sign conventions).
 #include <gtest/gtest.h>
 
+#include <iostream>
+
 #include "sim_fixtures.hpp"
 #include "zimp/core/arm_model.hpp"
 #include "zimp/core/leg_kinematics.hpp"
@@ -129,6 +131,32 @@ TEST(ZmpAgainstContacts, StandingAndUnderSteadyPushes) {
     const double expected = push.norm() * ee_position(plant, p).z() / (plant.total_mass() * kGravity);
     EXPECT_GT(shift.dot(push.head<2>().normalized()), 0.5 * expected) << push.transpose();
   }
+}
+
+// During an impulse the robot is not quasi-static: the ZMP from the CoM motion alone misses the
+// change of angular momentum. With it (moment balance about the CoM: the ZMP moves by
+// (-Ldot_y, Ldot_x) / F_z, F_z the ground's normal force) it matches the contact CoP.
+TEST(ZmpAgainstContacts, DuringAnImpulseWithTheAngularMomentumRate) {
+  const Plant plant(stock_plant_config(2.5));
+  PlantState s = make_state(plant);
+  test::stand(plant, s, 2.0, [](double) { return Vec3::Zero(); });
+  const JointCommand cmd = standing_pd_command(plant);
+  double worst_full = 0.0, worst_com_only = 0.0;
+  for (int k = 0; k < 100; ++k) {  // 0.2 s of 30 N along x, as the paper's pulses
+    step_tick(plant, s, cmd, Vec3(30, 0, 0));
+    if (k < 5) continue;  // the finite differences lag the force's step by a tick or two
+    const Vec2 cop = centre_of_pressure(foot_contacts(plant, s));
+    const Vec2 com_only = zmp_of(plant, s);
+    const double fz = plant.total_mass() * (kGravity + s.com_acceleration.z()) - s.ee_force.z();
+    const Vec2 full = com_only + Vec2(-s.angular_momentum_rate.y(), s.angular_momentum_rate.x()) / fz;
+    worst_full = std::max(worst_full, (full - cop).norm());
+    worst_com_only = std::max(worst_com_only, (com_only - cop).norm());
+  }
+  EXPECT_LT(worst_full, 0.005);
+  RecordProperty("worst_full_mm", std::to_string(1000 * worst_full));
+  RecordProperty("worst_com_only_mm", std::to_string(1000 * worst_com_only));
+  std::cout << "impulse: ZMP with Ldot within " << 1000 * worst_full << " mm of the CoP, without " << 1000 * worst_com_only
+            << " mm\n";
 }
 
 TEST(ZmpAgainstContacts, ContactForcesCarryTheWeight) {

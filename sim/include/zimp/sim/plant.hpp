@@ -74,6 +74,8 @@ struct PlantState {
   Vec3 ee_force = Vec3::Zero();    // disturbance on the end-effector, world, N
   Vec3 com_velocity = Vec3::Zero();
   Vec3 com_acceleration = Vec3::Zero();  // whole system, finite difference over the last tick
+  Vec3 angular_momentum = Vec3::Zero();       // whole system about its CoM, world
+  Vec3 angular_momentum_rate = Vec3::Zero();  // finite difference over the last tick
   Vec3 base_velocity = Vec3::Zero();
   Vec3 base_acceleration = Vec3::Zero();  // base origin, world, finite difference over the last tick
   double time() const { return data->time; }

@@ -17,7 +17,7 @@ struct TerrainSpec {
   double amplitude = 0.0;      // rough: peak height above or below the mean, m
   double wavelength = 0.5;     // rough: spacing of the random control points, m
   double half_size = 6.0;      // the map covers [-half_size, half_size]^2 around the start, m
-  double cell = 0.02;          // grid spacing, m
+  double cell = 0.04;          // grid spacing, m (finer gives more contacts per foot and a slower plant)
   double flat_radius = 0.6;    // rough: blended to flat within this radius of the start (standing up)
   std::string file;            // file: CSV of heights (rows along y, columns along x), m
 };
