@@ -48,8 +48,12 @@ class Shell {
     auto next = clock::now();
     publish(sim_node_observe(node_, state_));
     while (!sim_node_done(node_, state_) && g_stop == 0) {
+      answered_ = false;
       while (lcm_.handleTimeout(0) > 0) {
       }
+      // A tick that starts without the answer to the last state runs on an older command: on
+      // the robot that is a late controller, so it is counted (and said in sim_end).
+      if (!answered_) ++late_ticks_;
       sim_node_advance(node_, state_);
       publish(sim_node_observe(node_, state_));
       next += tick;
@@ -77,13 +81,14 @@ class Shell {
   }
 
   void on_command(const lcm::ReceiveBuffer*, const std::string&, const aliengo_command_t* cmd) {
-    // In lockstep only the answer to the last state counts (its utime is the state's).
+    // In lockstep only the answer to the last state counts (its utime is the state's); in
+    // realtime every command is applied, the last one to arrive wins.
     const bool answers = cmd->utime == sim_utime(state_);
     if (node_.scenario.timing == TimingMode::Lockstep && !answers) return;
     std::vector<event_t> events;
     sim_node_accept_command(node_, state_, *cmd, events);
     for (const event_t& e : events) lcm_.publish(channel::kEvent, &e);
-    answered_ = true;
+    answered_ = answered_ || answers;
   }
 
   void publish(const SimOutputs& out) {
@@ -98,7 +103,9 @@ class Shell {
   int finish() {
     std::ostringstream text;
     text << "sim time " << static_cast<double>(sim_utime(state_)) * 1e-6 << " s, commands accepted "
-         << state_.commands_accepted << ", rejected " << state_.commands_rejected << (state_.fell ? ", fell" : "");
+         << state_.commands_accepted << ", rejected " << state_.commands_rejected;
+    if (node_.scenario.timing == TimingMode::Realtime) text << ", ticks without a fresh command " << late_ticks_;
+    if (state_.fell) text << ", fell";
     event_t e;
     e.utime = sim_utime(state_);
     e.seq = state_.seq_event++;
@@ -115,6 +122,7 @@ class Shell {
   const SimNode& node_;
   SimNodeState state_;
   bool answered_ = false;
+  long late_ticks_ = 0;  // realtime only
 };
 
 }  // namespace
