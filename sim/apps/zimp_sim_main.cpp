@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <csignal>
+#include <fstream>
 #include <iostream>
 #include <thread>
 
@@ -132,7 +133,7 @@ int main(int argc, char** argv) {
       "zimp-sim: the MuJoCo plant of the Aliengo with the passive arm, for one scenario. Publishes ALIENGO_STATE, "
       "ARM_STATE and SIM_TRUTH at 500 Hz (sim time in utime), ZIMP_TERRAIN once, ZIMP_EVENT at disturbance edges, "
       "falls and rejected commands; applies ALIENGO_COMMAND as the Unitree low level does. See sim/README.md."};
-  std::string config_path, url, timing;
+  std::string config_path, url, timing, mjcf_path;
   double lockstep_timeout = 10.0;
   double duration = -1.0;
   app.add_option("--config", config_path, "scenario YAML (datasets/configs/scenarios/)")->required();
@@ -141,6 +142,7 @@ int main(int argc, char** argv) {
   app.add_option("--duration", duration, "seconds of sim time, instead of the scenario's");
   app.add_option("--lockstep-timeout", lockstep_timeout, "wall seconds to wait for a command in lockstep")
       ->capture_default_str();
+  app.add_option("--write-mjcf", mjcf_path, "write the generated MuJoCo model (MJCF) to this file and exit");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -156,6 +158,12 @@ int main(int argc, char** argv) {
     }
     if (duration > 0) scenario.duration = duration;
     const SimNode node(scenario);
+    if (!mjcf_path.empty()) {
+      std::ofstream out(mjcf_path);
+      out << node.plant.mjcf();
+      if (!out.flush()) throw cli::InputError("--write-mjcf '" + mjcf_path + "': cannot write");
+      return cli::kExitOk;
+    }
     lcm::LCM lcm(url);
     if (!lcm.good()) throw cli::InputError("--lcm-url '" + url + "': cannot open LCM");
     std::signal(SIGINT, on_signal);
