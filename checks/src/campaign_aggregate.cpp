@@ -134,10 +134,13 @@ void write_violin(const CampaignFile& c, const std::vector<RunOutcome>& outcomes
         files.push_back(file);
         plots.push_back("'" + file + "' using 1:2 with filledcurves closed lc " + std::to_string(xi + 1));
       }
+      if (plots.empty()) {
+        gp << "set label 1 'no ticks in the window (every session fell first)' at graph 0.5, graph 0.5 center\nset yrange [-0.1:0.1]\n";
+      }
       plots.push_back("0.04 with lines dt 2 lc rgb 'red'");
       gp << "plot ";
       for (std::size_t i = 0; i < plots.size(); ++i) gp << (i ? ", " : "") << plots[i];
-      gp << "\n";
+      gp << "\nunset label 1\nset autoscale y\n";
     }
   }
   gp << "unset multiplot\n";

@@ -64,7 +64,7 @@ RunOutcome run_one(const CampaignFile& campaign, const CampaignRun& run, const C
   r.run = run;
   const std::string dir = o.out_dir + "/runs/" + run.id;
   const std::string verdict_path = dir + "/verdict.json";
-  if (fs::exists(verdict_path)) {
+  if (fs::exists(verdict_path) && !o.recheck) {
     r.reused = true;
     try {
       r.verdict = nlohmann::json::parse(cli::read_text_file(verdict_path));
@@ -75,18 +75,27 @@ RunOutcome run_one(const CampaignFile& campaign, const CampaignRun& run, const C
       r.reused = false;  // unreadable: run it again
     }
   }
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  cli::write_text_file(dir + "/scenario.yaml", run.scenario_yaml);
-  std::string cmd = o.session_command.empty() ? campaign.session_command : o.session_command;
-  cmd = replace_all(cmd, "{zimp}", shell_quote(o.zimp_path));
-  cmd = replace_all(cmd, "{scenario}", shell_quote(dir + "/scenario.yaml"));
-  cmd = replace_all(cmd, "{out}", shell_quote(dir));
-  cli::write_text_file(dir + "/command.sh", cmd + "\n");
-  const int status = std::system((cmd + " >" + shell_quote(dir + "/session.json") + " 2>" + shell_quote(dir + "/session.err")).c_str());
-  const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  const std::string out = fs::exists(dir + "/session.json") ? cli::read_text_file(dir + "/session.json") : "";
-  const std::string log = find_log(dir, out);
+  // --recheck: the kept session's log is checked again; nothing is run.
+  std::string out, log;
+  int code = 0;
+  if (o.recheck && fs::exists(dir + "/session.json")) {
+    out = cli::read_text_file(dir + "/session.json");
+    log = find_log(dir, out);
+  }
+  if (log.empty()) {
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    cli::write_text_file(dir + "/scenario.yaml", run.scenario_yaml);
+    std::string cmd = o.session_command.empty() ? campaign.session_command : o.session_command;
+    cmd = replace_all(cmd, "{zimp}", shell_quote(o.zimp_path));
+    cmd = replace_all(cmd, "{scenario}", shell_quote(dir + "/scenario.yaml"));
+    cmd = replace_all(cmd, "{out}", shell_quote(dir));
+    cli::write_text_file(dir + "/command.sh", cmd + "\n");
+    const int status = std::system((cmd + " >" + shell_quote(dir + "/session.json") + " 2>" + shell_quote(dir + "/session.err")).c_str());
+    code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    out = fs::exists(dir + "/session.json") ? cli::read_text_file(dir + "/session.json") : "";
+    log = find_log(dir, out);
+  }
   if (log.empty()) {
     std::string err = fs::exists(dir + "/session.err") ? cli::read_text_file(dir + "/session.err") : "";
     if (err.size() > 300) err = err.substr(err.size() - 300);

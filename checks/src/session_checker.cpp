@@ -225,6 +225,18 @@ void SessionChecker::evaluate(const aliengo_state_t& s) {
 
   if (t + 1e-9 < th.window_start_s) return;
 
+  // Falls; the stability metrics cover the window up to the first one (what follows is the
+  // robot on the ground, not its balance).
+  const double height = base.position.z() - (have_ground_ ? ground_z_ : 0.0);
+  const double tilt = base.tilt * kRadToDeg;
+  m_.min_base_height_m = std::min(m_.min_base_height_m, height);
+  m_.max_tilt_deg = std::max(m_.max_tilt_deg, tilt);
+  if ((height < th.min_base_height_m || tilt > th.max_tilt_deg) && !m_.fall_time_s) {
+    m_.fell = true;
+    m_.fall_time_s = t;
+  }
+  if (m_.fall_time_s && t >= *m_.fall_time_s) return;
+
   // Stability over the window.
   ++m_.state_ticks;
   if (stance.size() == 2) ++two_foot_ticks_;
@@ -253,15 +265,6 @@ void SessionChecker::evaluate(const aliengo_state_t& s) {
     }
     grf_sum_ += effort;
     ++grf_ticks_;
-  }
-
-  const double height = base.position.z() - (have_ground_ ? ground_z_ : 0.0);
-  const double tilt = base.tilt * kRadToDeg;
-  m_.min_base_height_m = std::min(m_.min_base_height_m, height);
-  m_.max_tilt_deg = std::max(m_.max_tilt_deg, tilt);
-  if ((height < th.min_base_height_m || tilt > th.max_tilt_deg) && !m_.fall_time_s) {
-    m_.fell = true;
-    m_.fall_time_s = t;
   }
 
   if (p_.record_series) {
@@ -296,18 +299,23 @@ Verdict SessionChecker::finish() {
 
   Verdict v;
   v.warnings = warnings_;
+  if (have_first_ && m_.state_ticks == 0) {
+    v.warnings.push_back("no state tick between window_start_s = " + std::to_string(th.window_start_s) +
+                         " s and the end (or a fall): the stability metrics are empty");
+  }
   Metrics& m = m_;
   m.duration_s = have_first_ ? seconds(last_state_utime_ - first_utime_) : 0.0;
   const double ticks = static_cast<double>(std::max(m.state_ticks, 1L));
-  m.violation_percent = 100.0 * static_cast<double>(m.violation_ticks) / ticks;
+  // An empty window (every tick before window_start_s or after a fall) has no stability figures.
+  const double none = std::numeric_limits<double>::quiet_NaN();
+  m.violation_percent = m.state_ticks ? 100.0 * static_cast<double>(m.violation_ticks) / ticks : none;
   if (m.zmp_ticks == 0) m.min_margin_m = std::numeric_limits<double>::quiet_NaN();
   m.mean_margin_m = m.zmp_ticks ? margin_sum_ / static_cast<double>(m.zmp_ticks) : std::numeric_limits<double>::quiet_NaN();
   m.two_foot_support_percent = 100.0 * static_cast<double>(two_foot_ticks_) / ticks;
   m.two_foot_support_s = m.state_ticks ? m.two_foot_support_percent / 100.0 * m.duration_s : 0.0;
-  if (attitude_ticks_) {
-    m.rms_pitch_deg = std::sqrt(pitch_sq_ / static_cast<double>(attitude_ticks_));
-    m.rms_roll_deg = std::sqrt(roll_sq_ / static_cast<double>(attitude_ticks_));
-  }
+  m.rms_pitch_deg = attitude_ticks_ ? std::sqrt(pitch_sq_ / static_cast<double>(attitude_ticks_)) : none;
+  m.rms_roll_deg = attitude_ticks_ ? std::sqrt(roll_sq_ / static_cast<double>(attitude_ticks_)) : none;
+  if (!m.state_ticks) m.two_foot_support_percent = none;
   if (grf_ticks_) m.grf_effort_n = grf_sum_ / static_cast<double>(grf_ticks_);
   if (m.plans) {
     m.deadline_miss_percent = 100.0 * static_cast<double>(m.deadline_misses) / static_cast<double>(m.plans);

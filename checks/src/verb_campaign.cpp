@@ -17,6 +17,7 @@ struct CampaignVerbOptions {
   std::string out_dir;
   std::string session_command;
   bool list = false;
+  bool recheck = false;
   bool json = false;
 };
 
@@ -45,6 +46,7 @@ int run_campaign_verb(const CampaignVerbOptions& o) {
   co.jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   co.zimp_path = self_path();
   co.session_command = o.session_command;
+  co.recheck = o.recheck;
   cli::make_directories(out);
   cli::write_text_file(out + "/campaign.yaml", cli::read_text_file(o.file));
   const std::vector<RunOutcome> outcomes = run_campaign(campaign, runs, co);
@@ -76,6 +78,7 @@ void register_campaign(CLI::App& app, cli::VerbResult& result) {
   sub->add_option("--out", o->out_dir, "output folder (default out/campaigns/NAME); an existing one is resumed");
   sub->add_option("--session-command", o->session_command,
                   "command per session with {zimp} {scenario} {out} (default: the file's, else `zimp session`)");
+  sub->add_flag("--recheck", o->recheck, "check the kept session logs again (sessions with a log are not re-run)");
   sub->add_flag("--list", o->list, "print the run ids of the grid and stop");
   sub->add_flag("--json", o->json, "print one JSON document (the aggregate)");
   sub->callback([o, &result] { result.code = run_campaign_verb(*o); });

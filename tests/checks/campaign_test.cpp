@@ -22,7 +22,7 @@ std::string write_campaign(const std::string& dir, const std::string& extra = ""
   test::write_file(dir + "/robot.yaml", "robot: {}\n");
   test::write_file(dir + "/scenarios/base.yaml",
                    "scenario:\n  name: base\n  robot: ../robot.yaml\n  payload: 2.0\n  regime: cd\n  duration: 10\n"
-                   "  noise: {seed: 0}\n");
+                   "  noise: {seed: 0}\nchecks: {window_start_s: 0}\n");
   test::write_file(dir + "/c.yaml", "campaign:\n  name: test\n  base_scenario: scenarios/base.yaml\n"
                                     "  set: {scenario.duration: 1.5}\n"
                                     "  axes:\n"
@@ -110,6 +110,13 @@ TEST(Campaign, RunsInParallelAggregatesAndResumes) {
   const std::string calls = test::slurp(counter);
   EXPECT_EQ(std::count(calls.begin(), calls.end(), '\n'), 9);
   EXPECT_NE(r.err.find("8/8 sessions"), std::string::npos) << r.err;  // the progress line
+
+  // --recheck checks the kept logs again without running a session; a tampered verdict is redone.
+  test::write_file(dir + "/out/runs/regime-ud_payload-2_seed-1/verdict.json", R"({"pass": true, "metrics": {}})");
+  r = run_command(cmd + " --recheck");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["rows"], agg["rows"]);
+  EXPECT_EQ(test::slurp(counter), calls);
 }
 
 TEST(Catalog, IndexesAFolderOfLogsIncrementallyAndAnswersQueries) {
@@ -122,7 +129,7 @@ TEST(Catalog, IndexesAFolderOfLogsIncrementallyAndAnswersQueries) {
   ASSERT_EQ(run_command(kFake + " --scenario " + loose + " --out " + dir + "/logs/loose").exit_code, 0);
 
   auto r = run_command(kZimp + " catalog " + dir + "/logs --json --query "
-                       "\"SELECT regime, payload_kg, COUNT(*) AS n, SUM(pass) AS passed FROM sessions WHERE regime IS NOT NULL GROUP BY regime, payload_kg ORDER BY regime, payload_kg\"");
+                       "\"SELECT regime, payload_kg, COUNT(*) AS n, SUM(pass) AS passed FROM sessions GROUP BY regime, payload_kg ORDER BY regime, payload_kg\"");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["logs"], 9);
@@ -133,8 +140,8 @@ TEST(Catalog, IndexesAFolderOfLogsIncrementallyAndAnswersQueries) {
   EXPECT_EQ(j["rows"][0]["passed"], 2);
   EXPECT_EQ(j["rows"][3]["regime"], "ud");
   EXPECT_DOUBLE_EQ(j["rows"][3]["payload_kg"].get<double>(), 5.0);
-  EXPECT_EQ(j["rows"][3]["n"], 2);
-  // The loose log has no scenario beside it (its regime is unknown) but was checked.
+  EXPECT_EQ(j["rows"][3]["n"], 3);  // with the loose log, whose own ZIMP_SESSION names its scenario
+  // The loose log has no verdict beside it: the catalog checked it.
   r = run_command(kZimp + " catalog " + dir + "/logs --json --query \"SELECT pass, violation_percent FROM sessions WHERE path LIKE 'loose/%'\"");
   j = nlohmann::json::parse(r.out);
   ASSERT_EQ(j["rows"].size(), 1u);

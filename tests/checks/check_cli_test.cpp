@@ -28,7 +28,8 @@ session_t session_with_scenario(const std::string& scenario_text) {
 
 // 100 ticks, the CoM 1 mm a tick forward from 0.10 m behind the front edge (39 violations), a
 // disturbance marker at tick 20.
-std::string write_crossing_log(const std::string& dir, const std::string& scenario_text = "name: crossing\n") {
+std::string write_crossing_log(const std::string& dir,
+                               const std::string& scenario_text = "name: crossing\nchecks: {window_start_s: 0}\n") {
   const std::string path = dir + "/crossing.lcmlog";
   const RobotParams robot = test::test_robot();
   const double front = test::standing_front_x(robot);
@@ -86,11 +87,11 @@ TEST(CliCheck, CrossingLogGivesTheKnownVerdict) {
 TEST(CliCheck, ThresholdsFromTheSessionAndFromTheCommandLine) {
   const std::string dir = test::scratch_dir("check_thresholds");
   // The scenario the session carries allows 40 %: passes.
-  const std::string log = write_crossing_log(dir, "name: crossing\nchecks:\n  max_violation_percent: 40\n");
+  const std::string log = write_crossing_log(dir, "name: crossing\nchecks:\n  window_start_s: 0\n  max_violation_percent: 40\n");
   auto r = run_command(kZimp + " check " + log + " --json");
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
   // --scenario wins over the session's: 30 % fails.
-  test::write_file(dir + "/strict.yaml", "name: strict\nchecks:\n  max_violation_percent: 30\n");
+  test::write_file(dir + "/strict.yaml", "name: strict\nchecks:\n  window_start_s: 0\n  max_violation_percent: 30\n");
   r = run_command(kZimp + " check " + log + " --scenario " + dir + "/strict.yaml --json");
   EXPECT_EQ(r.exit_code, 1);
   // A typo in a threshold is bad input naming the field, on one line.

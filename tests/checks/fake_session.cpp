@@ -33,6 +33,17 @@ int main(int argc, char** argv) {
   const std::string log = out + "/session.lcmlog";
   {
     zimp::test::LogWriter w(log);
+    // Like a real session: ZIMP_SESSION first, carrying the scenario's text.
+    std::ifstream in(scenario);
+    std::stringstream text;
+    text << in.rdbuf();
+    zimp::session_t header{};
+    header.session_id = "fake-" + regime;
+    header.source = zimp::session_t::SOURCE_SIM;
+    header.scenario = s["name"].as<std::string>();
+    header.configs = {zimp::config_file_t{"scenario.yaml", text.str(), ""}};
+    header.n_configs = 1;
+    w.write(zimp::channel::kSession, header);
     for (int k = 0; k < 200; ++k) {
       const zimp::aliengo_state_t st = zimp::test::standing_state(robot, k);
       w.write(zimp::channel::kAliengoState, st);

@@ -20,6 +20,7 @@ CheckParams params() {
   p.robot = test::test_robot();
   p.arm = test::test_arm();
   p.payload_kg = 2.0;
+  p.thresholds.window_start_s = 0.0;  // these sessions are shorter than the default settling second
   return p;
 }
 
@@ -110,6 +111,8 @@ TEST(SessionChecker, KnownFallByTilt) {
   EXPECT_NEAR(*v.metrics.fall_time_s, 30 * 0.002, 1e-9);
   EXPECT_NEAR(v.metrics.max_tilt_deg, 60.0, 1e-6);
   EXPECT_FALSE(invariant(v, "fell").pass);
+  EXPECT_EQ(v.metrics.state_ticks, 30);  // the stability metrics stop at the fall
+  EXPECT_DOUBLE_EQ(v.metrics.rms_roll_deg, 0.0);
 }
 
 TEST(SessionChecker, KnownFallByHeight) {
@@ -223,6 +226,19 @@ TEST(SessionChecker, TwoFootSupportIsReportedAndViolates) {
   EXPECT_GE(v.metrics.violation_ticks, 10);
 }
 
+TEST(SessionChecker, AnEmptyWindowHasNoStabilityFigures) {
+  CheckParams p = params();
+  p.thresholds.window_start_s = 1.0;  // after the end of a 0.2 s session
+  SessionChecker c(p);
+  for (int k = 0; k < 100; ++k) c.consume(standing_state(p.robot, k));
+  const Verdict v = c.finish();
+  EXPECT_EQ(v.metrics.state_ticks, 0);
+  EXPECT_TRUE(std::isnan(v.metrics.violation_percent));
+  EXPECT_TRUE(std::isnan(v.metrics.rms_pitch_deg));
+  EXPECT_FALSE(v.pass);  // min_margin_m has nothing to show
+  ASSERT_FALSE(v.warnings.empty());
+}
+
 TEST(SessionChecker, WindowSkipsTheStart) {
   CheckParams p = params();
   p.thresholds.window_start_s = 0.1;  // 50 ticks
@@ -263,6 +279,7 @@ TEST(Thresholds, ScenarioSectionOverridesDefaultsAndNamesBadFields) {
   EXPECT_DOUBLE_EQ(t.max_violation_percent, 7.5);
   EXPECT_EQ(t.max_state_gaps, 2);
   EXPECT_DOUBLE_EQ(t.violation_margin_m, 0.04);
+  EXPECT_DOUBLE_EQ(t.window_start_s, 1.0);
   EXPECT_DOUBLE_EQ(parse_thresholds("name: x\n", "s.yaml").max_violation_percent, Thresholds{}.max_violation_percent);
   try {
     parse_thresholds("checks:\n  max_violaton_percent: 3\n", "s.yaml");

@@ -17,6 +17,7 @@ struct CampaignOptions {
   std::string zimp_path;        // replaces {zimp} in the session command
   std::string session_command;  // overrides the campaign file's when not empty
   bool progress = true;         // progress bar on stderr
+  bool recheck = false;         // check the kept logs again (a newer checker) instead of reusing verdicts
 };
 
 struct RunOutcome {

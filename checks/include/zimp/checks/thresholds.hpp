@@ -7,7 +7,7 @@
 namespace zimp::checks {
 
 struct Thresholds {
-  double window_start_s = 0.0;            // ignore state ticks earlier than this after the first state
+  double window_start_s = 1.0;            // ignore the first second (the plant settling on its feet)
   double violation_margin_m = 0.04;       // a state tick with margin below this is a violation (paper)
   double max_violation_percent = 10.0;
   double min_margin_m = -0.05;            // the minimum margin must stay above this
