@@ -38,13 +38,16 @@ void srbd_force_bounds(const MpcParams& mpc, const Contacts& contact, Eigen::Vec
   upper = Eigen::VectorXd::Zero(kSrbdInputs);
   for (int i = 0; i < kNumLegs; ++i) {
     if (!contact[static_cast<std::size_t>(i)]) continue;  // swing foot: force fixed at zero
-    const double h = mpc.mu * mpc.fz_max;
+    const double h = friction_pyramid_coefficient(mpc) * mpc.fz_max;
     lower.segment<3>(3 * i) << -h, -h, mpc.fz_min;
     upper.segment<3>(3 * i) << h, h, mpc.fz_max;
   }
 }
 
+double friction_pyramid_coefficient(const MpcParams& mpc) { return mpc.mu / std::sqrt(2.0); }
+
 LinearRows srbd_friction_rows(const MpcParams& mpc, const Contacts& contact) {
+  const double mu = friction_pyramid_coefficient(mpc);
   int n = 0;
   for (bool c : contact) n += c ? 4 : 0;
   LinearRows rows{Eigen::MatrixXd::Zero(n, kSrbdStates), Eigen::MatrixXd::Zero(n, kSrbdInputs),
@@ -55,7 +58,7 @@ LinearRows srbd_friction_rows(const MpcParams& mpc, const Contacts& contact) {
     for (int axis = 0; axis < 2; ++axis) {
       for (double sign : {1.0, -1.0}) {  // +-f_axis - mu fz <= 0
         rows.cu(r, 3 * i + axis) = sign;
-        rows.cu(r, 3 * i + 2) = -mpc.mu;
+        rows.cu(r, 3 * i + 2) = -mu;
         ++r;
       }
     }

@@ -31,7 +31,7 @@ controller:
     foothold_velocity_gain: 0.05 # Raibert k in p = hip + v_des T_stance/2 + k (v - v_des)
     foothold_lateral_offset: 0.0 # m outward from the hip
     touchdown_depth: 0.005       # m below the ground at the end of the swing
-    foothold_zmp_shift: 0.5      # 0..1: footholds move by this share of the arm's static ZMP offset
+    foothold_zmp_shift: 0.0      # 0..1: footholds move by this share of the arm's static ZMP offset
 
   stance:                        # joint PD on top of tau = -J^T f
     kp: [0, 0, 0]
@@ -44,7 +44,7 @@ controller:
     mass: 24.64                  # kg, robot without arm; arm and payload enter as the disturbance wrench
     inertia: [0.2, 0.9, 0.9]     # kg m^2, trunk with legs lumped, base axes
     com_offset: [0.008, 0.004, 0.0]
-    mu: 0.5
+    mu: 0.6                      # friction cone; the MPC's pyramid is inscribed (mu / sqrt 2 per axis)
     fz_min: 5.0                  # N per stance foot
     fz_max: 250.0
     zmp_margin: 0.04             # m (paper)

@@ -34,19 +34,23 @@ TEST(SrbdRows, SwingFootForceIsFixedAtZeroAndStanceFeetBounded) {
   }
   EXPECT_EQ(lo[2], 5.0);
   EXPECT_EQ(hi[2], 250.0);
-  EXPECT_EQ(lo[0], -125.0);
-  EXPECT_EQ(hi[1], 125.0);
+  EXPECT_NEAR(lo[0], -125.0 / std::sqrt(2.0), 1e-12);  // the pyramid inscribed in the mu = 0.5 cone
+  EXPECT_NEAR(hi[1], 125.0 / std::sqrt(2.0), 1e-12);
 }
 
 TEST(SrbdRows, FrictionPyramidHasFourRowsPerStanceFoot) {
   const LinearRows r = srbd_friction_rows(params(), {true, false, true, true});
   ASSERT_EQ(r.rows(), 12);
-  // fx - mu fz <= 0 on FR: a force at the pyramid's edge is exactly on the row.
+  // fx - (mu / sqrt 2) fz <= 0 on FR: a force at the pyramid's edge is exactly on the row, and the
+  // pyramid's corner (fx = fy at the edge) is on the cone |f_xy| = mu fz.
   Eigen::VectorXd u = Eigen::VectorXd::Zero(12);
-  u.segment<3>(0) << 50, 0, 100;
+  const double edge = 0.5 * 100 / std::sqrt(2.0);
+  u.segment<3>(0) << edge, edge, 100;
   EXPECT_NEAR((r.cu.row(0) * u)(0), 0.0, 1e-12);
+  EXPECT_NEAR((r.cu.row(2) * u)(0), 0.0, 1e-12);
+  EXPECT_NEAR(u.segment<2>(0).norm(), 0.5 * 100, 1e-12);
   EXPECT_EQ(r.upper[0], 0.0);
-  u[0] = 60;  // outside the pyramid
+  u[0] = edge + 1;  // outside the pyramid
   EXPECT_GT((r.cu.row(0) * u)(0), 0.0);
   EXPECT_TRUE(r.cx.isZero());
 }

@@ -61,7 +61,7 @@ struct MpcParams {
   double mass = 24.64;         // kg, the robot without the arm (arm and payload: disturbance wrench)
   Vec3 inertia = Vec3(0.2, 0.9, 0.9);  // body-frame inertia of trunk + legs lumped, kg m^2
   Vec3 com_offset = Vec3(0.008, 0.004, 0.0);  // CoM in the base frame, m
-  double mu = 0.5;             // friction pyramid coefficient
+  double mu = 0.6;             // friction cone coefficient (the MPC uses the inscribed pyramid)
   double fz_min = 5.0;         // N, per stance foot
   double fz_max = 250.0;
   double zmp_margin = 0.04;    // m (paper)

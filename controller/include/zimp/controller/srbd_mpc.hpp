@@ -57,6 +57,10 @@ struct SrbdStage {
 MpcProblem build_srbd_problem(const MpcParams& mpc, const SrbdState& x0, const std::vector<SrbdStage>& stages,
                               const Disturbance& disturbance);
 
+// The pyramid inscribed in the friction cone of mpc.mu (|f_xy| <= mu fz): mu / sqrt(2) per axis,
+// so that every force the MPC plans is inside the cone the checks verify.
+double friction_pyramid_coefficient(const MpcParams& mpc);
+
 // Per-foot bounds and friction rows of one stage (exposed for tests).
 void srbd_force_bounds(const MpcParams& mpc, const Contacts& contact, Eigen::VectorXd& lower, Eigen::VectorXd& upper);
 LinearRows srbd_friction_rows(const MpcParams& mpc, const Contacts& contact);
