@@ -3,7 +3,8 @@
 // The problems are the ones the controller builds while it walks in place on the stock config
 // (standing robot state, crawl schedule running, SIM_TRUTH-like arm wrench): every contact
 // combination of the gait appears. Each benchmark iteration solves the next problem with its
-// warm start; the counters report the median and p99 over all iterations, in milliseconds.
+// warm start; the counters report the median and p99 over all iterations, in milliseconds, of
+// the wall clock and of this thread's CPU time (the figure to trust on a shared machine).
 //
 //   build/release/controller/zimp_controller_bench [--benchmark_repetitions=N]
 //   ZIMP_BENCH_GAIT=gait_circular_crawl_df08.yaml ... (another gait file from datasets/configs)
@@ -13,6 +14,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
+#include <ctime>
 
 #include "zimp/controller/ipopt_solver.hpp"
 #include "zimp/controller/node_config.hpp"
@@ -41,6 +43,18 @@ class RecordingSolver final : public MpcSolver {
  private:
   const MpcSolver& inner_;
 };
+
+// CPU time of this thread: on a shared machine the wall clock also counts other people's jobs.
+double thread_cpu_ms() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return 1e3 * static_cast<double>(ts.tv_sec) + 1e-6 * static_cast<double>(ts.tv_nsec);
+}
+
+double percentile(std::vector<double> v, double q) {
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, static_cast<std::size_t>(q * static_cast<double>(v.size())))];
+}
 
 std::vector<Recorded> capture_problems() {
   const std::string dir = std::string(ZIMP_SOURCE_DIR) + "/datasets/configs/";
@@ -74,22 +88,25 @@ std::vector<Recorded> capture_problems() {
 void BM_IpoptMpcSolve(benchmark::State& st) {
   static const std::vector<Recorded> problems = capture_problems();
   const IpoptMpcSolver solver;
-  std::vector<double> ms;
+  std::vector<double> ms, cpu_ms;
   std::size_t i = 0, failures = 0;
   double iterations = 0;
   for (auto _ : st) {
     const Recorded& r = problems[i++ % problems.size()];
     const auto t0 = std::chrono::steady_clock::now();
+    const double c0 = thread_cpu_ms();
     const SolveResult res = solver.solve(r.problem, r.warm);
+    cpu_ms.push_back(thread_cpu_ms() - c0);
     ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
     failures += res.status == SolveStatus::Ok ? 0 : 1;
     iterations += res.iterations;
     benchmark::DoNotOptimize(res);
   }
-  std::sort(ms.begin(), ms.end());
-  st.counters["median_ms"] = ms[ms.size() / 2];
-  st.counters["p99_ms"] = ms[std::min(ms.size() - 1, static_cast<std::size_t>(0.99 * static_cast<double>(ms.size())))];
-  st.counters["max_ms"] = ms.back();
+  st.counters["median_ms"] = percentile(ms, 0.5);
+  st.counters["p99_ms"] = percentile(ms, 0.99);
+  st.counters["cpu_median_ms"] = percentile(cpu_ms, 0.5);
+  st.counters["cpu_p99_ms"] = percentile(cpu_ms, 0.99);
+  st.counters["cpu_max_ms"] = percentile(cpu_ms, 1.0);
   st.counters["iterations_mean"] = iterations / static_cast<double>(ms.size());
   st.counters["failures"] = static_cast<double>(failures);
   st.counters["horizon"] = problems.front().problem.horizon();
