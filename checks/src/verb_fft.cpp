@@ -1,5 +1,6 @@
 // zimp analyze fft LOG [--step-frequency HZ] [--start S] [--out DIR] [--json]
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <iomanip>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -54,7 +55,10 @@ int run_fft(const FftOptions& o) {
   if (!o.out_dir.empty()) {
     cli::make_directories(o.out_dir);
     cli::LinePlot plot;
-    plot.title = "Horizontal base acceleration (" + s.gait + ", " + s.source + ")";
+    std::string gait = s.gait, source = s.source;  // gnuplot's enhanced text reads '_' as a subscript
+    std::replace(gait.begin(), gait.end(), '_', ' ');
+    std::replace(source.begin(), source.end(), '_', ' ');
+    plot.title = "Horizontal base acceleration (" + gait + ", " + source + ")";
     plot.x_label = "frequency (Hz)";
     plot.y_label = "amplitude (m/s^2)";
     plot.series = {clipped("x (sagittal)", s.x.spectrum, o.max_frequency), clipped("y (lateral)", s.y.spectrum, o.max_frequency)};
