@@ -2,8 +2,18 @@
 # engine, and the `zimp record` / `zimp log ...` verbs.
 find_package(OpenSSL REQUIRED)
 
+# The .lcm texts compiled in, so that `zimp log export` decodes every field of every type.
+file(GLOB ZIMP_LCM_SCHEMAS CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/lcmtypes/*.lcm")
+set(embedded_lcm "${CMAKE_CURRENT_BINARY_DIR}/embedded_lcm.cpp")
+add_custom_command(OUTPUT "${embedded_lcm}"
+  COMMAND ${CMAKE_COMMAND} -DDIR=${PROJECT_SOURCE_DIR}/lcmtypes -DOUT=${embedded_lcm} -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_lcm.cmake
+  DEPENDS ${ZIMP_LCM_SCHEMAS} embed_lcm.cmake
+  COMMENT "embedding lcmtypes/*.lcm for zimp log export")
+
 add_library(zimp_recorder
+  "${embedded_lcm}"
   src/byte_stream.cpp
+  src/lcm_schema.cpp
   src/log_reader.cpp
   src/log_stats.cpp
   src/log_tools.cpp
@@ -27,7 +37,7 @@ endif()
 set_source_files_properties(src/session_event.cpp PROPERTIES COMPILE_DEFINITIONS
   "ZIMP_VERSION=\"${PROJECT_VERSION}\";ZIMP_GIT_COMMIT=\"${ZIMP_GIT_COMMIT}\"")
 
-add_library(zimp_recorder_verbs src/verbs.cpp src/verbs_log.cpp src/verbs_record.cpp)
+add_library(zimp_recorder_verbs src/verbs.cpp src/verbs_log.cpp src/verbs_record.cpp src/verbs_export.cpp)
 target_link_libraries(zimp_recorder_verbs PUBLIC zimp_cli_support zimp_recorder)
 zimp_defaults(zimp_recorder_verbs)
 
