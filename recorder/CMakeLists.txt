@@ -22,6 +22,7 @@ add_library(zimp_recorder
   src/recorder.cpp
   src/session_event.cpp
   src/sha256.cpp
+  src/socket_drops.cpp
   src/zimp_message.cpp)
 target_include_directories(zimp_recorder PUBLIC include)
 target_link_libraries(zimp_recorder
@@ -45,3 +46,6 @@ zimp_defaults(zimp_recorder_verbs)
 add_executable(zimp_lcm_loadgen tools/loadgen.cpp)
 target_link_libraries(zimp_lcm_loadgen PRIVATE zimp_recorder CLI11::CLI11)
 zimp_defaults(zimp_lcm_loadgen)
+
+# GCC 12 reports a false -Wmaybe-uninitialized inside <regex> when built with the sanitizers.
+set_source_files_properties(src/recorder.cpp src/verbs_log.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)

@@ -15,6 +15,7 @@
 #include "message_queue.hpp"
 #include "piece_finisher.hpp"
 #include "session_event.hpp"
+#include "socket_drops.hpp"
 #include "zimp/recorder/byte_stream.hpp"
 #include "zimp/recorder/log_stats.hpp"
 #include "zimp/recorder/log_tools.hpp"
@@ -199,6 +200,10 @@ struct Recorder::Impl {
     m["drops"] = stats.total_drops();
   }
 
+  nlohmann::json socket_drops_json() const {
+    return kernel_drops ? nlohmann::json(*kernel_drops) : nlohmann::json(nullptr);
+  }
+
   nlohmann::json piece_manifest(const std::string& closed_by) const {
     nlohmann::json m = common_fields();
     m["piece"] = piece_index;
@@ -206,14 +211,24 @@ struct Recorder::Impl {
     m["bytes"] = piece->bytes();
     m["closed_by"] = closed_by;
     put_stats(m, piece_stats, piece_start_utime, wall_utime());
+    m["socket_drops"] = socket_drops_json();  // kernel drops so far in the session (all channels)
     nlohmann::json configs_json = nlohmann::json::array();
     for (const ConfigText& c : configs) configs_json.push_back({{"name", c.name}, {"sha256", c.sha256}});
     m["configs"] = configs_json;
     return m;
   }
 
+  std::optional<int> port;
+  Clock::time_point last_socket_check{};
+  std::optional<std::uint64_t> kernel_drops;
+
   void publish_status(std::uint64_t queued) {
+    if (port && Clock::now() - last_socket_check >= std::chrono::seconds(1)) {
+      if (auto d = socket_drops(*port)) kernel_drops = d;
+      last_socket_check = Clock::now();
+    }
     std::lock_guard lock(status_mutex);
+    status.socket_drops = kernel_drops;
     status.elapsed_s = std::chrono::duration<double>(Clock::now() - started_at).count();
     status.events = session_stats.events();
     status.bytes = bytes_before_piece + (piece ? piece->bytes() : 0);
@@ -260,11 +275,14 @@ struct Recorder::Impl {
         publish_status(queue.bytes());
         if (last_round) break;
       }
+      last_socket_check = {};
+      publish_status(queue.bytes());
       close_piece("stop");
     } catch (const LogError& e) {  // disk full, quota, I/O error: keep what was written
       set_error(e.what());
       close_piece(std::string("error: ") + e.what());
     }
+    last_socket_check = {};
     publish_status(queue.bytes());
   }
 };
@@ -292,6 +310,7 @@ Recorder::Recorder(RecorderOptions options) : impl_(std::make_unique<Impl>(std::
   if (!dir.empty() && !std::filesystem::is_directory(dir, ec)) throw RecorderError(dir.string() + ": no such directory");
 
   d.url = d.opt.lcm_url;
+  d.port = udpm_port(d.url);
   if (d.url.rfind("udpm://", 0) == 0 && d.url.find("recv_buf_size=") == std::string::npos && d.opt.recv_buf_size > 0) {
     d.url += (d.url.find('?') == std::string::npos ? "?" : "&") + std::string("recv_buf_size=") + std::to_string(d.opt.recv_buf_size);
     const std::uint64_t rmem_max = read_rmem_max();
@@ -353,6 +372,7 @@ nlohmann::json Recorder::stop() {
   m["warnings"] = d.warnings;
   const RecorderStatus s = status();
   m["queue_peak_bytes"] = s.queue_peak_bytes;
+  m["socket_drops"] = d.socket_drops_json();
   m["bytes"] = s.bytes;
   m["error"] = s.error.empty() ? nlohmann::json(nullptr) : nlohmann::json(s.error);
   d.manifest = m;
@@ -371,9 +391,10 @@ std::string Recorder::lcm_url() const { return impl_->url; }
 
 std::string format_status(const RecorderStatus& s) {
   char buf[256];
-  std::snprintf(buf, sizeof buf, "%.1f s  %llu events  %.1f MB  %llu dropped  %llu missing by seq  queue %.1f MB (peak %.1f)%s%s",
+  const std::string kernel = s.socket_drops ? std::to_string(*s.socket_drops) : std::string("?");
+  std::snprintf(buf, sizeof buf, "%.1f s  %llu events  %.1f MB  %llu dropped  %llu missing by seq  %s kernel drops  queue %.1f MB (peak %.1f)%s%s",
                 s.elapsed_s, static_cast<unsigned long long>(s.events), static_cast<double>(s.bytes) / 1e6,
-                static_cast<unsigned long long>(s.drops), static_cast<unsigned long long>(s.gaps),
+                static_cast<unsigned long long>(s.drops), static_cast<unsigned long long>(s.gaps), kernel.c_str(),
                 static_cast<double>(s.queue_bytes) / 1e6, static_cast<double>(s.queue_peak_bytes) / 1e6,
                 s.error.empty() ? "" : "  STOPPED: ", s.error.c_str());
   return buf;

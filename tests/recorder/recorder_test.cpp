@@ -5,7 +5,12 @@
 #include <lcm/lcm-cpp.hpp>
 #include <nlohmann/json.hpp>
 
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+
 #include "../../recorder/src/message_queue.hpp"
+#include "../../recorder/src/socket_drops.hpp"
 #include "../cli/run_command.hpp"
 #include "log_fixtures.hpp"
 #include "process.hpp"
@@ -250,6 +255,32 @@ TEST(MessageQueue, OverflowIsDroppedAndCountedPerChannel) {
   EXPECT_EQ(items.size(), 10u);
   EXPECT_EQ(drops["BIG"], 90u);
   EXPECT_GE(q.peak_bytes(), 10u * 100000u);
+}
+
+TEST(SocketDrops, KernelDropsOnAFullSocketBufferAreSeen) {
+  EXPECT_EQ(recorder::udpm_port("udpm://239.255.76.67:7668?ttl=0"), 7668);
+  EXPECT_EQ(recorder::udpm_port("udpm://239.255.76.67"), 7667);
+  EXPECT_FALSE(recorder::udpm_port("file:///tmp/x.lcmlog"));
+  // A socket that never reads, with the smallest buffer: the kernel must drop most datagrams.
+  const int rx = socket(AF_INET, SOCK_DGRAM, 0);
+  const int tx = socket(AF_INET, SOCK_DGRAM, 0);
+  int small = 1024;
+  setsockopt(rx, SOL_SOCKET, SO_RCVBUF, &small, sizeof small);
+  sockaddr_in addr{};
+  addr.sin_family = AF_INET;
+  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  ASSERT_EQ(bind(rx, reinterpret_cast<sockaddr*>(&addr), sizeof addr), 0);
+  socklen_t len = sizeof addr;
+  getsockname(rx, reinterpret_cast<sockaddr*>(&addr), &len);
+  const int port = ntohs(addr.sin_port);
+  EXPECT_EQ(recorder::socket_drops(port), std::optional<std::uint64_t>(0));
+  char payload[512] = {};
+  for (int i = 0; i < 200; ++i) sendto(tx, payload, sizeof payload, 0, reinterpret_cast<sockaddr*>(&addr), sizeof addr);
+  const auto drops = recorder::socket_drops(port);
+  ASSERT_TRUE(drops);
+  EXPECT_GT(*drops, 100u);
+  close(rx);
+  close(tx);
 }
 
 TEST(LogWriter, FullDiskIsAClearError) {

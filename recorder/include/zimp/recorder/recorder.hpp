@@ -17,6 +17,7 @@
 #include <cstdint>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -64,6 +65,7 @@ struct RecorderStatus {
   std::uint64_t bytes = 0;       // log bytes written, all pieces
   std::uint64_t drops = 0;       // queue overflows
   std::uint64_t gaps = 0;        // missing by seq
+  std::optional<std::uint64_t> socket_drops;  // dropped by the kernel (socket buffer full), all channels
   std::uint64_t queue_bytes = 0;
   std::uint64_t queue_peak_bytes = 0;
   int pieces = 0;
