@@ -16,14 +16,29 @@ function(zimp_defaults target)
   endif()
 endfunction()
 
-# zimp_add_test(name SOURCES ... LIBS ...): one GoogleTest executable, discovered by ctest.
+# Tests labelled `asan` are also built and run under the sanitizer preset by scripts/test; this
+# target builds just them, so the sanitizer build stays small.
+if(NOT TARGET zimp_asan_tests)
+  add_custom_target(zimp_asan_tests)
+endif()
+
+# zimp_add_test(name SOURCES ... LIBS ... [LABELS ...] [SERIAL]): one GoogleTest executable,
+# discovered by ctest. SERIAL: its tests never share the machine with other tests (load-sensitive,
+# e.g. a recorder keeping up with 20,000 messages per second).
 function(zimp_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "SERIAL" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main GTest::gmock)
   zimp_defaults(${name})
   target_compile_definitions(${name} PRIVATE ZIMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     ZIMP_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  set(serial FALSE)
+  if(ARG_SERIAL)
+    set(serial TRUE)
+  endif()
   gtest_discover_tests(${name} WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}"
-    PROPERTIES LABELS "${ARG_LABELS}" DISCOVERY_TIMEOUT 60)
+    PROPERTIES LABELS "${ARG_LABELS}" RUN_SERIAL ${serial} DISCOVERY_TIMEOUT 60)
+  if("asan" IN_LIST ARG_LABELS)
+    add_dependencies(zimp_asan_tests ${name})
+  endif()
 endfunction()
