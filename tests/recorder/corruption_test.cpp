@@ -153,6 +153,27 @@ TEST(Corruption, AbsurdLengthFieldsLoseOnlyThatEvent) {
   }
 }
 
+// A long run of one byte (0x5a) overwrites array counts with huge values: LCM's decode would
+// allocate for them before checking the bytes; the reader must treat that as damage, not throw.
+TEST(Corruption, OverwrittenCountsNeverThrow) {
+  const std::string dir = scratch_dir("corrupt_counts");
+  const auto events = sample_events(kEvents);
+  write_log(dir + "/full.lcmlog", events);
+  auto bytes = file_bytes(dir + "/full.lcmlog");
+  const std::size_t at = bytes.size() / 2;
+  const std::size_t len = std::min<std::size_t>(3000, bytes.size() - at);
+  for (std::size_t k = 0; k < len; ++k) bytes[at + k] = 0x5a;
+  put_file_bytes(dir + "/bad.lcmlog", bytes);
+  recorder::LogReader reader(dir + "/bad.lcmlog");
+  std::vector<ReadEvent> got;
+  EXPECT_NO_THROW(got = read_all(reader));
+  EXPECT_LT(got.size(), events.size());
+  EXPECT_GE(reader.damaged_bytes(), len);
+  Corrupted c;
+  c.ranges.push_back({at, at + len});
+  expect_untouched_recovered(events, c, got);
+}
+
 TEST(Corruption, GarbageAndEmptyFilesAreReadWithoutEvents) {
   const std::string dir = scratch_dir("corrupt_garbage");
   std::mt19937 rng(5);
