@@ -5,8 +5,8 @@ controller:
   gait_config: gait_back_diagonal_crawl_df07.yaml
 
   stand:                         # PD toward robot.standing.joints
-    kp: [80, 80, 80]
-    kd: [3, 3, 3]
+    kp: [250, 250, 250]
+    kd: [8, 8, 8]
     ramp_s: 1.0                  # blend from the first measured pose to the standing pose
     gravity_feedforward: true    # -J^T f with the weight split over the feet
 
