@@ -1,9 +1,9 @@
 #include "zimp/recorder/zimp_message.hpp"
 
-#include <new>
 #include <stdexcept>
 
 #include "zimp/channels.hpp"
+#include "zimp/recorder/lcm_schema.hpp"
 #include "zimp/recorder/log_format.hpp"
 
 namespace zimp::recorder {
@@ -21,25 +21,17 @@ std::optional<ZimpStamp> zimp_stamp(const std::uint8_t* data, std::size_t size) 
 }
 
 bool decodes_exactly(const std::uint8_t* data, std::size_t size) {
-  if (size < 8) return false;
-  const auto hash = static_cast<std::int64_t>(load_be64(data));
-  const int n = static_cast<int>(size);
-  // LCM's decode sizes a vector from the count it reads before checking the bytes are there, so
-  // an overwritten count can ask for more memory than exists: that is "does not decode", too.
+  const auto stamp = zimp_stamp(data, size);
+  if (!stamp) return false;
+  // The schema decoder walks the fields and stops at the first one past the data, so a damaged
+  // array count costs nothing. LCM's generated decode would first resize a vector to that count:
+  // gigabytes, an exception, or (under ASan) an abort.
   try {
-#define ZIMP_DECODE_IF(channel, Type)     \
-  if (hash == Type::getHash()) {           \
-    Type msg;                              \
-    return msg.decode(data, 0, n) == n;    \
-  }
-    ZIMP_FOR_EACH_CHANNEL(ZIMP_DECODE_IF)
-#undef ZIMP_DECODE_IF
-  } catch (const std::bad_alloc&) {
-    return false;
-  } catch (const std::length_error&) {
+    zimp_schemas().decode(stamp->type_name, data, size);  // throws unless it is exactly one message
+    return true;
+  } catch (const std::runtime_error&) {
     return false;
   }
-  return false;
 }
 
 }  // namespace zimp::recorder
