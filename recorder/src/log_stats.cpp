@@ -6,10 +6,25 @@
 
 namespace zimp::recorder {
 
-double ChannelStats::rate_hz() const {
-  const double span = static_cast<double>(last_timestamp_us - first_timestamp_us) * 1e-6;
+namespace {
+
+double rate_over(std::uint64_t count, std::int64_t first_us, std::int64_t last_us) {
+  const double span = static_cast<double>(last_us - first_us) * 1e-6;
   return count >= 2 && span > 0 ? static_cast<double>(count - 1) / span : 0.0;
 }
+
+void widen(std::optional<std::int64_t>& lo, std::optional<std::int64_t>& hi, std::int64_t v) {
+  lo = lo ? std::min(*lo, v) : v;
+  hi = hi ? std::max(*hi, v) : v;
+}
+
+}  // namespace
+
+double ChannelStats::rate_hz() const {
+  return has_message_time() ? rate_over(count, *min_utime, *max_utime) : receive_rate_hz();
+}
+
+double ChannelStats::receive_rate_hz() const { return rate_over(count, first_timestamp_us, last_timestamp_us); }
 
 ChannelStats& LogStats::channel(std::string_view name) {
   auto it = channels_.find(name);
@@ -32,6 +47,8 @@ void LogStats::add(std::string_view name, std::int64_t timestamp_us, const std::
   if (c.type.empty()) c.type = stamp->type_name;
   if (!c.first_utime) c.first_utime = stamp->utime;
   c.last_utime = stamp->utime;
+  widen(c.min_utime, c.max_utime, stamp->utime);
+  widen(min_utime_, max_utime_, stamp->utime);
   if (c.last_seq) {
     if (stamp->seq > *c.last_seq + 1) {
       const std::int64_t missing = stamp->seq - *c.last_seq - 1;
@@ -46,7 +63,13 @@ void LogStats::add(std::string_view name, std::int64_t timestamp_us, const std::
 
 void LogStats::add_drops(std::string_view name, std::uint64_t n) { channel(name).drops += n; }
 
-double LogStats::duration_s() const { return first_ ? static_cast<double>(*last_ - *first_) * 1e-6 : 0.0; }
+double LogStats::duration_s() const {
+  return has_message_time() ? static_cast<double>(*max_utime_ - *min_utime_) * 1e-6 : receive_duration_s();
+}
+
+double LogStats::receive_duration_s() const {
+  return first_ ? static_cast<double>(*last_ - *first_) * 1e-6 : 0.0;
+}
 
 std::uint64_t LogStats::total_gaps() const {
   std::uint64_t n = 0;
@@ -68,6 +91,8 @@ nlohmann::json LogStats::channels_json() const {
     nlohmann::json j = {{"count", c.count},
                         {"gaps", c.gaps},
                         {"rate_hz", c.rate_hz()},
+                        {"receive_rate_hz", c.receive_rate_hz()},
+                        {"time_base", c.has_message_time() ? "message_utime" : "receive_time"},
                         {"drops", c.drops},
                         {"seq_resets", c.seq_resets},
                         {"bytes", c.bytes},

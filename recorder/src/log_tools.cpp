@@ -50,6 +50,8 @@ nlohmann::json summary_json(const std::string& path, const LogSummary& s) {
   j["file"] = path;
   j["events"] = s.stats.events();
   j["duration_s"] = s.stats.duration_s();
+  j["receive_duration_s"] = s.stats.receive_duration_s();
+  j["time_base"] = s.stats.has_message_time() ? "message_utime" : "receive_time";
   j["channels"] = s.stats.channels_json();
   j["damaged_bytes"] = s.damaged_bytes;
   j["damaged_range_count"] = s.damaged_range_count;

@@ -51,8 +51,12 @@ int run_info(const InfoOptions& opt) {
     zimp::cli::print_json(summary_json(opt.path, s));
     return kExitOk;
   }
-  std::cout << opt.path << ": " << s.stats.events() << " events, " << fmt("%.3f", s.stats.duration_s()) << " s, "
-            << s.stream_bytes << " bytes, " << s.stats.total_gaps() << " missing by seq, " << s.damaged_bytes
+  const std::string duration =
+      s.stats.has_message_time()
+          ? fmt("%.3f", s.stats.duration_s()) + " s of message time (received over " +
+                fmt("%.3f", s.stats.receive_duration_s()) + " s)"
+          : fmt("%.3f", s.stats.duration_s()) + " s";
+  std::cout << opt.path << ": " << s.stats.events() << " events, " << duration << ", " << s.stream_bytes << " bytes, " << s.stats.total_gaps() << " missing by seq, " << s.damaged_bytes
             << " damaged bytes\n";
   print_damage_line("  ", s.damaged_bytes, s.damaged_range_count, s.damaged_ranges);
   std::printf("  %-20s %-20s %10s %10s %8s %8s\n", "channel", "type", "count", "rate_hz", "gaps", "resets");

@@ -113,6 +113,30 @@ TEST(LogStats, CountsGapsFromSeqExactly) {
   EXPECT_NEAR(c.rate_hz(), 7.0 / 0.022, 1e-9);
 }
 
+TEST(LogStats, RatesAndDurationInMessageTimeWhenReceivedFaster) {
+  // A lockstep simulation: 500 Hz of message time received four times faster.
+  recorder::LogStats stats;
+  for (std::int64_t seq = 0; seq <= 100; ++seq) {
+    arm_state_t m{};
+    m.utime = 5'000'000 + seq * 2000;
+    m.seq = seq;
+    const auto bytes = encode(m);
+    stats.add("ARM_STATE", 1'000'000 + seq * 500, bytes.data(), bytes.size());
+  }
+  const std::vector<std::uint8_t> raw(12, 0x5a);  // not a zimp message: receive time only
+  stats.add("RAW", 1'000'000, raw.data(), raw.size());
+  stats.add("RAW", 1'010'000, raw.data(), raw.size());
+  const auto& arm = stats.channels().at("ARM_STATE");
+  EXPECT_NEAR(arm.rate_hz(), 500.0, 1e-9);
+  EXPECT_NEAR(arm.receive_rate_hz(), 2000.0, 1e-9);
+  EXPECT_NEAR(stats.channels().at("RAW").rate_hz(), 100.0, 1e-9);
+  EXPECT_NEAR(stats.duration_s(), 0.2, 1e-12);
+  EXPECT_NEAR(stats.receive_duration_s(), 0.05, 1e-12);
+  const auto j = stats.channels_json();
+  EXPECT_EQ(j["ARM_STATE"]["time_base"], "message_utime");
+  EXPECT_EQ(j["RAW"]["time_base"], "receive_time");
+}
+
 TEST(LogTools, MergeOrdersByUtimeAndKeepsSessionFirst) {
   const std::string dir = scratch_dir("log_merge");
   auto make = [](const std::string& path, std::vector<std::int64_t> utimes, const std::string& channel) {

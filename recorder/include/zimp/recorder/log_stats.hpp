@@ -2,6 +2,11 @@
 // Per-channel accounting over a stream of events: counts, bytes, rates, first/last message
 // utime, and sequence gaps of zimp messages. The recorder's manifest and `zimp log info` both
 // use it, so the two always agree.
+//
+// Two clocks: the receive time of each event (the log's timestamp) and the utime inside zimp
+// messages (the publisher's clock: the robot's, or simulated time). They agree for a live
+// recording; for a lockstep simulation they do not (50 s of simulated time can be received in
+// 10 s), so rates and durations are taken in message time where the messages carry one.
 
 #include <cstdint>
 #include <map>
@@ -25,8 +30,10 @@ struct ChannelStats {
   std::string type;         // zimp type name, empty when the channel carries no zimp type
   std::int64_t first_timestamp_us = 0;  // receive time
   std::int64_t last_timestamp_us = 0;
-  std::optional<std::int64_t> first_utime;  // message utime (zimp types)
+  std::optional<std::int64_t> first_utime;  // message utime (zimp types), in log order
   std::optional<std::int64_t> last_utime;
+  std::optional<std::int64_t> min_utime;  // extent of message time, whatever the order
+  std::optional<std::int64_t> max_utime;
   std::optional<std::int64_t> last_seq;
   std::uint64_t gaps = 0;        // messages missing from the seq sequence
   std::uint64_t seq_resets = 0;  // seq went back or repeated (publisher restart, duplicate)
@@ -34,8 +41,11 @@ struct ChannelStats {
   std::vector<SeqGap> gap_list;  // the first kMaxListedGaps runs
   static constexpr std::size_t kMaxListedGaps = 100;
 
-  // (count - 1) / span of receive times; 0 below two messages.
+  // (count - 1) / span of message utimes for zimp types, else of receive times; 0 below two
+  // messages or for a zero span.
   double rate_hz() const;
+  double receive_rate_hz() const;  // (count - 1) / span of receive times
+  bool has_message_time() const { return min_utime.has_value(); }
 };
 
 class LogStats {
@@ -44,15 +54,19 @@ class LogStats {
   void add_drops(std::string_view channel, std::uint64_t n);
 
   std::uint64_t events() const { return events_; }
-  double duration_s() const;  // first to last receive time
+  // Span of message time over every zimp message when there is one, else of receive time.
+  double duration_s() const;
+  double receive_duration_s() const;  // first to last receive time
+  bool has_message_time() const { return min_utime_.has_value(); }
   std::optional<std::int64_t> first_timestamp_us() const { return first_; }
   std::optional<std::int64_t> last_timestamp_us() const { return last_; }
   std::uint64_t total_gaps() const;
   std::uint64_t total_drops() const;
   const std::map<std::string, ChannelStats, std::less<>>& channels() const { return channels_; }
 
-  // {"NAME": {"count", "gaps", "rate_hz", "drops", "seq_resets", "bytes", "type",
-  //           "first_utime", "last_utime", "gap_list": [{"after_seq", "missing"}]}}
+  // {"NAME": {"count", "gaps", "rate_hz", "receive_rate_hz", "time_base", "drops", "seq_resets",
+  //           "bytes", "type", "first_utime", "last_utime", "gap_list": [{"after_seq", "missing"}]}}
+  // time_base is "message_utime" or "receive_time": the clock rate_hz was taken in.
   nlohmann::json channels_json() const;
 
  private:
@@ -61,6 +75,8 @@ class LogStats {
   std::uint64_t events_ = 0;
   std::optional<std::int64_t> first_;
   std::optional<std::int64_t> last_;
+  std::optional<std::int64_t> min_utime_;
+  std::optional<std::int64_t> max_utime_;
 };
 
 }  // namespace zimp::recorder

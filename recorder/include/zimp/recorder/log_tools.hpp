@@ -26,7 +26,8 @@ struct LogSummary {
 };
 LogSummary summarize_log(const std::string& path);
 
-// {"events", "duration_s", "channels": {...}, "damaged_bytes", "damaged_ranges", ...}
+// {"events", "duration_s", "receive_duration_s", "time_base", "channels": {...}, "damaged_bytes",
+//  "damaged_ranges", ...}; duration_s is in message time when the log has zimp messages.
 nlohmann::json summary_json(const std::string& path, const LogSummary& s);
 
 struct CopyResult {
