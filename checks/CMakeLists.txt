@@ -4,6 +4,7 @@ add_library(zimp_checks
   src/campaign_aggregate.cpp
   src/campaign_file.cpp
   src/campaign_runner.cpp
+  src/campaign_slurm.cpp
   src/catalog.cpp
   src/log_check.cpp
   src/log_events.cpp
@@ -19,7 +20,7 @@ target_include_directories(zimp_checks PUBLIC include)
 target_link_libraries(zimp_checks PUBLIC zimp_core zimp_cli_support zimp_lcmtypes zimp_recorder PRIVATE yaml-cpp::yaml-cpp Threads::Threads SQLite::SQLite3)
 zimp_defaults(zimp_checks)
 
-add_library(zimp_checks_verbs src/verbs.cpp src/verb_campaign.cpp src/verb_catalog.cpp src/verb_check.cpp src/verb_fft.cpp)
+add_library(zimp_checks_verbs src/verbs.cpp src/verb_campaign.cpp src/verb_campaign_slurm.cpp src/verb_catalog.cpp src/verb_check.cpp src/verb_fft.cpp)
 target_link_libraries(zimp_checks_verbs PUBLIC zimp_checks zimp_cli_support)
 zimp_defaults(zimp_checks_verbs)
 

@@ -59,22 +59,45 @@ std::vector<double> read_margins(const std::string& path) {
   return m;
 }
 
-RunOutcome run_one(const CampaignFile& campaign, const CampaignRun& run, const CampaignOptions& o) {
+}  // namespace
+
+RunOutcome load_run_outcome(const CampaignRun& run, const std::string& out_dir) {
   RunOutcome r;
   r.run = run;
+  const std::string dir = out_dir + "/runs/" + run.id;
+  if (fs::exists(dir + "/verdict.json")) {
+    try {
+      r.verdict = nlohmann::json::parse(cli::read_text_file(dir + "/verdict.json"));
+      r.margins = read_margins(dir + "/margins.csv");
+      r.checked = r.reused = true;
+      return r;
+    } catch (const std::exception& e) {
+      r.error = std::string("unreadable verdict.json: ") + e.what();
+      return r;
+    }
+  }
+  if (fs::exists(dir + "/failed.json")) {
+    try {
+      r.error = nlohmann::json::parse(cli::read_text_file(dir + "/failed.json")).value("error", "failed");
+    } catch (const std::exception&) {
+      r.error = "failed (unreadable failed.json)";
+    }
+    return r;
+  }
+  r.missing = true;
+  r.error = fs::exists(dir) ? "started, no result (still running, or killed)" : "not run";
+  return r;
+}
+
+RunOutcome run_campaign_session(const CampaignFile& campaign, const CampaignRun& run, const CampaignOptions& o) {
   const std::string dir = o.out_dir + "/runs/" + run.id;
   const std::string verdict_path = dir + "/verdict.json";
   if (fs::exists(verdict_path) && !o.recheck) {
-    r.reused = true;
-    try {
-      r.verdict = nlohmann::json::parse(cli::read_text_file(verdict_path));
-      r.margins = read_margins(dir + "/margins.csv");
-      r.checked = true;
-      return r;
-    } catch (const std::exception&) {
-      r.reused = false;  // unreadable: run it again
-    }
+    RunOutcome kept = load_run_outcome(run, o.out_dir);
+    if (kept.checked) return kept;  // unreadable: run it again
   }
+  RunOutcome r;
+  r.run = run;
   // --recheck: the kept session's log is checked again; nothing is run.
   std::string out, log;
   int code = 0;
@@ -135,6 +158,29 @@ RunOutcome run_one(const CampaignFile& campaign, const CampaignRun& run, const C
   return r;
 }
 
+void write_campaign_record(const std::string& out_dir, const std::string& campaign_path, const std::string& session_command) {
+  cli::make_directories(out_dir);
+  cli::write_text_file(out_dir + "/campaign.yaml", cli::read_text_file(campaign_path));
+  const nlohmann::json record = {{"file", fs::absolute(campaign_path).lexically_normal().string()}, {"session_command", session_command}};
+  cli::write_text_file(out_dir + "/campaign.json", record.dump(2) + "\n");
+}
+
+CampaignRecord read_campaign_record(const std::string& out_dir) {
+  if (!fs::exists(out_dir + "/campaign.json") || !fs::exists(out_dir + "/campaign.yaml")) {
+    throw cli::InputError(out_dir + ": not a campaign folder (no campaign.json and campaign.yaml; run `zimp campaign FILE --out " +
+                          out_dir + "` first)");
+  }
+  const nlohmann::json record = cli::parse_json(cli::read_text_file(out_dir + "/campaign.json"), out_dir + "/campaign.json");
+  if (!record.contains("file") || !record["file"].is_string()) throw cli::InputError(out_dir + "/campaign.json: file: expected a path");
+  const std::string file = record["file"].get<std::string>();
+  CampaignRecord r;
+  r.campaign = parse_campaign(cli::read_text_file(out_dir + "/campaign.yaml"), file, fs::path(file).parent_path().string());
+  r.session_command = record.value("session_command", "");
+  return r;
+}
+
+namespace {
+
 std::string duration(double s) {
   std::ostringstream o;
   const int t = static_cast<int>(s + 0.5);
@@ -170,7 +216,7 @@ std::vector<RunOutcome> run_campaign(const CampaignFile& campaign, const std::ve
 
   auto worker = [&] {
     for (std::size_t i; (i = next++) < runs.size();) {
-      outcomes[i] = run_one(campaign, runs[i], o);
+      outcomes[i] = run_campaign_session(campaign, runs[i], o);
       if (outcomes[i].reused) ++reused;
       if (!outcomes[i].checked) ++failed;
       ++done;

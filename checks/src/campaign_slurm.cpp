@@ -1,0 +1,185 @@
+// The Slurm backend of `zimp campaign`: sbatch of one job array, squeue to follow it.
+#include "zimp/checks/campaign_slurm.hpp"
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cstring>
+#include <ctime>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <thread>
+
+#include "zimp/cli/verb.hpp"
+
+extern char** environ;
+
+namespace zimp::checks {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct ProcessResult {
+  int exit_code = 0;
+  std::string out, err;
+};
+
+// Runs argv[0] from PATH with stdout and stderr in files under `scratch` (no shell, no quoting).
+// InputError when the program is not on PATH.
+ProcessResult run_process(const std::vector<std::string>& argv, const std::string& scratch) {
+  cli::make_directories(scratch);
+  const std::string out_path = scratch + "/" + argv[0] + ".out", err_path = scratch + "/" + argv[0] + ".err";
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  std::vector<char*> args;
+  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  pid_t pid = 0;
+  const int spawn_error = posix_spawnp(&pid, argv[0].c_str(), &actions, nullptr, args.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (spawn_error == ENOENT) throw cli::InputError(argv[0] + ": not found on PATH (Slurm's client commands are needed on this machine)");
+  if (spawn_error != 0) throw cli::InputError(argv[0] + ": cannot start (" + std::strerror(spawn_error) + ")");
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  ProcessResult r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  r.out = cli::read_text_file(out_path);
+  r.err = cli::read_text_file(err_path);
+  return r;
+}
+
+std::string first_line(const std::string& text) {
+  const std::size_t start = text.find_first_not_of(" \n\t");
+  if (start == std::string::npos) return "";
+  return text.substr(start, text.find('\n', start) - start);
+}
+
+std::string utc_now() {
+  const std::time_t t = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
+}
+
+std::string jobs_path(const std::string& out_dir) { return out_dir + "/slurm/jobs.json"; }
+
+nlohmann::json read_jobs(const std::string& out_dir) {
+  const std::string path = jobs_path(out_dir);
+  if (!fs::exists(path)) return nlohmann::json::array();
+  nlohmann::json jobs = cli::parse_json(cli::read_text_file(path), path);
+  if (!jobs.is_array()) throw cli::InputError(path + ": expected an array of submissions");
+  return jobs;
+}
+
+// The batch script every array task runs: the task verb, which finds its run by the index.
+std::string batch_script(const CampaignFile& campaign, const SlurmSubmitOptions& o) {
+  auto quote = [](const std::string& s) {
+    std::string q = "'";
+    for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return q + "'";
+  };
+  return "#!/bin/sh\n# zimp campaign " + campaign.name + " (" + campaign.path +
+         "): one session per array task, written by `zimp campaign --backend slurm`.\n"
+         "exec " + quote(o.zimp_path) + " campaign task " + quote(o.out_dir) + " --index \"$SLURM_ARRAY_TASK_ID\"\n";
+}
+
+}  // namespace
+
+std::string array_spec(const std::vector<std::size_t>& indices) {
+  std::ostringstream s;
+  for (std::size_t i = 0; i < indices.size();) {
+    std::size_t j = i;
+    while (j + 1 < indices.size() && indices[j + 1] == indices[j] + 1) ++j;
+    s << (i ? "," : "") << indices[i];
+    if (j > i) s << "-" << indices[j];
+    i = j + 1;
+  }
+  return s.str();
+}
+
+std::vector<std::string> recorded_jobs(const std::string& out_dir) {
+  std::vector<std::string> ids;
+  for (const auto& job : read_jobs(out_dir)) ids.push_back(job.value("job_id", ""));
+  return ids;
+}
+
+std::vector<QueuedTask> queued_tasks(const std::vector<std::string>& job_ids, const std::string& scratch_dir) {
+  if (job_ids.empty()) return {};
+  // All of our jobs, one line per array task (-r), filtered here: squeue -j fails outright for
+  // a job id the controller has already forgotten.
+  const ProcessResult r = run_process({"squeue", "--me", "--noheader", "--array", "--format=%F %K %T"}, scratch_dir);
+  if (r.exit_code != 0) throw cli::InputError("squeue: " + first_line(r.err + r.out));
+  const std::set<std::string> ours(job_ids.begin(), job_ids.end());
+  std::vector<QueuedTask> queued;
+  std::istringstream lines(r.out);
+  std::string job, task, state;
+  while (lines >> job >> task >> state) {
+    if (!ours.count(job)) continue;
+    // With --array every task is its own line, so the task field is one index.
+    if (task.empty() || task.find_first_not_of("0123456789") != std::string::npos) continue;
+    queued.push_back({static_cast<std::size_t>(std::stoul(task)), state});
+  }
+  return queued;
+}
+
+SlurmSubmission submit_campaign_array(const CampaignFile& campaign, const std::vector<CampaignRun>& runs, const SlurmSubmitOptions& o) {
+  const std::string slurm_dir = o.out_dir + "/slurm";
+  cli::make_directories(slurm_dir);
+  nlohmann::json jobs = read_jobs(o.out_dir);
+  std::set<std::size_t> queued;
+  if (!jobs.empty()) {
+    for (const QueuedTask& t : queued_tasks(recorded_jobs(o.out_dir), slurm_dir)) queued.insert(t.index);
+  }
+  SlurmSubmission s;
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    if (fs::exists(o.out_dir + "/runs/" + runs[i].id + "/verdict.json")) {
+      ++s.finished;
+    } else if (queued.count(i)) {
+      ++s.queued;
+    } else {
+      s.indices.push_back(i);
+    }
+  }
+  if (s.indices.empty()) return s;
+  s.array = array_spec(s.indices);
+  cli::write_text_file(slurm_dir + "/array.sh", batch_script(campaign, o));
+  fs::permissions(slurm_dir + "/array.sh", fs::perms::owner_exec | fs::perms::group_exec, fs::perm_options::add);
+  std::vector<std::string> argv = {"sbatch", "--parsable", "--job-name=zimp-" + campaign.name, "--array=" + s.array,
+                                   "--output=" + slurm_dir + "/%A_%a.out", "--chdir=" + o.out_dir};
+  if (!o.partition.empty()) argv.push_back("--partition=" + o.partition);
+  argv.insert(argv.end(), o.sbatch_args.begin(), o.sbatch_args.end());
+  argv.push_back(slurm_dir + "/array.sh");
+  const ProcessResult r = run_process(argv, slurm_dir);
+  const std::string id = first_line(r.out).substr(0, first_line(r.out).find(';'));  // --parsable: "ID[;CLUSTER]"
+  if (r.exit_code != 0) throw cli::InputError("sbatch refused the job array: " + first_line(r.err + r.out));
+  if (id.empty() || id.find_first_not_of("0123456789") != std::string::npos) {
+    throw cli::InputError("sbatch: no job id in its output '" + first_line(r.out) + "'");
+  }
+  s.job_id = id;
+  jobs.push_back({{"job_id", id}, {"array", s.array}, {"indices", s.indices}, {"submitted_utc", utc_now()}});
+  cli::write_text_file(jobs_path(o.out_dir), jobs.dump(2) + "\n");
+  return s;
+}
+
+void wait_for_campaign(const std::string& out_dir, double poll_s, const std::function<void(const std::vector<QueuedTask>&)>& progress) {
+  const std::vector<std::string> ids = recorded_jobs(out_dir);
+  if (ids.empty()) throw cli::InputError(jobs_path(out_dir) + ": no Slurm submission to wait for (`zimp campaign FILE --backend slurm`)");
+  while (true) {
+    const std::vector<QueuedTask> queued = queued_tasks(ids, out_dir + "/slurm");
+    progress(queued);
+    if (queued.empty()) return;
+    std::this_thread::sleep_for(std::chrono::duration<double>(poll_s));
+  }
+}
+
+}  // namespace zimp::checks
