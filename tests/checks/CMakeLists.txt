@@ -12,3 +12,12 @@ zimp_defaults(checks_fake_session)
 zimp_add_test(checks_campaign_test SOURCES campaign_test.cpp LIBS zimp_checks nlohmann_json::nlohmann_json LABELS checks)
 target_compile_definitions(checks_campaign_test PRIVATE ZIMP_BINARY="$<TARGET_FILE:zimp>" FAKE_SESSION="$<TARGET_FILE:checks_fake_session>")
 add_dependencies(checks_campaign_test zimp checks_fake_session)
+zimp_add_test(checks_campaign_slurm_test SOURCES campaign_slurm_test.cpp LIBS nlohmann_json::nlohmann_json LABELS checks)
+target_compile_definitions(checks_campaign_slurm_test PRIVATE ZIMP_BINARY="$<TARGET_FILE:zimp>" FAKE_SESSION="$<TARGET_FILE:checks_fake_session>")
+add_dependencies(checks_campaign_slurm_test zimp checks_fake_session)
+
+# The Slurm backend on a real single-node Slurm (munge, slurmctld, slurmd started and stopped by
+# checks/scripts/slurm-localhost) against the local backend, with real 3 s sessions: about 35 s.
+add_test(NAME checks_slurm_localhost
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm_localhost_test.sh $<TARGET_FILE:zimp> ${CMAKE_CURRENT_BINARY_DIR}/slurm_localhost)
+set_tests_properties(checks_slurm_localhost PROPERTIES LABELS "checks;slurm" TIMEOUT 300)

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "../cli/run_command.hpp"
+#include "campaign_fixture.hpp"
 #include "zimp/checks/campaign_file.hpp"
 #include "zimp/core/config.hpp"
 
@@ -12,27 +13,11 @@ namespace zimp {
 namespace {
 
 namespace fs = std::filesystem;
+using test::row;
 using test::run_command;
+using test::write_campaign;
 const std::string kZimp = ZIMP_BINARY;
 const std::string kFake = FAKE_SESSION;
-
-// A base scenario in sim/'s schema beside the campaign file, naming a config by a relative path.
-std::string write_campaign(const std::string& dir, const std::string& extra = "") {
-  fs::create_directories(dir + "/scenarios");
-  test::write_file(dir + "/robot.yaml", "robot: {}\n");
-  test::write_file(dir + "/scenarios/base.yaml",
-                   "scenario:\n  name: base\n  robot: ../robot.yaml\n  payload: 2.0\n  regime: cd\n  duration: 10\n"
-                   "  noise: {seed: 0}\nchecks: {window_start_s: 0}\n");
-  test::write_file(dir + "/c.yaml", "campaign:\n  name: test\n  base_scenario: scenarios/base.yaml\n"
-                                    "  set: {scenario.duration: 1.5}\n"
-                                    "  axes:\n"
-                                    "    - {name: regime, key: scenario.regime, values: [ud, cd]}\n"
-                                    "    - {name: payload, key: scenario.payload, values: [2, 5]}\n"
-                                    "    - {name: seed, key: scenario.noise.seed, values: [1, 2]}\n"
-                                    "  violin: {x: regime, panels: [payload]}\n" +
-                                        extra);
-  return dir + "/c.yaml";
-}
 
 TEST(CampaignFile, ExpandsTheGridInOrderWithOverridesAndAbsolutePaths) {
   const std::string dir = test::scratch_dir("campaign_expand");
@@ -63,14 +48,6 @@ TEST(CampaignFile, ErrorsNameTheField) {
   const auto r = run_command(kZimp + " campaign " + dir + "/bad.yaml");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("campaign.base_scenario"), std::string::npos) << r.err;
-}
-
-nlohmann::json row(const nlohmann::json& agg, const std::string& regime, const std::string& payload) {
-  for (const auto& r : agg["rows"]) {
-    if (r["regime"] == regime && r["payload"] == payload) return r;
-  }
-  ADD_FAILURE() << "no row " << regime << " " << payload;
-  return {};
 }
 
 TEST(Campaign, RunsInParallelAggregatesAndResumes) {

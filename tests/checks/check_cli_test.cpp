@@ -177,8 +177,8 @@ TEST(CliCheck, ReportPageReferencesFiguresThatExist) {
   EXPECT_EQ(images, 4);  // margin, ZMP path, attitude, distribution (no plans: no GRF figure)
 
   // Rendered by a browser with nothing from the network: the figures make the screenshot far
-  // larger than a page of text alone (about 40 kB).
-  if (std::system("command -v chromium >/dev/null 2>&1") != 0) GTEST_SKIP() << "chromium not installed";
+  // larger than a page of text alone (about 40 kB). Without chromium this fails, never skips
+  // (scripts/bootstrap installs it).
   const auto shot = run_command(std::string(ZIMP_SOURCE_DIR) + "/checks/scripts/screenshot_report " + index + " " + dir + "/shot.png");
   ASSERT_EQ(shot.exit_code, 0) << shot.err;
   EXPECT_GT(std::filesystem::file_size(dir + "/shot.png"), 100000u);

@@ -1,0 +1,15 @@
+# tests/checks/slurm_localhost_test.sh: two short walking sessions (nominal MPC, 2 kg, UD and CD
+# arm, 3 s) run by both backends; lockstep sessions are deterministic, so the aggregates match.
+campaign:
+  name: slurm_localhost
+  base_scenario: ../../datasets/configs/scenarios/stand_2p5kg_cd.yaml
+  set:
+    scenario.name: slurm_localhost
+    scenario.payload: 2.0
+    scenario.gait: ../../datasets/configs/gait_back_diagonal_crawl_df07.yaml
+    scenario.forward_speed: 0.1
+    scenario.duration: 3.0
+    checks: {window_start_s: 1.0}
+  axes:
+    - {name: regime, key: scenario.regime, values: [ud, cd]}
+  violin: {x: regime}
