@@ -10,14 +10,13 @@ add_library(zimp_checks
   src/log_events.cpp
   src/log_spectrum.cpp
   src/report.cpp
-  src/safe_decode.cpp
   src/scenario_params.cpp
   src/session_checker.cpp
   src/system_model.cpp
   src/thresholds.cpp
   src/verdict.cpp)
 target_include_directories(zimp_checks PUBLIC include)
-target_link_libraries(zimp_checks PUBLIC zimp_core zimp_cli_support zimp_lcmtypes zimp_recorder PRIVATE yaml-cpp::yaml-cpp Threads::Threads SQLite::SQLite3)
+target_link_libraries(zimp_checks PUBLIC zimp_core zimp_cli_support zimp_lcmtypes zimp_lcm_schema zimp_recorder PRIVATE yaml-cpp::yaml-cpp Threads::Threads SQLite::SQLite3)
 zimp_defaults(zimp_checks)
 
 add_library(zimp_checks_verbs src/verbs.cpp src/verb_campaign.cpp src/verb_campaign_slurm.cpp src/verb_catalog.cpp src/verb_check.cpp src/verb_fft.cpp)

@@ -22,6 +22,17 @@ target_include_directories(zimp_lcmtypes SYSTEM INTERFACE "${gen_dir}")
 target_include_directories(zimp_lcmtypes INTERFACE "${CMAKE_CURRENT_SOURCE_DIR}/include")
 target_link_libraries(zimp_lcmtypes INTERFACE PkgConfig::LCM)
 
+# The .lcm texts compiled in: a count-safe decode (safe_decode.hpp) and `zimp log export` walk
+# every field of every type from the schema itself.
+set(embedded_lcm "${CMAKE_CURRENT_BINARY_DIR}/embedded_lcm.cpp")
+add_custom_command(OUTPUT "${embedded_lcm}"
+  COMMAND ${CMAKE_COMMAND} -DDIR=${CMAKE_CURRENT_SOURCE_DIR} -DOUT=${embedded_lcm} -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_lcm.cmake
+  DEPENDS ${ZIMP_LCM_FILES} embed_lcm.cmake
+  COMMENT "embedding lcmtypes/*.lcm")
+add_library(zimp_lcm_schema "${embedded_lcm}" src/lcm_schema.cpp)
+target_link_libraries(zimp_lcm_schema PUBLIC zimp_lcmtypes)
+zimp_defaults(zimp_lcm_schema)
+
 # Java jar so that lcm-spy decodes every channel (see README.md).
 if(Java_FOUND AND LCM_JAR)
   set(java_dir "${CMAKE_CURRENT_BINARY_DIR}/java")

@@ -2,18 +2,8 @@
 # engine, and the `zimp record` / `zimp log ...` verbs.
 find_package(OpenSSL REQUIRED)
 
-# The .lcm texts compiled in, so that `zimp log export` decodes every field of every type.
-file(GLOB ZIMP_LCM_SCHEMAS CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/lcmtypes/*.lcm")
-set(embedded_lcm "${CMAKE_CURRENT_BINARY_DIR}/embedded_lcm.cpp")
-add_custom_command(OUTPUT "${embedded_lcm}"
-  COMMAND ${CMAKE_COMMAND} -DDIR=${PROJECT_SOURCE_DIR}/lcmtypes -DOUT=${embedded_lcm} -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_lcm.cmake
-  DEPENDS ${ZIMP_LCM_SCHEMAS} embed_lcm.cmake
-  COMMENT "embedding lcmtypes/*.lcm for zimp log export")
-
 add_library(zimp_recorder
-  "${embedded_lcm}"
   src/byte_stream.cpp
-  src/lcm_schema.cpp
   src/log_reader.cpp
   src/log_stats.cpp
   src/log_tools.cpp
@@ -26,7 +16,7 @@ add_library(zimp_recorder
   src/zimp_message.cpp)
 target_include_directories(zimp_recorder PUBLIC include)
 target_link_libraries(zimp_recorder
-  PUBLIC zimp_lcmtypes nlohmann_json::nlohmann_json Threads::Threads
+  PUBLIC zimp_lcmtypes zimp_lcm_schema nlohmann_json::nlohmann_json Threads::Threads
   PRIVATE PkgConfig::ZSTD OpenSSL::Crypto)
 zimp_defaults(zimp_recorder)
 # The build the ZIMP_SESSION event names (commit as of the last configure).

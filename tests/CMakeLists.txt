@@ -2,6 +2,8 @@
 zimp_add_test(lcmtypes_test
   SOURCES lcmtypes/roundtrip_test.cpp lcmtypes/fingerprint_test.cpp
   LIBS zimp_lcmtypes LABELS lcmtypes)
+# The count-safe decoder, also under the sanitizers (scripts/test).
+zimp_add_test(lcmtypes_safe_decode_test SOURCES lcmtypes/safe_decode_test.cpp LIBS zimp_lcm_schema LABELS asan)
 add_executable(lcmtypes_fingerprints lcmtypes/fingerprints_main.cpp)
 target_link_libraries(lcmtypes_fingerprints PRIVATE zimp_lcmtypes)
 # lcm-spy needs every type in the jar.

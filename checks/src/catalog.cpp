@@ -8,7 +8,7 @@
 
 #include "zimp/checks/log_check.hpp"
 #include "zimp/checks/log_events.hpp"
-#include "zimp/checks/safe_decode.hpp"
+#include "zimp/safe_decode.hpp"
 #include "zimp/cli/verb.hpp"
 #include "zimp/core/config.hpp"
 

@@ -3,7 +3,7 @@
 #include <memory>
 
 #include "zimp/checks/log_events.hpp"
-#include "zimp/checks/safe_decode.hpp"
+#include "zimp/safe_decode.hpp"
 #include "zimp/checks/scenario_params.hpp"
 #include "zimp/cli/verb.hpp"
 #include "zimp/core/config.hpp"

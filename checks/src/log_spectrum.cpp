@@ -4,7 +4,7 @@
 
 #include "zimp/channels.hpp"
 #include "zimp/checks/log_events.hpp"
-#include "zimp/checks/safe_decode.hpp"
+#include "zimp/safe_decode.hpp"
 #include "zimp/checks/system_model.hpp"
 #include "zimp/cli/verb.hpp"
 

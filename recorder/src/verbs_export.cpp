@@ -5,7 +5,7 @@
 #include <unordered_map>
 
 #include "verbs_internal.hpp"
-#include "zimp/recorder/lcm_schema.hpp"
+#include "zimp/lcm_schema.hpp"
 #include "zimp/recorder/log_reader.hpp"
 #include "zimp/recorder/zimp_message.hpp"
 

@@ -1,9 +1,7 @@
 #include "zimp/recorder/zimp_message.hpp"
 
-#include <stdexcept>
-
 #include "zimp/channels.hpp"
-#include "zimp/recorder/lcm_schema.hpp"
+#include "zimp/lcm_schema.hpp"
 #include "zimp/recorder/log_format.hpp"
 
 namespace zimp::recorder {
@@ -23,15 +21,10 @@ std::optional<ZimpStamp> zimp_stamp(const std::uint8_t* data, std::size_t size) 
 bool decodes_exactly(const std::uint8_t* data, std::size_t size) {
   const auto stamp = zimp_stamp(data, size);
   if (!stamp) return false;
-  // The schema decoder walks the fields and stops at the first one past the data, so a damaged
-  // array count costs nothing. LCM's generated decode would first resize a vector to that count:
-  // gigabytes, an exception, or (under ASan) an abort.
-  try {
-    zimp_schemas().decode(stamp->type_name, data, size);  // throws unless it is exactly one message
-    return true;
-  } catch (const std::runtime_error&) {
-    return false;
-  }
+  // The schema walk stops at the first field past the data, so a damaged array count costs
+  // nothing (LCM's generated decode would first resize a vector to it).
+  const auto exact = zimp_schemas().encoded_size(stamp->type_name, data, size);
+  return exact && *exact == size;
 }
 
 }  // namespace zimp::recorder

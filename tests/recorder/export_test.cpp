@@ -5,14 +5,14 @@
 #include "../cli/run_command.hpp"
 #include "../lcmtypes/fill_messages.hpp"
 #include "log_fixtures.hpp"
-#include "zimp/recorder/lcm_schema.hpp"
+#include "zimp/lcm_schema.hpp"
 
 namespace zimp::test {
 namespace {
 
 std::map<std::string, std::string> decoded(const std::string& type, const std::vector<std::uint8_t>& bytes) {
   std::map<std::string, std::string> out;
-  for (auto& [k, v] : recorder::zimp_schemas().decode(type, bytes.data(), bytes.size())) out[k] = v;
+  for (auto& [k, v] : zimp_schemas().decode(type, bytes.data(), bytes.size())) out[k] = v;
   return out;
 }
 

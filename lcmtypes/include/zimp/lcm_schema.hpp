@@ -1,0 +1,79 @@
+#pragma once
+// The zimp wire schema read from the .lcm texts themselves (embedded at build time), for two
+// jobs the generated code cannot do:
+//  - `encoded_size`: walk a message's bytes field by field and say whether every array count
+//    and string length fits in the bytes there are, without allocating. LCM's generated decode
+//    resizes a vector to the count it reads before checking the bytes, so one overwritten count
+//    (damage a log's framing cannot see, or a bad packet on the network) allocates gigabytes,
+//    throws, or under ASan aborts. `safe_decode` (safe_decode.hpp) walks first, then decodes.
+//  - `decode`: every field as (column, text) pairs, for `zimp log export --csv`: "q[3]" for array
+//    elements and "inputs[0].channel" for nested structs. A new type or field is exported as
+//    soon as its .lcm file changes.
+
+#include <cstddef>
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+namespace zimp {
+
+enum class WireKind : std::uint8_t { kInt8, kByte, kBoolean, kInt16, kInt32, kInt64, kFloat, kDouble, kString, kStruct };
+
+struct SchemaStruct;
+
+struct SchemaMember {
+  std::string type;               // primitive name or struct name (without package)
+  std::string name;
+  std::vector<std::string> dims;  // as written: each a number or the name of an earlier member
+
+  // Resolved once the whole schema is read.
+  struct Size {
+    std::int64_t fixed = 0;
+    int member = -1;  // >= 0: the size is the value of that earlier member of the same struct
+  };
+  WireKind kind = WireKind::kStruct;
+  const SchemaStruct* nested = nullptr;  // kind == kStruct
+  std::vector<Size> sizes;               // one per dimension
+  std::size_t fixed_bytes = 0;           // > 0: a number or fixed-size array, always this many bytes
+};
+
+struct SchemaStruct {
+  std::string name;
+  std::vector<SchemaMember> members;
+  std::size_t min_encoded_size = 0;  // with every variable count zero and every string empty
+};
+
+class SchemaSet {
+ public:
+  // Parses every .lcm text; throws std::runtime_error "FILE: line N: ..." on text it cannot read
+  // and "TYPE.MEMBER: ..." for an unknown type or an array size that names no earlier integer.
+  explicit SchemaSet(const std::vector<std::pair<std::string, std::string>>& files);
+  SchemaSet(const SchemaSet&) = delete;  // members point into structs_
+  SchemaSet& operator=(const SchemaSet&) = delete;
+
+  const SchemaStruct* find(std::string_view name) const;
+
+  // The exact encoded size of the message of struct `name` at the start of `data` (8-byte hash
+  // first; the hash value itself is left to the generated decode), or nullopt when a field runs
+  // past `size`, a count is negative, or a string has no room for its NUL. Never allocates.
+  std::optional<std::size_t> encoded_size(std::string_view name, const std::uint8_t* data, std::size_t size) const;
+  static std::optional<std::size_t> encoded_size(const SchemaStruct& s, const std::uint8_t* data, std::size_t size);
+
+  // Decodes a message of struct `name` into (column, value) pairs in field order. Throws
+  // std::runtime_error unless the data is exactly one such message.
+  std::vector<std::pair<std::string, std::string>> decode(std::string_view name, const std::uint8_t* data,
+                                                          std::size_t size) const;
+
+ private:
+  void resolve();  // member kinds, nested pointers, array sizes, minimum sizes
+  std::map<std::string, SchemaStruct, std::less<>> structs_;
+};
+
+// The zimp schema compiled into this binary (lcmtypes/*.lcm). Immutable.
+const SchemaSet& zimp_schemas();
+
+}  // namespace zimp
