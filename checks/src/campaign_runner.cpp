@@ -1,3 +1,6 @@
+#include <fcntl.h>
+#include <sys/file.h>
+
 #include <atomic>
 #include <chrono>
 #include <filesystem>
@@ -43,6 +46,21 @@ std::string find_log(const std::string& dir, const std::string& session_stdout) 
   }
   std::sort(found.begin(), found.end());
   return found.empty() ? "" : found.front();
+}
+
+// A session killed with its campaign (kill -9 of zimp, a node lost by Slurm) may run on as an
+// orphan. Each session runs under flock(1) on OUT/runs/ID.lock, which it and its children hold
+// until the last of them exits, so a resumed campaign waits here for such an orphan before it
+// clears the run's folder that the orphan would otherwise still write into.
+void wait_for_earlier_session(const std::string& lock_path, const std::string& id) {
+  const int fd = ::open(lock_path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd < 0) return;  // no lock possible (read-only folder): the write below fails with a clear error
+  if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+    std::cerr << "zimp campaign: " << id << ": waiting for its earlier session (still running after an interruption)\n";
+    while (::flock(fd, LOCK_EX) != 0 && errno == EINTR) {
+    }
+  }
+  ::close(fd);  // releases it: the session about to start takes it through flock(1)
 }
 
 std::vector<double> read_margins(const std::string& path) {
@@ -106,6 +124,8 @@ RunOutcome run_campaign_session(const CampaignFile& campaign, const CampaignRun&
     log = find_log(dir, out);
   }
   if (log.empty()) {
+    const std::string lock = o.out_dir + "/runs/" + run.id + ".lock";
+    wait_for_earlier_session(lock, run.id);
     fs::remove_all(dir);
     fs::create_directories(dir);
     cli::write_text_file(dir + "/scenario.yaml", run.scenario_yaml);
@@ -114,7 +134,8 @@ RunOutcome run_campaign_session(const CampaignFile& campaign, const CampaignRun&
     cmd = replace_all(cmd, "{scenario}", shell_quote(dir + "/scenario.yaml"));
     cmd = replace_all(cmd, "{out}", shell_quote(dir));
     cli::write_text_file(dir + "/command.sh", cmd + "\n");
-    const int status = std::system((cmd + " >" + shell_quote(dir + "/session.json") + " 2>" + shell_quote(dir + "/session.err")).c_str());
+    const std::string redirected = cmd + " >" + shell_quote(dir + "/session.json") + " 2>" + shell_quote(dir + "/session.err");
+    const int status = std::system(("flock " + shell_quote(lock) + " -c " + shell_quote(redirected)).c_str());
     code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
     out = fs::exists(dir + "/session.json") ? cli::read_text_file(dir + "/session.json") : "";
     log = find_log(dir, out);

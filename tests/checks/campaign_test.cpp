@@ -96,6 +96,34 @@ TEST(Campaign, RunsInParallelAggregatesAndResumes) {
   EXPECT_EQ(test::slurp(counter), calls);
 }
 
+// kill -9 of the campaign in the middle of its third session: that session runs on as an orphan.
+// The resumed campaign keeps the two finished runs, waits for the orphan (it must not clear a
+// folder the orphan still writes into), runs the rest, and aggregates what an uninterrupted
+// campaign does.
+TEST(Campaign, KilledWithSignalNineResumesToTheSameAggregate) {
+  const std::string dir = test::scratch_dir("campaign_kill9");
+  const std::string file = write_campaign(dir);
+  const std::string counter = dir + "/count.txt";
+  const std::string campaign = kZimp + " campaign " + file + " --jobs 1 --out " + dir + "/out --json --session-command '" + kFake +
+                               " --scenario {scenario} --out {out}'";
+  const std::string env = "FAKE_SESSION_COUNTER=" + counter + " FAKE_SESSION_SLEEP=0.6 ";
+  auto r = run_command("(" + env + campaign + " & pid=$!; while [ \"$(cat " + counter +
+                       " 2>/dev/null | wc -l)\" -lt 3 ]; do sleep 0.02; done; kill -9 $pid; wait $pid)");
+  EXPECT_EQ(r.exit_code, 137);
+  EXPECT_FALSE(fs::exists(dir + "/out/aggregate.json"));
+  r = run_command(env + campaign);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("regime-ud_payload-5_seed-1: waiting for its earlier session"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("8/8 sessions, 0 failed, 2 reused"), std::string::npos) << r.err;
+  const std::string calls = test::slurp(counter);
+  EXPECT_EQ(std::count(calls.begin(), calls.end(), '\n'), 3 + 6);  // the orphaned run again, and five more
+  const auto resumed = nlohmann::json::parse(r.out);
+  r = run_command(kZimp + " campaign " + file + " --jobs 2 --out " + dir + "/whole --json --session-command '" + kFake +
+                  " --scenario {scenario} --out {out}'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(resumed["rows"], nlohmann::json::parse(r.out)["rows"]);
+}
+
 TEST(Catalog, IndexesAFolderOfLogsIncrementallyAndAnswersQueries) {
   const std::string dir = test::scratch_dir("catalog");
   const std::string session = " --session-command '" + kFake + " --scenario {scenario} --out {out}'";

@@ -3,13 +3,16 @@
 //   margin(k) = 0.10 - 0.01 payload + A sin(2 pi k / 40),  A = 0.06 for ud, 0.02 for od, 0 for cd.
 //   fake_session --scenario FILE --out DIR [--json]
 // FAKE_SESSION_FAIL_PAYLOAD=P makes it fail (exit 3, no log) for that payload;
-// FAKE_SESSION_COUNTER=FILE appends one line per invocation.
+// FAKE_SESSION_COUNTER=FILE appends one line per invocation; FAKE_SESSION_SLEEP=S waits S seconds
+// after that, before it writes anything (a session still running when its campaign is killed).
 #include <yaml-cpp/yaml.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <thread>
 
 #include "session_builder.hpp"
 
@@ -20,6 +23,7 @@ int main(int argc, char** argv) {
     if (std::string(argv[i]) == "--out") out = argv[i + 1];
   }
   if (const char* counter = std::getenv("FAKE_SESSION_COUNTER")) std::ofstream(counter, std::ios::app) << scenario << "\n";
+  if (const char* sleep_s = std::getenv("FAKE_SESSION_SLEEP")) std::this_thread::sleep_for(std::chrono::duration<double>(std::stod(sleep_s)));
   const YAML::Node s = YAML::LoadFile(scenario)["scenario"];
   const double payload = s["payload"].as<double>();
   const std::string regime = s["regime"].as<std::string>();

@@ -210,6 +210,32 @@ TEST(SessionChecker, ControllerDisagreementAndObserverError) {
   EXPECT_TRUE(invariant(v, "controller_margin_disagreement_m").pass);  // 0.03 <= 0.05
 }
 
+// The controller's own numbers are not trusted: a plan that believes 0.10 m more than the
+// margin recomputed at the state it names fails the verdict, and the verdict says which invariant.
+TEST(SessionChecker, AControllerThatMisjudgesItsMarginFailsByName) {
+  CheckParams p = params();
+  SessionChecker c(p);
+  const double front = test::standing_front_x(p.robot);
+  const std::array<Vec3, kNumLegs> grf = {Vec3(0, 0, 70), Vec3(0, 0, 70), Vec3(0, 0, 70), Vec3(0, 0, 70)};
+  for (int k = 0; k < 6; ++k) {
+    const aliengo_state_t s = standing_state(p.robot, k);
+    c.consume(s);
+    c.consume(still_truth(s.utime, k, front - 0.10));  // true margin 0.10
+    if (k % 2 == 1) c.consume(test::plan_at(s.utime, k / 2, grf, 0.20, s.utime));
+  }
+  const Verdict v = c.finish();
+  ASSERT_TRUE(v.metrics.controller_margin_disagreement_m);
+  EXPECT_NEAR(*v.metrics.controller_margin_disagreement_m, 0.10, 1e-9);
+  const Invariant& d = invariant(v, "controller_margin_disagreement_m");
+  EXPECT_FALSE(d.pass);
+  EXPECT_DOUBLE_EQ(d.threshold, 0.05);
+  EXPECT_FALSE(v.pass);
+  const std::string text = to_text(v);
+  const std::size_t line = text.find("controller_margin_disagreement_m");
+  ASSERT_NE(line, std::string::npos) << text;
+  EXPECT_NE(text.substr(line, text.find('\n', line) - line).find("FAIL"), std::string::npos) << text;
+}
+
 TEST(SessionChecker, TwoFootSupportIsReportedAndViolates) {
   // FR and RL swing on ticks 0-9 of 20: the polygon is the FL-RR diagonal, margin <= 0.
   CheckParams p = params();
