@@ -154,7 +154,9 @@ SlurmSubmission submit_campaign_array(const CampaignFile& campaign, const std::v
   s.array = array_spec(s.indices);
   cli::write_text_file(slurm_dir + "/array.sh", batch_script(campaign, o));
   fs::permissions(slurm_dir + "/array.sh", fs::perms::owner_exec | fs::perms::group_exec, fs::perm_options::add);
-  std::vector<std::string> argv = {"sbatch", "--parsable", "--job-name=zimp-" + campaign.name, "--array=" + s.array,
+  std::string array_arg = "--array=" + s.array;
+  if (o.max_running > 0) array_arg.append("%").append(std::to_string(o.max_running));
+  std::vector<std::string> argv = {"sbatch", "--parsable", "--job-name=zimp-" + campaign.name, array_arg,
                                    "--output=" + slurm_dir + "/%A_%a.out", "--chdir=" + o.out_dir};
   if (!o.partition.empty()) argv.push_back("--partition=" + o.partition);
   argv.insert(argv.end(), o.sbatch_args.begin(), o.sbatch_args.end());

@@ -32,6 +32,7 @@ int submit_to_slurm(const CampaignFile& campaign, const std::vector<CampaignRun>
   so.out_dir = std::filesystem::absolute(out).lexically_normal().string();
   so.zimp_path = self_path();
   so.partition = o.partition;
+  so.max_running = o.jobs;
   so.sbatch_args = o.sbatch_args;
   const SlurmSubmission s = submit_campaign_array(campaign, runs, so);
   const std::string collect = "zimp campaign collect " + out + " --wait";
@@ -121,7 +122,7 @@ void register_campaign(CLI::App& app, cli::VerbResult& result) {
   sub->add_option("file", o->file, "campaign YAML (datasets/campaigns/)");
   sub->add_option("--backend", o->backend, "local: sessions on this machine; slurm: one Slurm job array, then `campaign collect`")
       ->check(CLI::IsMember({"local", "slurm"}));
-  sub->add_option("--jobs,-j", o->jobs, "sessions at once (local; default: the number of cores)")->check(CLI::PositiveNumber);
+  sub->add_option("--jobs,-j", o->jobs, "sessions at once (local: default the number of cores; slurm: array tasks at once, default no limit)")->check(CLI::PositiveNumber);
   sub->add_option("--out", o->out_dir, "output folder (default out/campaigns/NAME); an existing one is resumed");
   sub->add_option("--session-command", o->session_command,
                   "command per session with {zimp} {scenario} {out} (default: the file's, else `zimp session`)");

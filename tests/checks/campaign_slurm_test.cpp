@@ -82,13 +82,13 @@ TEST(CampaignSlurm, SubmitsTheRunsWithoutAResultAsOneArrayAndCollectsTheLocalAgg
 
   // Task 6 is still running in job 42: a second submit sends only task 3.
   test::write_file(dir + "/queue", "42 6 RUNNING\n7 0 RUNNING\n");
-  r = run_command(submit);
+  r = run_command(submit + " --jobs 2");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["array"], "3");
   EXPECT_EQ(j["finished"], 6);
   EXPECT_EQ(j["queued"], 1);
-  EXPECT_TRUE(has(last_sbatch_call(dir), "--array=3"));
+  EXPECT_TRUE(has(last_sbatch_call(dir), "--array=3%2"));  // --jobs: tasks at once
 
   // Once all have run, the aggregate is the local backend's.
   test::write_file(dir + "/queue", "");

@@ -18,6 +18,7 @@ struct SlurmSubmitOptions {
   std::string out_dir;    // absolute: the tasks run elsewhere, in another working directory
   std::string zimp_path;  // the zimp the tasks run (absolute, on a filesystem the nodes share)
   std::string partition;  // "" for the cluster's default
+  int max_running = 0;    // at most this many tasks at once (--array=...%N); 0: as the cluster allows
   std::vector<std::string> sbatch_args;  // passed through (--time=30, --cpus-per-task=2, ...)
 };
 
