@@ -10,6 +10,7 @@
 #include <cstring>
 #include <ctime>
 #include <filesystem>
+#include <iostream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <thread>
@@ -118,7 +119,10 @@ std::vector<QueuedTask> queued_tasks(const std::vector<std::string>& job_ids, co
   // All of our jobs, one line per array task (-r), filtered here: squeue -j fails outright for
   // a job id the controller has already forgotten.
   const ProcessResult r = run_process({"squeue", "--me", "--noheader", "--array", "--format=%F %K %T"}, scratch_dir);
-  if (r.exit_code != 0) throw cli::InputError("squeue: " + first_line(r.err + r.out));
+  if (r.exit_code != 0) {
+    const std::string line = first_line(r.err + r.out);
+    throw cli::InputError(line.starts_with("squeue:") ? line : "squeue: " + line);
+  }
   const std::set<std::string> ours(job_ids.begin(), job_ids.end());
   std::vector<QueuedTask> queued;
   std::istringstream lines(r.out);
@@ -176,11 +180,20 @@ SlurmSubmission submit_campaign_array(const CampaignFile& campaign, const std::v
 void wait_for_campaign(const std::string& out_dir, double poll_s, const std::function<void(const std::vector<QueuedTask>&)>& progress) {
   const std::vector<std::string> ids = recorded_jobs(out_dir);
   if (ids.empty()) throw cli::InputError(jobs_path(out_dir) + ": no Slurm submission to wait for (`zimp campaign FILE --backend slurm`)");
-  while (true) {
-    const std::vector<QueuedTask> queued = queued_tasks(ids, out_dir + "/slurm");
+  // A busy controller times squeue out now and then: only kKeptFailures in a row end the wait.
+  constexpr int kKeptFailures = 5;
+  for (int failures = 0;; std::this_thread::sleep_for(std::chrono::duration<double>(poll_s))) {
+    std::vector<QueuedTask> queued;
+    try {
+      queued = queued_tasks(ids, out_dir + "/slurm");
+      failures = 0;
+    } catch (const cli::InputError& e) {
+      if (++failures == kKeptFailures) throw;
+      std::cerr << "zimp campaign collect: " << e.what() << " (retrying)\n";
+      continue;
+    }
     progress(queued);
     if (queued.empty()) return;
-    std::this_thread::sleep_for(std::chrono::duration<double>(poll_s));
   }
 }
 

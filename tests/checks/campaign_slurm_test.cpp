@@ -24,7 +24,10 @@ std::string fake_slurm(const std::string& dir) {
   test::write_file(dir + "/bin/sbatch", "#!/bin/sh\n"
                                         "if [ -n \"$FAKE_SBATCH_REFUSE\" ]; then echo \"sbatch: error: $FAKE_SBATCH_REFUSE\" >&2; exit 1; fi\n"
                                         "printf '%s\\n' \"$@\" -- >>" + dir + "/sbatch_calls\necho 42\n");
-  test::write_file(dir + "/bin/squeue", "#!/bin/sh\ncat " + dir + "/queue 2>/dev/null\nexit 0\n");
+  // squeue fails while the file `squeue_failures` has lines left, eating one per call.
+  test::write_file(dir + "/bin/squeue", "#!/bin/sh\nf=" + dir + "/squeue_failures\n"
+                                        "if [ -s \"$f\" ]; then sed -i 1d \"$f\"; echo 'squeue: error: Socket timed out' >&2; exit 1; fi\n"
+                                        "cat " + dir + "/queue 2>/dev/null\nexit 0\n");
   fs::permissions(dir + "/bin/sbatch", fs::perms::owner_all);
   fs::permissions(dir + "/bin/squeue", fs::perms::owner_all);
   return "PATH=" + dir + "/bin:$PATH ";
@@ -90,11 +93,14 @@ TEST(CampaignSlurm, SubmitsTheRunsWithoutAResultAsOneArrayAndCollectsTheLocalAgg
   EXPECT_EQ(j["queued"], 1);
   EXPECT_TRUE(has(last_sbatch_call(dir), "--array=3%2"));  // --jobs: tasks at once
 
-  // Once all have run, the aggregate is the local backend's.
+  // Once all have run, the aggregate is the local backend's; --wait rides out squeue timing out twice.
   test::write_file(dir + "/queue", "");
+  test::write_file(dir + "/squeue_failures", "1\n2\n");
   for (int i : {3, 6}) EXPECT_EQ(run_array_task(script, i), 0) << i;
   r = run_command(env + kZimp + " campaign collect " + out + " --wait --poll 0.1 --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 3) << r.err;  // two retries, one progress line
+  EXPECT_NE(r.err.find("zimp campaign collect: squeue: error: Socket timed out (retrying)"), std::string::npos) << r.err;
   const auto collected = nlohmann::json::parse(r.out);
   EXPECT_TRUE(collected["missing"].empty());
   EXPECT_NE(r.err.find("8/8 sessions, 0 failed, 0 running, 0 pending"), std::string::npos) << r.err;
@@ -151,10 +157,16 @@ TEST(CampaignSlurm, BadInputExitsTwoWithOneLine) {
   expect_one_line(run_command(kZimp + " campaign task " + dir + "/b --index 8"), "--index 8 is outside the grid of 8 runs");
   expect_one_line(run_command(kZimp + " campaign collect " + dir + "/nothing"), "not a campaign folder");
   ASSERT_EQ(run_command(kZimp + " campaign " + file + " --list --out " + dir + "/c").exit_code, 0);
-  fs::create_directories(dir + "/c");
+  fs::create_directories(dir + "/c/slurm");
   test::write_file(dir + "/c/campaign.yaml", test::slurp(file));
   test::write_file(dir + "/c/campaign.json", "{\"file\": \"" + file + "\"}");
   expect_one_line(run_command(kZimp + " campaign collect " + dir + "/c --wait"), "no Slurm submission to wait for");
+  // squeue failing for good ends the wait with its error.
+  test::write_file(dir + "/c/slurm/jobs.json", R"([{"job_id": "42"}])");
+  test::write_file(dir + "/squeue_failures", "1\n2\n3\n4\n5\n");
+  const auto r = run_command(env + kZimp + " campaign collect " + dir + "/c --wait --poll 0.01");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("zimp: squeue: error: Socket timed out"), std::string::npos) << r.err;
   expect_one_line(run_command(kZimp + " campaign"), "a campaign FILE is required");
 }
 

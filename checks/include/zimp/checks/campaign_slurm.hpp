@@ -49,7 +49,7 @@ struct QueuedTask {
 std::vector<QueuedTask> queued_tasks(const std::vector<std::string>& job_ids, const std::string& scratch_dir);
 
 // Polls squeue every `poll_s` until no task of the recorded jobs is queued; `progress` gets the
-// queue after each poll. InputError when OUT has no submission.
+// queue after each poll. InputError when OUT has no submission, or squeue failed 5 polls in a row.
 void wait_for_campaign(const std::string& out_dir, double poll_s, const std::function<void(const std::vector<QueuedTask>&)>& progress);
 
 }  // namespace zimp::checks
