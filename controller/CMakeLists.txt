@@ -25,7 +25,7 @@ target_link_libraries(zimp_controller_config PUBLIC zimp_controller zimp_cli_sup
 zimp_defaults(zimp_controller_config)
 
 add_executable(zimp-controller node/main.cpp)
-target_link_libraries(zimp-controller PRIVATE zimp_controller_config CLI11::CLI11 PkgConfig::LCM)
+target_link_libraries(zimp-controller PRIVATE zimp_controller_config zimp_lcm_schema CLI11::CLI11 PkgConfig::LCM)
 zimp_defaults(zimp-controller)
 
 # Solve-time distribution of the Ipopt MPC at the configured horizon (README.md "Solve time").

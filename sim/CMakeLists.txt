@@ -36,5 +36,5 @@ endif()
 zimp_defaults(zimp_sim_verbs)
 
 add_executable(zimp-sim apps/zimp_sim_main.cpp)
-target_link_libraries(zimp-sim PRIVATE zimp_sim zimp_cli_support PkgConfig::LCM)
+target_link_libraries(zimp-sim PRIVATE zimp_sim zimp_cli_support zimp_lcm_schema PkgConfig::LCM)
 zimp_defaults(zimp-sim)

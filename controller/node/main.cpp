@@ -8,11 +8,14 @@
 #include <chrono>
 #include <csignal>
 #include <iostream>
+#include <memory>
 #include <optional>
 
 #include "zimp/channels.hpp"
+#include "zimp/checked_subscription.hpp"
 #include "zimp/cli/verb.hpp"
 #include "zimp/controller/ipopt_solver.hpp"
+#include "zimp/controller/messages.hpp"
 #include "zimp/controller/node_config.hpp"
 #include "zimp/controller/step.hpp"
 
@@ -25,19 +28,36 @@ class ControllerNode {
  public:
   ControllerNode(lcm::LCM& lcm, zimp::controller::ControllerParams params) : lcm_(lcm), params_(std::move(params)) {}
 
+  // Every channel through CheckedSubscription: a damaged packet is refused with an event, never
+  // decoded by LCM's resize-first code (which would end the process).
   void subscribe() {
-    lcm_.subscribe(zimp::channel::kAliengoState, &ControllerNode::on_state, this);
-    lcm_.subscribe(zimp::channel::kArmState, &ControllerNode::keep<zimp::arm_state_t, &ControllerNode::arm_>, this);
-    lcm_.subscribe(zimp::channel::kWrench, &ControllerNode::keep<zimp::wrench_t, &ControllerNode::wrench_>, this);
-    lcm_.subscribe(zimp::channel::kSimTruth, &ControllerNode::keep<zimp::sim_truth_t, &ControllerNode::truth_>, this);
-    lcm_.subscribe(zimp::channel::kTeleop, &ControllerNode::keep<zimp::teleop_t, &ControllerNode::teleop_>, this);
-    lcm_.subscribe(zimp::channel::kTerrain, &ControllerNode::keep<zimp::terrain_t, &ControllerNode::terrain_>, this);
+    using zimp::CheckedSubscription;
+    namespace ch = zimp::channel;
+    auto refused = [this](const std::string& channel, std::size_t size) { on_refused(channel, size); };
+    state_sub_ = std::make_unique<CheckedSubscription<zimp::aliengo_state_t>>(
+        lcm_, ch::kAliengoState, [this](const lcm::ReceiveBuffer&, const zimp::aliengo_state_t& m) { on_state(m); }, refused);
+    arm_sub_ = keep_latest(ch::kArmState, arm_, refused);
+    wrench_sub_ = keep_latest(ch::kWrench, wrench_, refused);
+    truth_sub_ = keep_latest(ch::kSimTruth, truth_, refused);
+    teleop_sub_ = keep_latest(ch::kTeleop, teleop_, refused);
+    terrain_sub_ = keep_latest(ch::kTerrain, terrain_, refused);
   }
 
  private:
-  template <typename T, std::optional<T> ControllerNode::*Slot>
-  void keep(const lcm::ReceiveBuffer*, const std::string&, const T* msg) {
-    this->*Slot = *msg;
+  template <typename T>
+  std::unique_ptr<zimp::CheckedSubscription<T>> keep_latest(const char* channel, std::optional<T>& slot,
+                                                            typename zimp::CheckedSubscription<T>::OnRefused refused) {
+    return std::make_unique<zimp::CheckedSubscription<T>>(
+        lcm_, channel, [&slot](const lcm::ReceiveBuffer&, const T& m) { slot = m; }, std::move(refused));
+  }
+
+  void on_refused(const std::string& channel, std::size_t size) {
+    // Stamped with the last state's time: the node's only clock is its inputs.
+    const zimp::event_t e = zimp::controller::make_event(
+        state_.event_seq++, last_state_utime_, "message_refused",
+        channel + ": " + std::to_string(size) + " bytes that are not one intact message of its type", {},
+        static_cast<double>(size));
+    lcm_.publish(zimp::channel::kEvent, &e);
   }
 
   template <typename T>
@@ -45,8 +65,9 @@ class ControllerNode {
     return o ? &*o : nullptr;
   }
 
-  void on_state(const lcm::ReceiveBuffer*, const std::string&, const zimp::aliengo_state_t* msg) {
-    const zimp::controller::ControllerInputs in{msg, ptr(arm_), ptr(wrench_), ptr(truth_), ptr(teleop_), ptr(terrain_)};
+  void on_state(const zimp::aliengo_state_t& msg) {
+    last_state_utime_ = msg.utime;
+    const zimp::controller::ControllerInputs in{&msg, ptr(arm_), ptr(wrench_), ptr(truth_), ptr(teleop_), ptr(terrain_)};
     const auto t0 = std::chrono::steady_clock::now();
     zimp::controller::ControllerOutputs out = zimp::controller::step(params_, state_, in, solver_);
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -68,6 +89,13 @@ class ControllerNode {
   std::optional<zimp::sim_truth_t> truth_;
   std::optional<zimp::teleop_t> teleop_;
   std::optional<zimp::terrain_t> terrain_;
+  std::int64_t last_state_utime_ = 0;
+  std::unique_ptr<zimp::CheckedSubscription<zimp::aliengo_state_t>> state_sub_;
+  std::unique_ptr<zimp::CheckedSubscription<zimp::arm_state_t>> arm_sub_;
+  std::unique_ptr<zimp::CheckedSubscription<zimp::wrench_t>> wrench_sub_;
+  std::unique_ptr<zimp::CheckedSubscription<zimp::sim_truth_t>> truth_sub_;
+  std::unique_ptr<zimp::CheckedSubscription<zimp::teleop_t>> teleop_sub_;
+  std::unique_ptr<zimp::CheckedSubscription<zimp::terrain_t>> terrain_sub_;
 };
 
 }  // namespace

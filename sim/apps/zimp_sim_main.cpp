@@ -10,6 +10,7 @@
 #include <iostream>
 #include <thread>
 
+#include "zimp/checked_subscription.hpp"
 #include "zimp/cli/verb.hpp"
 #include "zimp/core/config.hpp"
 #include "zimp/sim/sim_node.hpp"
@@ -24,9 +25,15 @@ using namespace zimp::sim;
 
 class Shell {
  public:
-  Shell(lcm::LCM& lcm, const SimNode& node) : lcm_(lcm), node_(node), state_(make_node_state(node)) {
-    lcm_.subscribe(channel::kAliengoCommand, &Shell::on_command, this);
-  }
+  // Commands come through CheckedSubscription: a damaged packet is refused (counted, and the first
+  // one said on ZIMP_EVENT), never decoded by LCM's resize-first code.
+  Shell(lcm::LCM& lcm, const SimNode& node)
+      : lcm_(lcm),
+        node_(node),
+        state_(make_node_state(node)),
+        commands_(
+            lcm, channel::kAliengoCommand, [this](const lcm::ReceiveBuffer&, const aliengo_command_t& c) { on_command(c); },
+            [this](const std::string& ch, std::size_t size) { on_refused(ch, size); }) {}
 
   int run_lockstep(double timeout_s) {
     publish(sim_node_observe(node_, state_));
@@ -81,7 +88,21 @@ class Shell {
     return true;
   }
 
-  void on_command(const lcm::ReceiveBuffer*, const std::string&, const aliengo_command_t* cmd) {
+  void on_refused(const std::string& ch, std::size_t size) {
+    if (commands_.refused() > 1) return;  // the count is in sim_end
+    event_t e;
+    e.utime = sim_utime(state_);
+    e.seq = state_.seq_event++;
+    e.source = kNodeName;
+    e.kind = "message_refused";
+    e.text = ch + ": " + std::to_string(size) + " bytes that are not one intact message of its type";
+    e.value = static_cast<double>(size);
+    e.n_inputs = 0;
+    lcm_.publish(channel::kEvent, &e);
+  }
+
+  void on_command(const aliengo_command_t& command) {
+    const aliengo_command_t* cmd = &command;
     // In lockstep only the answer to the last state counts (its utime is the state's); in
     // realtime every command is applied, the last one to arrive wins.
     const bool answers = cmd->utime == sim_utime(state_);
@@ -106,6 +127,7 @@ class Shell {
     text << "sim time " << static_cast<double>(sim_utime(state_)) * 1e-6 << " s, commands accepted "
          << state_.commands_accepted << ", rejected " << state_.commands_rejected;
     if (node_.scenario.timing == TimingMode::Realtime) text << ", ticks without a fresh command " << late_ticks_;
+    if (commands_.refused() > 0) text << ", damaged command packets refused " << commands_.refused();
     if (state_.fell) text << ", fell";
     event_t e;
     e.utime = sim_utime(state_);
@@ -122,6 +144,7 @@ class Shell {
   lcm::LCM& lcm_;
   const SimNode& node_;
   SimNodeState state_;
+  CheckedSubscription<aliengo_command_t> commands_;
   bool answered_ = false;
   long late_ticks_ = 0;  // realtime only
 };

@@ -42,28 +42,83 @@ TEST(ControllerNode, BadInputIsOneLineAndExitTwo) {
 
 struct Collector {
   std::vector<zimp::aliengo_command_t> commands;
+  std::vector<zimp::event_t> events;
   void on(const lcm::ReceiveBuffer*, const std::string&, const zimp::aliengo_command_t* c) { commands.push_back(*c); }
+  void on_event(const lcm::ReceiveBuffer*, const std::string&, const zimp::event_t* e) { events.push_back(*e); }
 };
 
-TEST(ControllerNode, AnswersEachStateWithOneCommandNamingIt) {
-  // A private multicast port so that parallel tests do not hear each other.
-  const std::string url = "udpm://239.255.76.67:" + std::to_string(20000 + ::getpid() % 20000) + "?ttl=0";
+// A private multicast port so that parallel tests do not hear each other.
+std::string private_url(int salt) {
+  return "udpm://239.255.76.67:" + std::to_string(20000 + (::getpid() * 7 + salt) % 20000) + "?ttl=0";
+}
+
+pid_t start_controller(const std::string& url) {
   const pid_t pid = ::fork();
-  ASSERT_GE(pid, 0);
   if (pid == 0) {
     ::execl(kController.c_str(), kController.c_str(), "--config", kConfig.c_str(), "--lcm-url", url.c_str(), nullptr);
     ::_exit(127);
   }
+  return pid;
+}
+
+zimp::aliengo_state_t standing_state() {
+  zimp::aliengo_state_t s{};
+  s.base_position[2] = 0.36;
+  s.base_orientation[0] = 1;
+  for (int i = 0; i < 12; ++i) s.q[i] = (i % 3 == 0) ? 0.0 : (i % 3 == 1 ? 0.9 : -1.8);
+  s.n_inputs = 0;
+  return s;
+}
+
+TEST(ControllerNode, SurvivesDamagedPacketsOnEveryChannel) {
+  // On the robot anything can arrive on a channel; the node must refuse it and go on. LCM's
+  // typed decode would resize to an overwritten array count and end the process.
+  const std::string url = private_url(1);
+  const pid_t pid = start_controller(url);
+  ASSERT_GE(pid, 0);
+  lcm::LCM lcm(url);
+  ASSERT_TRUE(lcm.good());
+  Collector col;
+  lcm.subscribe(zimp::channel::kAliengoCommand, &Collector::on, &col);
+  lcm.subscribe(zimp::channel::kEvent, &Collector::on_event, &col);
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));  // let the node subscribe
+
+  zimp::aliengo_state_t s = standing_state();
+  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(s.getEncodedSize()));
+  s.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
+  for (std::size_t i = bytes.size() - 4; i < bytes.size(); ++i) bytes[i] = 0x5a;  // n_inputs = 1.5 G
+  for (const char* channel : {zimp::channel::kAliengoState, zimp::channel::kArmState, zimp::channel::kWrench,
+                              zimp::channel::kSimTruth, zimp::channel::kTeleop, zimp::channel::kTerrain}) {
+    lcm.publish(channel, bytes.data(), static_cast<unsigned>(bytes.size()));
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  s.seq = 0;
+  s.utime = 1'000'000;
+  lcm.publish(zimp::channel::kAliengoState, &s);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+  while (col.commands.empty() && std::chrono::steady_clock::now() < deadline) lcm.handleTimeout(50);
+  ::kill(pid, SIGTERM);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "status " << status;
+  ASSERT_EQ(col.commands.size(), 1u);
+  EXPECT_EQ(col.commands[0].utime, 1'000'000);
+  const auto refused = std::count_if(col.events.begin(), col.events.end(),
+                                     [](const zimp::event_t& e) { return e.kind == "message_refused"; });
+  EXPECT_EQ(refused, 6);  // one per damaged packet, each channel named in its text
+}
+
+TEST(ControllerNode, AnswersEachStateWithOneCommandNamingIt) {
+  const std::string url = private_url(0);
+  const pid_t pid = start_controller(url);
+  ASSERT_GE(pid, 0);
   lcm::LCM lcm(url);
   ASSERT_TRUE(lcm.good());
   Collector col;
   lcm.subscribe(zimp::channel::kAliengoCommand, &Collector::on, &col);
   std::this_thread::sleep_for(std::chrono::milliseconds(500));  // let the node subscribe
 
-  zimp::aliengo_state_t s{};
-  s.base_position[2] = 0.36;
-  s.base_orientation[0] = 1;
-  for (int i = 0; i < 12; ++i) s.q[i] = (i % 3 == 0) ? 0.0 : (i % 3 == 1 ? 0.9 : -1.8);
+  zimp::aliengo_state_t s = standing_state();
   const int n = 5;
   for (int k = 0; k < n; ++k) {
     s.seq = k;

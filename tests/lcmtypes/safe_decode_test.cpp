@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "fill_messages.hpp"
+#include "zimp/checked_subscription.hpp"
 #include "zimp/lcm_schema.hpp"
 #include "zimp/safe_decode.hpp"
 
@@ -98,6 +99,33 @@ TEST(SafeDecode, AnotherTypesBytesAreRefused) {
   const auto b = encode(make_arm_state());
   wrench_t w;
   EXPECT_FALSE(safe_decode(b.data(), b.size(), w));
+}
+
+TEST(CheckedSubscription, IntactMessagesReachTheHandlerAndDamagedOnesAreCounted) {
+  lcm::LCM lcm("memq://");  // in-process: publish() queues, handle() dispatches
+  ASSERT_TRUE(lcm.good());
+  std::vector<std::int64_t> seen;
+  std::vector<std::size_t> refused_sizes;
+  CheckedSubscription<aliengo_state_t> sub(
+      lcm, "ALIENGO_STATE", [&](const lcm::ReceiveBuffer&, const aliengo_state_t& m) { seen.push_back(m.seq); },
+      [&](const std::string&, std::size_t size) { refused_sizes.push_back(size); });
+
+  auto intact = encode(make_aliengo_state());
+  auto damaged = intact;
+  aliengo_state_t empty = make_aliengo_state();
+  empty.inputs.clear();
+  empty.n_inputs = 0;
+  put_be32(damaged, encode(empty).size() - 4, 0x5a5a5a5au);  // n_inputs: LCM's decode would resize to 1.5 G
+  lcm.publish("ALIENGO_STATE", intact.data(), static_cast<unsigned>(intact.size()));
+  lcm.publish("ALIENGO_STATE", damaged.data(), static_cast<unsigned>(damaged.size()));
+  const auto arm = encode(make_arm_state());  // the wrong type on the channel
+  lcm.publish("ALIENGO_STATE", arm.data(), static_cast<unsigned>(arm.size()));
+  lcm.publish("ALIENGO_STATE", intact.data(), static_cast<unsigned>(intact.size()));
+  for (int i = 0; i < 4; ++i) ASSERT_EQ(lcm.handleTimeout(100), 1);
+
+  EXPECT_EQ(seen, (std::vector<std::int64_t>{7, 7}));
+  EXPECT_EQ(refused_sizes, (std::vector<std::size_t>{damaged.size(), arm.size()}));
+  EXPECT_EQ(sub.refused(), 2u);
 }
 
 TEST(LcmSchema, RefusesASizeThatNamesNoEarlierInteger) {

@@ -5,9 +5,13 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <lcm/lcm-cpp.hpp>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include "../cli/run_command.hpp"
 #include "zimp/channels.hpp"
+#include "zimp/event_t.hpp"
 #include "zimp/recorder/log_reader.hpp"
 
 namespace zimp::test {
@@ -134,6 +138,53 @@ TEST(SimCli, NodeHelpAndBadArmExitTwo) {
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
     EXPECT_TRUE(r.out.empty());
   }
+}
+
+struct EventCollector {
+  std::vector<event_t> events;
+  void on(const lcm::ReceiveBuffer*, const std::string&, const event_t* e) { events.push_back(*e); }
+};
+
+TEST(SimCli, NodeRefusesDamagedCommandPacketsAndRunsOn) {
+  // Realtime, 1 s: the node runs on its own clock whatever arrives on ALIENGO_COMMAND.
+  const std::string dir = scratch_dir("sim_damaged_packets");
+  std::ofstream(dir + "/s.yaml") << "scenario:\n  name: damaged\n  robot: " << kConfigs << "/aliengo.yaml\n  arm: " << kConfigs
+                                 << "/arm.yaml\n  controller: " << kConfigs
+                                 << "/controller.yaml\n  payload: 2.5\n  regime: cd\n  duration: 1.0\n  timing: realtime\n";
+  const std::string url = "udpm://239.255.76.67:" + std::to_string(21000 + ::getpid() % 19000) + "?ttl=0";
+  lcm::LCM lcm(url);
+  ASSERT_TRUE(lcm.good());
+  EventCollector col;
+  lcm.subscribe(channel::kEvent, &EventCollector::on, &col);
+  const std::string sim = ZIMP_SIM_BINARY;
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    const std::string config = dir + "/s.yaml";
+    ::execl(sim.c_str(), sim.c_str(), "--config", config.c_str(), "--lcm-url", url.c_str(), nullptr);
+    ::_exit(127);
+  }
+  aliengo_command_t c{};
+  c.n_inputs = 0;
+  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(c.getEncodedSize()));
+  c.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
+  for (std::size_t i = bytes.size() - 4; i < bytes.size(); ++i) bytes[i] = 0x5a;  // n_inputs = 1.5 G
+  int status = 0;
+  for (int k = 0; k < 400 && ::waitpid(pid, &status, WNOHANG) == 0; ++k) {
+    lcm.publish(channel::kAliengoCommand, bytes.data(), static_cast<unsigned>(bytes.size()));
+    lcm.handleTimeout(10);
+  }
+  if (::waitpid(pid, &status, WNOHANG) == 0) ::waitpid(pid, &status, 0);
+  while (lcm.handleTimeout(100) > 0) {
+  }
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "status " << status;
+  const auto kind_is = [&](const std::string& kind) {
+    return std::find_if(col.events.begin(), col.events.end(), [&](const event_t& e) { return e.kind == kind; });
+  };
+  EXPECT_NE(kind_is("message_refused"), col.events.end());
+  const auto end = kind_is("sim_end");
+  ASSERT_NE(end, col.events.end());
+  EXPECT_NE(end->text.find("damaged command packets refused"), std::string::npos) << end->text;
 }
 
 TEST(SimCli, TfValidatePrintsOneJsonDocument) {
