@@ -4,6 +4,7 @@ add_library(zimp_cli_support
   src/configs.cpp
   src/figures.cpp
   src/json_fields.cpp
+  src/lcm_url.cpp
   src/verb.cpp)
 target_include_directories(zimp_cli_support PUBLIC include)
 target_link_libraries(zimp_cli_support PUBLIC zimp_core nlohmann_json::nlohmann_json CLI11::CLI11)

@@ -13,10 +13,12 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <stdexcept>
 #include <thread>
 
 #include "zimp/channels.hpp"
+#include "zimp/cli/lcm_url.hpp"
 #include "zimp/recorder/log_reader.hpp"
 #include "zimp/recorder/recorder.hpp"
 #include "zimp/recorder/sha256.hpp"
@@ -135,11 +137,6 @@ void summarize(const std::string& log, SessionResult& r) {
 
 }  // namespace
 
-std::string private_lcm_url() {
-  const auto pid = static_cast<unsigned>(getpid());
-  return "udpm://239.255.76." + std::to_string(1 + pid % 250) + ":" + std::to_string(20000 + pid % 20000) + "?ttl=0";
-}
-
 // The ZIMP_SESSION event's configs: every file the scenario names.
 std::vector<std::string> config_paths(const Scenario& sc) {
   std::vector<std::string> paths = {sc.file.name, sc.robot_file.name, sc.arm_file.name};
@@ -161,8 +158,11 @@ SessionResult run_session(const SessionOptions& o) {
     write_terrain_octree(plant.height_map(), 0.05, 3.0, terrain_path);
   }
 
+  // The port stays ours until the session returns: parallel sessions never hear each other.
+  std::optional<cli::LcmPortReservation> port;
+  if (o.lcm_url.empty()) port.emplace(cli::LcmPortReservation::reserve());
   recorder::RecorderOptions ro;
-  ro.lcm_url = o.lcm_url.empty() ? private_lcm_url() : o.lcm_url;
+  ro.lcm_url = port ? port->url() : o.lcm_url;
   ro.output = r.log_path;
   ro.config_paths = config_paths(sc);
   ro.scenario = sc.name;

@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "cli/run_command.hpp"
+#include "zimp/cli/lcm_url.hpp"
 #include "zimp/channels.hpp"
 
 namespace {
@@ -47,10 +48,6 @@ struct Collector {
   void on_event(const lcm::ReceiveBuffer*, const std::string&, const zimp::event_t* e) { events.push_back(*e); }
 };
 
-// A private multicast port so that parallel tests do not hear each other.
-std::string private_url(int salt) {
-  return "udpm://239.255.76.67:" + std::to_string(20000 + (::getpid() * 7 + salt) % 20000) + "?ttl=0";
-}
 
 pid_t start_controller(const std::string& url) {
   const pid_t pid = ::fork();
@@ -73,7 +70,8 @@ zimp::aliengo_state_t standing_state() {
 TEST(ControllerNode, SurvivesDamagedPacketsOnEveryChannel) {
   // On the robot anything can arrive on a channel; the node must refuse it and go on. LCM's
   // typed decode would resize to an overwritten array count and end the process.
-  const std::string url = private_url(1);
+  const auto port = zimp::cli::LcmPortReservation::reserve();  // parallel tests never hear each other
+  const std::string url = port.url();
   const pid_t pid = start_controller(url);
   ASSERT_GE(pid, 0);
   lcm::LCM lcm(url);
@@ -109,7 +107,8 @@ TEST(ControllerNode, SurvivesDamagedPacketsOnEveryChannel) {
 }
 
 TEST(ControllerNode, AnswersEachStateWithOneCommandNamingIt) {
-  const std::string url = private_url(0);
+  const auto port = zimp::cli::LcmPortReservation::reserve();
+  const std::string url = port.url();
   const pid_t pid = start_controller(url);
   ASSERT_GE(pid, 0);
   lcm::LCM lcm(url);

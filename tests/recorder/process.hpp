@@ -7,7 +7,6 @@
 #include <unistd.h>
 
 #include <chrono>
-#include <random>
 #include <string>
 #include <thread>
 #include <vector>
@@ -44,11 +43,6 @@ inline int wait_exit(const Process& p) {
 
 inline void sleep_s(double s) { std::this_thread::sleep_for(std::chrono::duration<double>(s)); }
 
-// A multicast port of this test's own, so that tests (and engineers) never hear each other.
-inline std::string private_lcm_url() {
-  std::random_device rd;
-  const unsigned port = 20000 + rd() % 40000;
-  return "udpm://239.255.76.67:" + std::to_string(port) + "?ttl=0";
-}
+
 
 }  // namespace zimp::test

@@ -11,6 +11,7 @@
 
 #include "../cli/run_command.hpp"
 #include "zimp/channels.hpp"
+#include "zimp/cli/lcm_url.hpp"
 #include "zimp/event_t.hpp"
 #include "zimp/recorder/log_reader.hpp"
 
@@ -151,7 +152,8 @@ TEST(SimCli, NodeRefusesDamagedCommandPacketsAndRunsOn) {
   std::ofstream(dir + "/s.yaml") << "scenario:\n  name: damaged\n  robot: " << kConfigs << "/aliengo.yaml\n  arm: " << kConfigs
                                  << "/arm.yaml\n  controller: " << kConfigs
                                  << "/controller.yaml\n  payload: 2.5\n  regime: cd\n  duration: 1.0\n  timing: realtime\n";
-  const std::string url = "udpm://239.255.76.67:" + std::to_string(21000 + ::getpid() % 19000) + "?ttl=0";
+  const auto port = cli::LcmPortReservation::reserve();
+  const std::string url = port.url();
   lcm::LCM lcm(url);
   ASSERT_TRUE(lcm.good());
   EventCollector col;

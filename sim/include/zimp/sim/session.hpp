@@ -10,7 +10,7 @@ namespace zimp::sim {
 struct SessionOptions {
   std::string scenario_path;
   std::string out_dir;
-  std::string lcm_url;  // empty: a private udpm URL (group and port from the process id), ttl 0
+  std::string lcm_url;  // empty: a private udpm URL, its port reserved for the session (cli/lcm_url.hpp)
 };
 
 struct SessionResult {
@@ -31,8 +31,5 @@ struct SessionResult {
 // Throws zimp::ConfigError (bad scenario), recorder::RecorderError, or std::runtime_error (a process failed to start or
 // exited badly; the message names it).
 SessionResult run_session(const SessionOptions& options);
-
-// A private LCM URL for this process: udpm://239.255.76.N:PORT?ttl=0.
-std::string private_lcm_url();
 
 }  // namespace zimp::sim
