@@ -49,14 +49,35 @@ struct Collector {
 };
 
 
-pid_t start_controller(const std::string& url) {
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    ::execl(kController.c_str(), kController.c_str(), "--config", kConfig.c_str(), "--lcm-url", url.c_str(), nullptr);
-    ::_exit(127);
+// zimp-controller on a port of the test's own, with a listener for its commands and events.
+struct RunningController {
+  zimp::cli::LcmPortReservation port = zimp::cli::LcmPortReservation::reserve();
+  lcm::LCM lcm{port.url()};
+  Collector col;
+  pid_t pid = -1;
+
+  RunningController() {
+    pid = ::fork();
+    if (pid == 0) {
+      ::execl(kController.c_str(), kController.c_str(), "--config", kConfig.c_str(), "--lcm-url", port.url().c_str(), nullptr);
+      ::_exit(127);
+    }
+    lcm.subscribe(zimp::channel::kAliengoCommand, &Collector::on, &col);
+    lcm.subscribe(zimp::channel::kEvent, &Collector::on_event, &col);
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));  // let the node subscribe
   }
-  return pid;
-}
+  void wait_for_commands(std::size_t n) {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+    while (col.commands.size() < n && std::chrono::steady_clock::now() < deadline) lcm.handleTimeout(50);
+  }
+  // SIGTERM; true when the node exited 0.
+  bool stop() {
+    ::kill(pid, SIGTERM);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    return WIFEXITED(status) && WEXITSTATUS(status) == 0;
+  }
+};
 
 zimp::aliengo_state_t standing_state() {
   zimp::aliengo_state_t s{};
@@ -70,16 +91,9 @@ zimp::aliengo_state_t standing_state() {
 TEST(ControllerNode, SurvivesDamagedPacketsOnEveryChannel) {
   // On the robot anything can arrive on a channel; the node must refuse it and go on. LCM's
   // typed decode would resize to an overwritten array count and end the process.
-  const auto port = zimp::cli::LcmPortReservation::reserve();  // parallel tests never hear each other
-  const std::string url = port.url();
-  const pid_t pid = start_controller(url);
-  ASSERT_GE(pid, 0);
-  lcm::LCM lcm(url);
-  ASSERT_TRUE(lcm.good());
-  Collector col;
-  lcm.subscribe(zimp::channel::kAliengoCommand, &Collector::on, &col);
-  lcm.subscribe(zimp::channel::kEvent, &Collector::on_event, &col);
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));  // let the node subscribe
+  RunningController node;
+  ASSERT_GT(node.pid, 0);
+  ASSERT_TRUE(node.lcm.good());
 
   zimp::aliengo_state_t s = standing_state();
   std::vector<std::uint8_t> bytes(static_cast<std::size_t>(s.getEncodedSize()));
@@ -87,18 +101,15 @@ TEST(ControllerNode, SurvivesDamagedPacketsOnEveryChannel) {
   for (std::size_t i = bytes.size() - 4; i < bytes.size(); ++i) bytes[i] = 0x5a;  // n_inputs = 1.5 G
   for (const char* channel : {zimp::channel::kAliengoState, zimp::channel::kArmState, zimp::channel::kWrench,
                               zimp::channel::kSimTruth, zimp::channel::kTeleop, zimp::channel::kTerrain}) {
-    lcm.publish(channel, bytes.data(), static_cast<unsigned>(bytes.size()));
+    node.lcm.publish(channel, bytes.data(), static_cast<unsigned>(bytes.size()));
   }
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
   s.seq = 0;
   s.utime = 1'000'000;
-  lcm.publish(zimp::channel::kAliengoState, &s);
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
-  while (col.commands.empty() && std::chrono::steady_clock::now() < deadline) lcm.handleTimeout(50);
-  ::kill(pid, SIGTERM);
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "status " << status;
+  node.lcm.publish(zimp::channel::kAliengoState, &s);
+  node.wait_for_commands(1);
+  EXPECT_TRUE(node.stop());
+  const Collector& col = node.col;
   ASSERT_EQ(col.commands.size(), 1u);
   EXPECT_EQ(col.commands[0].utime, 1'000'000);
   const auto refused = std::count_if(col.events.begin(), col.events.end(),
@@ -107,31 +118,20 @@ TEST(ControllerNode, SurvivesDamagedPacketsOnEveryChannel) {
 }
 
 TEST(ControllerNode, AnswersEachStateWithOneCommandNamingIt) {
-  const auto port = zimp::cli::LcmPortReservation::reserve();
-  const std::string url = port.url();
-  const pid_t pid = start_controller(url);
-  ASSERT_GE(pid, 0);
-  lcm::LCM lcm(url);
-  ASSERT_TRUE(lcm.good());
-  Collector col;
-  lcm.subscribe(zimp::channel::kAliengoCommand, &Collector::on, &col);
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));  // let the node subscribe
+  RunningController node;
+  ASSERT_GT(node.pid, 0);
+  ASSERT_TRUE(node.lcm.good());
 
   zimp::aliengo_state_t s = standing_state();
   const int n = 5;
   for (int k = 0; k < n; ++k) {
     s.seq = k;
     s.utime = 1'000'000 + 2000 * k;
-    lcm.publish(zimp::channel::kAliengoState, &s);
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
-    while (col.commands.size() < static_cast<std::size_t>(k + 1) && std::chrono::steady_clock::now() < deadline) {
-      lcm.handleTimeout(50);
-    }
+    node.lcm.publish(zimp::channel::kAliengoState, &s);
+    node.wait_for_commands(static_cast<std::size_t>(k + 1));
   }
-  ::kill(pid, SIGTERM);
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << status;
+  EXPECT_TRUE(node.stop());
+  const Collector& col = node.col;
   ASSERT_EQ(col.commands.size(), static_cast<std::size_t>(n));
   for (int k = 0; k < n; ++k) {
     const auto& c = col.commands[static_cast<std::size_t>(k)];
