@@ -116,7 +116,7 @@ std::vector<std::string> recorded_jobs(const std::string& out_dir) {
 
 std::vector<QueuedTask> queued_tasks(const std::vector<std::string>& job_ids, const std::string& scratch_dir) {
   if (job_ids.empty()) return {};
-  // All of our jobs, one line per array task (-r), filtered here: squeue -j fails outright for
+  // All of our jobs, one line per array task, filtered here: squeue -j fails outright for
   // a job id the controller has already forgotten.
   const ProcessResult r = run_process({"squeue", "--me", "--noheader", "--array", "--format=%F %K %T"}, scratch_dir);
   if (r.exit_code != 0) {
@@ -166,10 +166,11 @@ SlurmSubmission submit_campaign_array(const CampaignFile& campaign, const std::v
   argv.insert(argv.end(), o.sbatch_args.begin(), o.sbatch_args.end());
   argv.push_back(slurm_dir + "/array.sh");
   const ProcessResult r = run_process(argv, slurm_dir);
-  const std::string id = first_line(r.out).substr(0, first_line(r.out).find(';'));  // --parsable: "ID[;CLUSTER]"
   if (r.exit_code != 0) throw cli::InputError("sbatch refused the job array: " + first_line(r.err + r.out));
+  const std::string printed = first_line(r.out);
+  const std::string id = printed.substr(0, printed.find(';'));  // --parsable: "ID[;CLUSTER]"
   if (id.empty() || id.find_first_not_of("0123456789") != std::string::npos) {
-    throw cli::InputError("sbatch: no job id in its output '" + first_line(r.out) + "'");
+    throw cli::InputError("sbatch: no job id in its output '" + printed + "'");
   }
   s.job_id = id;
   jobs.push_back({{"job_id", id}, {"array", s.array}, {"indices", s.indices}, {"submitted_utc", utc_now()}});
