@@ -73,6 +73,7 @@ ControllerParams parse_controller_config(const std::string& yaml_text, const std
   p.swing.touchdown_depth = swing.non_negative("touchdown_depth");
   p.swing.foothold_zmp_shift = swing.non_negative("foothold_zmp_shift");
   if (p.swing.foothold_zmp_shift > 1.0) swing.fail("foothold_zmp_shift", "must be within [0, 1]");
+  p.swing.max_reach = swing.positive("max_reach");
 
   p.stance.gains = parse_gains(r.child("stance"));
 
@@ -101,6 +102,7 @@ ControllerParams parse_controller_config(const std::string& yaml_text, const std
   p.mpc.sway_gain = mpc.non_negative("sway_gain");
   if (p.mpc.sway_gain > 1.0) mpc.fail("sway_gain", "must be within [0, 1]");
   p.mpc.sway_lead_s = mpc.non_negative("sway_lead_s");
+  p.mpc.max_sway_onto_segment = mpc.non_negative("max_sway_onto_segment");
   p.mpc.sway_centering = mpc.non_negative("sway_centering");
   if (p.mpc.sway_centering > 1.0) mpc.fail("sway_centering", "must be within [0, 1]");
   p.mpc.sway_time_constant_s = mpc.non_negative("sway_time_constant_s");

@@ -24,6 +24,13 @@ Vec3 plan_foothold(const ControllerParams& p, Leg leg, const Vec3& base_at_touch
   return {xy.x(), xy.y(), ground + p.robot.foot_radius};
 }
 
+Vec3 clamp_to_reach(const Vec3& foothold, const Vec2& hip_xy, double reach) {
+  const Vec2 d = foothold.head<2>() - hip_xy;
+  if (d.norm() <= reach) return foothold;
+  const Vec2 xy = hip_xy + d * (reach / d.norm());
+  return {xy.x(), xy.y(), foothold.z()};
+}
+
 SwingPoint swing_point(const Vec3& liftoff, const Vec3& foothold, double apex, double touchdown_depth, double phase,
                        double duration) {
   const double s = std::clamp(phase, 0.0, 1.0);

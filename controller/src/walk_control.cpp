@@ -1,5 +1,6 @@
 #include "zimp/controller/walk_control.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "zimp/channels.hpp"
@@ -18,26 +19,113 @@ std::size_t idx(int leg) { return static_cast<std::size_t>(leg); }
 
 Vec2 world_velocity(const Vec3& command_base, double yaw) { return Eigen::Rotation2Dd(yaw) * command_base.head<2>(); }
 
-// Moves p into the polygon shrunk by `inset` (approximately: a few passes pushing it along the
-// inward normals of the edges it violates). On a segment, the nearest point of the segment.
-Vec2 into_polygon(const SupportPolygon& poly, Vec2 p, double inset) {
-  const auto& v = poly.vertices;
-  if (v.size() == 1) return v[0];
-  if (v.size() == 2) {
-    const Vec2 d = v[1] - v[0];
-    const double len = d.norm();
-    const double s = std::clamp((p - v[0]).dot(d) / (len * len), std::min(0.5, inset / len), std::max(0.5, 1 - inset / len));
-    return v[0] + s * d;
+// Moves p into the intersection of the polygons, each shrunk by `inset` (approximately: a few
+// passes pushing it along the inward normals of the edges it violates). A segment or a point
+// (fewer than three feet): the nearest point of it.
+Vec2 into_polygons(const std::vector<SupportPolygon>& polys, Vec2 p, double inset) {
+  for (const SupportPolygon& poly : polys) {
+    const auto& v = poly.vertices;
+    if (v.size() == 1) return v[0];
+    if (v.size() == 2) {
+      const Vec2 d = v[1] - v[0];
+      const double len = d.norm();
+      const double s = std::clamp((p - v[0]).dot(d) / (len * len), std::min(0.5, inset / len), std::max(0.5, 1 - inset / len));
+      return v[0] + s * d;
+    }
   }
-  for (int pass = 0; pass < 4; ++pass) {
-    for (std::size_t j = 0; j < v.size(); ++j) {
-      const Vec2 e = (v[(j + 1) % v.size()] - v[j]).normalized();
-      const Vec2 n(-e.y(), e.x());
-      const double depth = n.dot(p - v[j]) - inset;
-      if (depth < 0) p -= depth * n;
+  for (int pass = 0; pass < 6; ++pass) {
+    for (const SupportPolygon& poly : polys) {
+      const auto& v = poly.vertices;
+      for (std::size_t j = 0; j < v.size(); ++j) {
+        const Vec2 e = (v[(j + 1) % v.size()] - v[j]).normalized();
+        const Vec2 n(-e.y(), e.x());
+        const double depth = n.dot(p - v[j]) - inset;
+        if (depth < 0) p -= depth * n;
+      }
     }
   }
   return p;
+}
+
+int count(const Contacts& c) { return static_cast<int>(std::count(c.begin(), c.end(), true)); }
+
+// The supports the sway reference aims the static ZMP into, for a node at time t with contacts
+// `now`: the feet down now and throughout the next sway_lead_s, so the body moves over the
+// coming support before a lift-off. When that is a segment whose three-foot supports before and
+// after both lie on one side of it (a two-leg phase of duty 0.7 with both legs of one side, or
+// of one end, in the air), both of those supports instead: they overlap in a triangle on that
+// side, which keeps the margin, and sway_target decides how far toward the segment to aim. A
+// diagonal segment (the supports on opposite sides: no overlap) is kept as it is: it runs under
+// the body.
+std::vector<Contacts> sway_supports(const ControllerParams& p, const GaitClock& clock, const Feet& feet,
+                                    const Contacts& now, double t) {
+  const double dt = p.mpc.dt;
+  Contacts staying = now;
+  for (double ahead = dt; ahead <= p.mpc.sway_lead_s + kTimeEps; ahead += dt) {
+    const Contacts later = contacts_at(p.gait, clock, t + ahead);
+    for (int i = 0; i < kNumLegs; ++i) staying[idx(i)] = staying[idx(i)] && later[idx(i)];
+  }
+  if (count(staying) != 2) return {staying};
+  Contacts before = now;
+  for (double back = dt; count(before) < 3 && back < 0.5 / p.gait.step_frequency_hz; back += dt) {
+    before = contacts_at(p.gait, clock, t - back);
+  }
+  Contacts after{};
+  bool past_segment = count(now) < 3;
+  for (double ahead = dt; ahead < 1.0 / p.gait.step_frequency_hz; ahead += dt) {
+    const Contacts later = contacts_at(p.gait, clock, t + ahead);
+    if (count(later) < 3) {
+      past_segment = true;
+    } else if (past_segment) {
+      after = later;
+      break;
+    }
+  }
+  if (count(before) != 3 || count(after) != 3) return {staying};
+  // Which side of the segment a three-foot support's third foot is on.
+  std::vector<Vec2> ends;
+  for (int i = 0; i < kNumLegs; ++i) {
+    if (staying[idx(i)]) ends.push_back(feet[idx(i)].head<2>());
+  }
+  const auto side = [&](const Contacts& c) {
+    for (int i = 0; i < kNumLegs; ++i) {
+      if (c[idx(i)] && !staying[idx(i)]) {
+        const Vec2 e = ends[1] - ends[0], r = feet[idx(i)].head<2>() - ends[0];
+        return e.x() * r.y() - e.y() * r.x();
+      }
+    }
+    return 0.0;
+  };
+  if (side(before) * side(after) <= 0) return {staying};
+  return {before, after};
+}
+
+// How far to move the CoM so that the static ZMP, now at `static_cop`, sits margin + 1 cm inside
+// the supports (their overlap when there are two), aimed sway_centering of the way toward their
+// centroid (load sharing). Around a two-leg segment the aim is the segment's middle while that is
+// within max_sway_onto_segment of the static ZMP (a side segment: the body sways over the two
+// feet that stay down), else the supports' centroid: with the payload's forward offset (0.36 m
+// from the rear pair's middle with 5 kg in the circular crawl) aiming at the rear pair ran the
+// body back out of the front foot's reach, and the MPC bridges the 0.1 s two-leg phase instead.
+Vec2 sway_target(const ControllerParams& p, const std::vector<SupportPolygon>& polys, const Vec2& static_cop) {
+  if (polys.empty()) return Vec2::Zero();
+  Vec2 centroid = Vec2::Zero();
+  for (const SupportPolygon& poly : polys) {
+    for (const Vec2& v : poly.vertices) centroid += v / static_cast<double>(poly.vertices.size() * polys.size());
+  }
+  if (polys.size() == 2) {
+    std::vector<Vec2> shared;
+    for (const Vec2& v : polys[0].vertices) {
+      for (const Vec2& u : polys[1].vertices) {
+        if ((u - v).norm() < 1e-9) shared.push_back(v);
+      }
+    }
+    if (shared.size() == 2 && (0.5 * (shared[0] + shared[1]) - static_cop).norm() <= p.mpc.max_sway_onto_segment) {
+      centroid = 0.5 * (shared[0] + shared[1]);
+    }
+  }
+  const Vec2 aim = static_cop + p.mpc.sway_centering * (centroid - static_cop);
+  return into_polygons(polys, aim, p.mpc.zmp_margin + 0.01) - static_cop;
 }
 
 // Where the CoM sits so that the static centre of pressure (gravity plus the disturbance) is at
@@ -65,6 +153,22 @@ Vec3 foothold_base(const ControllerParams& p, const WalkState& w, const Disturba
   const Vec2 offset = Eigen::Rotation2Dd(w.reference_position.z()) * p.mpc.com_offset.head<2>();
   const Vec2 xy = w.reference_position.head<2>() - offset + p.swing.foothold_zmp_shift * static_zmp_offset(p, d);
   return {xy.x(), xy.y(), 0.0};
+}
+
+// Where the hip of `leg` will be at time t_td by the current plan (the swayed body, which the
+// foothold must stay within reach of), else by the body now.
+Vec2 predicted_hip(const ControllerParams& p, const WalkState& w, const BodyState& body, Leg leg, double t_td) {
+  Vec3 com = body.position + body.rotation * p.mpc.com_offset;
+  double yaw = body.rpy.z();
+  if (w.plan.valid && !w.plan.trajectory.x.empty()) {
+    const int n = static_cast<int>(w.plan.trajectory.x.size());
+    const int k = std::clamp(static_cast<int>(std::lround((t_td - w.plan.time) / p.mpc.dt)) - 1, 0, n - 1);
+    const Eigen::VectorXd& x = w.plan.trajectory.x[static_cast<std::size_t>(k)];
+    com = x.segment<3>(0);
+    yaw = x[5];
+  }
+  const Eigen::Rotation2Dd rz(yaw);
+  return com.head<2>() - rz * p.mpc.com_offset.head<2>() + rz * nominal_foot_base(p, leg).head<2>();
 }
 
 const TerrainMap* terrain(const ControllerState& state) { return state.terrain ? &*state.terrain : nullptr; }
@@ -114,27 +218,15 @@ Horizon plan_horizon(const ControllerParams& p, const ControllerState& state, co
     const double yaw = yaw0 + w.velocity_command.z() * t_next;
     const Vec2 v_world = world_velocity(w.velocity_command, yaw);
     Vec2 xy = w.reference_position.head<2>() + v_world * t_next;
-    // Sway: move the reference CoM so that the static ZMP sits margin inside the support of the
-    // stage (the MPC sees it a horizon ahead and shifts the body before the lift-off).
-    // The support to sway into: the feet down now and throughout the next sway_lead_s, so the
-    // body moves over the coming support before a lift-off, not after it.
-    Contacts staying = st.contact;
-    for (double ahead = dt; ahead <= p.mpc.sway_lead_s + kTimeEps; ahead += dt) {
-      const Contacts later = contacts_at(p.gait, w.clock, tk + 0.5 * dt + ahead);
-      for (int i = 0; i < kNumLegs; ++i) staying[idx(i)] = staying[idx(i)] && later[idx(i)];
-    }
-    const SupportPolygon poly = support_polygon(feet, staying);
-    Vec2 target = Vec2::Zero();
-    if (!poly.vertices.empty() && p.mpc.sway_gain > 0) {
-      const double h_com = z_ref - state.ground_height;
-      const Vec2 static_cop = xy - (com_for_cop(p, d, xy, h_com) - xy);
-      // Toward the support's centroid (sway_centering shares the load between the feet), then at
-      // least margin + 1 cm inside it.
-      Vec2 centroid = Vec2::Zero();
-      for (const Vec2& v : poly.vertices) centroid += v / static_cast<double>(poly.vertices.size());
-      const Vec2 aim = static_cop + p.mpc.sway_centering * (centroid - static_cop);
-      target = p.mpc.sway_gain * (into_polygon(poly, aim, p.mpc.zmp_margin + 0.01) - static_cop);
-    }
+    // Sway: move the reference CoM so that the static ZMP sits margin inside the coming support
+    // (sway_supports, sway_target); the MPC sees it a horizon ahead and shifts the body before
+    // the lift-off.
+    const double h_com = z_ref - state.ground_height;
+    const Vec2 static_cop = xy - (com_for_cop(p, d, xy, h_com) - xy);
+    std::vector<SupportPolygon> polys;
+    for (const Contacts& c : sway_supports(p, w.clock, feet, st.contact, tk + 0.5 * dt)) polys.push_back(support_polygon(feet, c));
+    std::erase_if(polys, [](const SupportPolygon& poly) { return poly.vertices.empty(); });
+    const Vec2 target = p.mpc.sway_gain * sway_target(p, polys, static_cop);
     // The sway moves from where the body is now toward each node's target with a first-order
     // lag: a smooth reference instead of steps at every change of support.
     sway += (dt / (dt + p.mpc.sway_time_constant_s)) * (target - sway);
@@ -177,7 +269,11 @@ void command_swing_leg(const ControllerParams& p, const BodyState& body, Leg leg
   const Vec3 foot_base = body.rotation.transpose() * rel;
   const Vec3 vel_base = body.rotation.transpose() * (target.velocity - body.velocity - body.omega.cross(rel));
   const Vec3 q_now = leg_joints(body.q, leg);
-  const std::optional<Vec3> q = leg_inverse_kinematics(p.robot, leg, foot_base);
+  // Out of reach (the body moved away): aim at the nearest reachable point on the way to the
+  // target, not hold the joints where they are (a stretched leg that never comes down).
+  std::optional<Vec3> q = leg_inverse_kinematics(p.robot, leg, foot_base);
+  const Vec3 hip = p.robot.hip_position[static_cast<std::size_t>(l)];
+  for (double s = 0.95; !q && s > 0.3; s -= 0.05) q = leg_inverse_kinematics(p.robot, leg, hip + s * (foot_base - hip));
   const Vec3 q_des = q ? *q : q_now;
   const Mat3 jac = leg_foot_jacobian(p.robot, leg, q_des);
   Vec3 dq_des = Vec3::Zero();
@@ -337,6 +433,8 @@ void walk_tick(const ControllerParams& p, ControllerState& state, const BodyStat
       leg.liftoff = body.foot_world[idx(i)];
       leg.foothold = plan_foothold(p, static_cast<Leg>(i), base_td, yaw_td, world_velocity(w.velocity_command, yaw_td),
                                    body.velocity.head<2>(), state.ground_height, terrain(state));
+      leg.foothold = clamp_to_reach(leg.foothold, predicted_hip(p, w, body, static_cast<Leg>(i), t + remaining),
+                                    p.swing.max_reach);
     } else {
       leg.swinging = false;
     }

@@ -32,6 +32,7 @@ controller:
     foothold_lateral_offset: 0.0 # m outward from the hip
     touchdown_depth: 0.005       # m below the ground at the end of the swing
     foothold_zmp_shift: 0.0      # 0..1: footholds move by this share of the arm's static ZMP offset
+    max_reach: 0.17              # m: footholds stay this close (xy) to the hip where the plan puts it at touchdown
 
   stance:                        # joint PD on top of tau = -J^T f
     kp: [0, 0, 0]
@@ -51,9 +52,10 @@ controller:
     base_height: 0.35
     max_position_lead: 0.25      # m the position reference may run ahead of the CoM (sway included)
     sway_gain: 1.0               # 0..1: how far the reference moves the static ZMP into the coming support
-    sway_lead_s: 0.3             # s: that support is the feet that stay down this long
+    sway_lead_s: 0.2             # s: that support is the feet that stay down this long
+    max_sway_onto_segment: 0.34  # m: a two-leg segment nearer the static ZMP is aimed at; a farther one: the middle of the supports around it
     sway_time_constant_s: 0.15   # s: first-order lag of the sway reference along the horizon
-    sway_centering: 0.5          # 0..1: aim the static ZMP this far toward the support's centroid (load sharing)
+    sway_centering: 1.0          # 0..1: aim the static ZMP this far toward the support's centroid (load sharing)
     weights:
       rpy: [300, 300, 50]
       position: [200, 200, 1000]

@@ -9,6 +9,7 @@
 #include "zimp/controller/ipopt_solver.hpp"
 #include "zimp/controller/step.hpp"
 #include "zimp/core/arm_modes.hpp"
+#include "zimp/core/leg_kinematics.hpp"
 #include "zimp/core/support_polygon.hpp"
 #include "zimp/sim/plant.hpp"
 
@@ -151,6 +152,22 @@ WalkResult run_walk(const controller::ControllerParams& params, const WalkRun& r
         for (double v : tr.slack) smax = std::max(smax, v);
         std::fprintf(stderr, " slack0 %.3f max %.3f z1 %.3f zN %.3f y1 %.3f yN %.3f", tr.slack[0], smax, tr.x[0][2],
                      tr.x.back()[2], tr.x[0][1], tr.x.back()[1]);
+      }
+      // Where the whole system's CoM and the contact CoP are, the reference, and each foot
+      // (measured) beside its planned foothold while it swings.
+      const Vec3 com = sim::system_com(ps);
+      const Vec2 cop = sim::centre_of_pressure(fc);
+      std::fprintf(stderr, " | com %6.3f %6.3f cop %6.3f %6.3f ref %6.3f %6.3f feet", com.x(), com.y(), cop.x(), cop.y(),
+                   cs.walk.reference_position.x(), cs.walk.reference_position.y());
+      const sim::LegVector lq = sim::leg_positions(plant, ps);
+      for (int l = 0; l < 4; ++l) {
+        const Leg leg = static_cast<Leg>(l);
+        const Vec3 q(lq[3 * static_cast<std::size_t>(l)], lq[3 * static_cast<std::size_t>(l) + 1], lq[3 * static_cast<std::size_t>(l) + 2]);
+        const Vec3 f = p + sim::base_orientation(plant, ps) * leg_foot_position(params.robot, leg, q);
+        const auto& sw = cs.walk.legs[static_cast<std::size_t>(l)];
+        std::fprintf(stderr, " [%5.2f %5.2f %5.3f", f.x(), f.y(), f.z());
+        if (sw.swinging) std::fprintf(stderr, " -> %5.2f %5.2f", sw.foothold.x(), sw.foothold.y());
+        std::fprintf(stderr, "]");
       }
       std::fprintf(stderr, "\n");
     }

@@ -85,5 +85,17 @@ TEST(Terrain, UnreadableOctreeIsAnEventAndTheControllerCarriesOn) {
   EXPECT_TRUE(named);
 }
 
+// A foothold beyond the leg's reach from the hip is pulled back along the line to the hip, keeping
+// its height; one within reach is left alone.
+TEST(Footholds, ClampToReachPullsAFarFootholdBackToTheReachCircle) {
+  const Vec3 far(0.5, 0.1, 0.03);
+  const Vec3 clamped = clamp_to_reach(far, Vec2(0.2, 0.1), 0.19);
+  EXPECT_NEAR(clamped.x(), 0.39, 1e-12);
+  EXPECT_NEAR(clamped.y(), 0.1, 1e-12);
+  EXPECT_DOUBLE_EQ(clamped.z(), 0.03);
+  const Vec3 near(0.3, 0.0, 0.0);
+  EXPECT_EQ(clamp_to_reach(near, Vec2(0.2, 0.1), 0.19), near);
+}
+
 }  // namespace
 }  // namespace zimp::controller

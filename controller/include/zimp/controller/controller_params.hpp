@@ -47,6 +47,7 @@ struct SwingParams {
   double foothold_lateral_offset = 0.0;  // m, outward from the hip, widens the support polygon
   double foothold_zmp_shift = 0.5;       // 0..1: share of the static ZMP offset the footholds move by
   double touchdown_depth = 0.005;        // m below the ground at the end of swing, for a firm contact
+  double max_reach = 0.15;               // m: a foothold stays this close (xy) to its hip at touchdown
 };
 
 struct StanceParams {
@@ -75,6 +76,7 @@ struct MpcParams {
   double sway_gain = 1.0;      // 0..1: how far the position reference moves the static ZMP into the support
   double sway_time_constant_s = 0.15;  // s: lag of the sway reference along the horizon
   double sway_lead_s = 0.3;
+  double max_sway_onto_segment = 0.25;  // m: aim at a two-foot segment's middle only if the static ZMP is this close
   double sway_centering = 0.5;  // 0..1: how far the static ZMP is aimed from where it is toward the support's centroid    // s: sway into the support of the feet that stay down this long
 };
 

@@ -16,6 +16,11 @@ Vec3 nominal_foot_base(const ControllerParams& p, Leg leg);
 Vec3 plan_foothold(const ControllerParams& p, Leg leg, const Vec3& base_at_touchdown, double yaw, const Vec2& v_des,
                    const Vec2& v_measured, double ground_z, const TerrainMap* terrain = nullptr);
 
+// The foothold moved horizontally to within `reach` of `hip_xy` (unchanged when it is already).
+// A foothold beyond the leg's reach from where the body will really be is not reached: the leg
+// stretches, the inverse kinematics gives up and the foot lands late and far.
+Vec3 clamp_to_reach(const Vec3& foothold, const Vec2& hip_xy, double reach);
+
 struct SwingPoint {
   Vec3 position = Vec3::Zero();
   Vec3 velocity = Vec3::Zero();
