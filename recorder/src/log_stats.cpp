@@ -48,7 +48,7 @@ void LogStats::add(std::string_view name, std::int64_t timestamp_us, const std::
   if (!c.first_utime) c.first_utime = stamp->utime;
   c.last_utime = stamp->utime;
   widen(c.min_utime, c.max_utime, stamp->utime);
-  widen(min_utime_, max_utime_, stamp->utime);
+  has_message_time_ = true;
   if (c.last_seq) {
     if (stamp->seq > *c.last_seq + 1) {
       const std::int64_t missing = stamp->seq - *c.last_seq - 1;
@@ -64,7 +64,14 @@ void LogStats::add(std::string_view name, std::int64_t timestamp_us, const std::
 void LogStats::add_drops(std::string_view name, std::uint64_t n) { channel(name).drops += n; }
 
 double LogStats::duration_s() const {
-  return has_message_time() ? static_cast<double>(*max_utime_ - *min_utime_) * 1e-6 : receive_duration_s();
+  // Per channel, never across channels: each has one publisher and so one clock, and the
+  // recorder's own ZIMP_SESSION is stamped with the wall clock while a simulation's start at 0.
+  if (!has_message_time()) return receive_duration_s();
+  std::int64_t longest = 0;
+  for (const auto& [name, c] : channels_) {
+    if (c.has_message_time()) longest = std::max(longest, *c.max_utime - *c.min_utime);
+  }
+  return static_cast<double>(longest) * 1e-6;
 }
 
 double LogStats::receive_duration_s() const {

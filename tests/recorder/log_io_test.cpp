@@ -123,6 +123,12 @@ TEST(LogStats, RatesAndDurationInMessageTimeWhenReceivedFaster) {
     const auto bytes = encode(m);
     stats.add("ARM_STATE", 1'000'000 + seq * 500, bytes.data(), bytes.size());
   }
+  session_t session{};  // the recorder stamps its ZIMP_SESSION with the wall clock
+  session.utime = 1'765'000'000'000'000;
+  session.n_configs = 0;
+  session.n_builds = 0;
+  const auto session_bytes = encode(session);
+  stats.add("ZIMP_SESSION", 999'000, session_bytes.data(), session_bytes.size());
   const std::vector<std::uint8_t> raw(12, 0x5a);  // not a zimp message: receive time only
   stats.add("RAW", 1'000'000, raw.data(), raw.size());
   stats.add("RAW", 1'010'000, raw.data(), raw.size());
@@ -131,7 +137,7 @@ TEST(LogStats, RatesAndDurationInMessageTimeWhenReceivedFaster) {
   EXPECT_NEAR(arm.receive_rate_hz(), 2000.0, 1e-9);
   EXPECT_NEAR(stats.channels().at("RAW").rate_hz(), 100.0, 1e-9);
   EXPECT_NEAR(stats.duration_s(), 0.2, 1e-12);
-  EXPECT_NEAR(stats.receive_duration_s(), 0.05, 1e-12);
+  EXPECT_NEAR(stats.receive_duration_s(), 0.051, 1e-12);
   const auto j = stats.channels_json();
   EXPECT_EQ(j["ARM_STATE"]["time_base"], "message_utime");
   EXPECT_EQ(j["RAW"]["time_base"], "receive_time");

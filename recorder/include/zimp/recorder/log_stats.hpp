@@ -54,10 +54,11 @@ class LogStats {
   void add_drops(std::string_view channel, std::uint64_t n);
 
   std::uint64_t events() const { return events_; }
-  // Span of message time over every zimp message when there is one, else of receive time.
+  // The longest span of message time of any one channel when there are zimp messages (each
+  // channel has one publisher, so one clock), else the span of receive time.
   double duration_s() const;
   double receive_duration_s() const;  // first to last receive time
-  bool has_message_time() const { return min_utime_.has_value(); }
+  bool has_message_time() const { return has_message_time_; }
   std::optional<std::int64_t> first_timestamp_us() const { return first_; }
   std::optional<std::int64_t> last_timestamp_us() const { return last_; }
   std::uint64_t total_gaps() const;
@@ -75,8 +76,7 @@ class LogStats {
   std::uint64_t events_ = 0;
   std::optional<std::int64_t> first_;
   std::optional<std::int64_t> last_;
-  std::optional<std::int64_t> min_utime_;
-  std::optional<std::int64_t> max_utime_;
+  bool has_message_time_ = false;
 };
 
 }  // namespace zimp::recorder
