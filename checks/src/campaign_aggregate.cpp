@@ -111,7 +111,7 @@ void write_violin(const CampaignFile& c, const std::vector<RunOutcome>& outcomes
       if (!panel_axes.empty()) title += c.axes[panel_axes[0]].name + " " + c.axes[panel_axes[0]].labels[r];
       if (panel_axes.size() > 1) title += ", " + c.axes[panel_axes[1]].name + " " + c.axes[panel_axes[1]].labels[col];
       gp << "set title '" << title << "'\n";
-      std::vector<std::string> plots;
+      std::vector<std::string> plots, labels;
       for (std::size_t xi = 0; xi < xs.size(); ++xi) {
         std::vector<double> pooled;
         for (const RunOutcome& o : outcomes) {
@@ -119,6 +119,16 @@ void write_violin(const CampaignFile& c, const std::vector<RunOutcome>& outcomes
           if (!panel_axes.empty() && o.run.labels[panel_axes[0]] != c.axes[panel_axes[0]].labels[r]) continue;
           if (panel_axes.size() > 1 && o.run.labels[panel_axes[1]] != c.axes[panel_axes[1]].labels[col]) continue;
           pooled.insert(pooled.end(), o.margins.begin(), o.margins.end());
+        }
+        // Only the ticks on the axis shape the violin; the others are said on the panel.
+        const auto off_axis = std::partition(pooled.begin(), pooled.end(), [&](double m) {
+          return m >= c.violin_y_min && m <= c.violin_y_max;
+        });
+        const auto clipped = static_cast<std::size_t>(pooled.end() - off_axis);
+        pooled.erase(off_axis, pooled.end());
+        if (clipped > 0) {
+          labels.push_back("set label " + std::to_string(10 + xi) + " '" + std::to_string(clipped) + " off axis' at " +
+                           std::to_string(xi + 1) + ", graph 0.04 center font ',8'");
         }
         const auto [ys, ds] = density(pooled, 120);
         if (ys.empty()) continue;
@@ -134,13 +144,13 @@ void write_violin(const CampaignFile& c, const std::vector<RunOutcome>& outcomes
         files.push_back(file);
         plots.push_back("'" + file + "' using 1:2 with filledcurves closed lc " + std::to_string(xi + 1));
       }
-      if (plots.empty()) {
-        gp << "set label 1 'no ticks in the window (every session fell first)' at graph 0.5, graph 0.5 center\nset yrange [-0.1:0.1]\n";
-      }
+      if (plots.empty()) gp << "set label 1 'no ticks in the window (every session fell first)' at graph 0.5, graph 0.5 center\n";
+      for (const std::string& l : labels) gp << l << "\n";
+      gp << "set yrange [" << c.violin_y_min << ":" << c.violin_y_max << "]\n";
       plots.push_back("0.04 with lines dt 2 lc rgb 'red'");
       gp << "plot ";
       for (std::size_t i = 0; i < plots.size(); ++i) gp << (i ? ", " : "") << plots[i];
-      gp << "\nunset label 1\nset autoscale y\n";
+      gp << "\nunset label\n";
     }
   }
   gp << "unset multiplot\n";

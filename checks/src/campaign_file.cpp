@@ -151,6 +151,12 @@ CampaignFile parse_campaign(const std::string& yaml_text, const std::string& sou
       }
       if (f.violin_panels.size() > 2) v.fail("panels", "at most two axes (rows, columns)");
     }
+    if (v.has("y_range")) {
+      const std::vector<double> r = v.numbers("y_range");
+      if (r.size() != 2 || !(r[0] < r[1])) v.fail("y_range", "expected [min, max] with min < max (m)");
+      f.violin_y_min = r[0];
+      f.violin_y_max = r[1];
+    }
   }
   f.session_command = c.text_or("session_command", "{zimp} session --scenario {scenario} --out {out} --json");
   return f;

@@ -50,6 +50,29 @@ TEST(CampaignFile, ErrorsNameTheField) {
   EXPECT_NE(r.err.find("campaign.base_scenario"), std::string::npos) << r.err;
 }
 
+TEST(CampaignFile, ViolinMarginAxisIsCheckedAndTicksOffItAreCounted) {
+  const std::string dir = test::scratch_dir("campaign_violin_axis");
+  const std::string file = write_campaign(dir);
+  std::string text = test::slurp(file);
+  const std::string panels = "panels: [payload]}";
+  test::write_file(dir + "/bad.yaml", std::string(text).replace(text.find(panels), panels.size(), "panels: [payload], y_range: [0.1, -0.1]}"));
+  try {
+    checks::load_campaign(dir + "/bad.yaml");
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("campaign.violin.y_range"), std::string::npos) << e.what();
+  }
+  // The fake UD 5 kg sessions reach -0.01 m: below an axis from 0, so counted on the panel.
+  test::write_file(file, text.replace(text.find(panels), panels.size(), "panels: [payload], y_range: [0.0, 0.2]}"));
+  const auto r = run_command(kZimp + " campaign " + file + " --jobs 2 --out " + dir + "/out --session-command '" + kFake +
+                             " --scenario {scenario} --out {out}'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string gp = test::slurp(dir + "/out/violin.gp");
+  EXPECT_NE(gp.find("set yrange [0:0.2]"), std::string::npos) << gp;
+  EXPECT_NE(gp.find(" off axis' at 1,"), std::string::npos) << gp;  // UD is the first violin
+  EXPECT_EQ(gp.find(" off axis' at 2,"), std::string::npos) << gp;  // CD never leaves the axis
+}
+
 TEST(Campaign, RunsInParallelAggregatesAndResumes) {
   const std::string dir = test::scratch_dir("campaign_run");
   const std::string file = write_campaign(dir);

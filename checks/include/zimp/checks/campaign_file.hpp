@@ -10,7 +10,7 @@
 //       - {name: regime, key: scenario.regime, values: [ud, cd, od]}
 //       - {name: terrain, key: scenario.terrain, values: [{type: flat}, {type: rough, seed: 3}], labels: [flat, rough]}
 //     group_by: [regime, terrain]                            # default: every axis but `seed`
-//     violin: {x: regime, panels: [terrain]}                 # optional margin violin figure
+//     violin: {x: regime, panels: [terrain], y_range: [-0.3, 0.15]}  # optional margin violin figure
 //     session_command: "{zimp} session --scenario {scenario} --out {out} --json"   # optional
 
 #include <string>
@@ -35,6 +35,9 @@ struct CampaignFile {
   std::vector<std::string> group_by;  // axis names
   std::string violin_x;               // axis name, "" for no violin figure
   std::vector<std::string> violin_panels;
+  // Margin axis of every panel, m. A fall's last ticks put the ZMP metres away (the normal force
+  // goes to zero) and autoscaling would flatten every violin; ticks below are counted instead.
+  double violin_y_min = -0.3, violin_y_max = 0.15;
   std::string session_command;        // with {zimp}, {scenario}, {out} placeholders
 };
 
