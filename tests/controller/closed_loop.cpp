@@ -98,7 +98,16 @@ WalkResult run_walk(const controller::ControllerParams& params, const WalkRun& r
   pc.robot = params.robot;
   pc.arm = stock_arm();
   pc.arm_setup = make_arm_setup(pc.arm, run.payload_kg, run.regime);
+  pc.terrain = run.terrain;
   const Plant plant(pc);
+  // The map zimp-sim publishes on ZIMP_TERRAIN (same resolution and flat extent), given once.
+  terrain_t terrain{};
+  terrain.seq = 0;
+  terrain.utime = 1'000'000;
+  terrain.source = sim::describe(run.terrain);
+  terrain.resolution = 0.05;
+  terrain.octree = sim::terrain_octree_bytes(plant.height_map(), terrain.resolution, 3.0);
+  terrain.n_bytes = static_cast<int32_t>(terrain.octree.size());
   PlantState ps = sim::make_state(plant);
   controller::ControllerState cs;
   const controller::IpoptMpcSolver solver;
@@ -118,7 +127,7 @@ WalkResult run_walk(const controller::ControllerParams& params, const WalkRun& r
     const int64_t utime = 1'000'000 + 2000LL * k;
     aliengo_state_t s = read_state(plant, ps, k, utime);
     sim_truth_t truth = read_truth(plant, ps, k, utime, params.arm_mount);
-    controller::ControllerInputs in{&s, nullptr, nullptr, &truth, k >= ticks_stand ? &start : nullptr};
+    controller::ControllerInputs in{&s, nullptr, nullptr, &truth, k >= ticks_stand ? &start : nullptr, k == 0 ? &terrain : nullptr};
     const controller::ControllerOutputs out = controller::step(params, cs, in, solver);
     for (const event_t& e : out.events) {
       if (e.kind == "safe_mode" && r.safe_mode.empty()) r.safe_mode = e.text;

@@ -7,6 +7,7 @@
 
 #include "zimp/controller/controller_params.hpp"
 #include "zimp/core/types.hpp"
+#include "zimp/sim/terrain.hpp"
 
 namespace zimp::test {
 
@@ -18,6 +19,7 @@ struct WalkRun {
   double duration_s = 60.0;   // of walking, after `stand_s`
   double stand_s = 1.0;       // standing before the start command
   double trace_every_s = 0.0; // > 0: one line to stderr this often (debugging)
+  sim::TerrainSpec terrain;   // the plant's ground; the controller gets it as ZIMP_TERRAIN, as from zimp-sim
 };
 
 struct WalkResult {

@@ -1,6 +1,6 @@
 // controller_walk: one closed-loop walk of the controller on the MuJoCo plant, in-process
 // (an experiment command, not a ctest). Prints one JSON document with the measured figures.
-//   controller_walk [--gait FILE] [--payload KG] [--regime ud|cd|od] [--speed MPS] [--duration S]
+//   controller_walk [--gait FILE] [--payload KG] [--regime ud|cd|od] [--speed MPS] [--duration S] [--rough]
 #include <CLI/CLI.hpp>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -21,7 +21,16 @@ int main(int argc, char** argv) {
   app.add_option("--speed", run.speed, "forward speed, m/s");
   app.add_option("--duration", run.duration_s, "walking time, s");
   app.add_option("--trace", run.trace_every_s, "print the state to stderr every S seconds");
+  bool rough = false;
+  app.add_flag("--rough", rough, "rough ground (the damping campaign's: seed 3, amplitude 0.03 m, wavelength 0.4 m)");
+  app.add_option("--terrain-seed", run.terrain.seed, "rough ground: seed");
+  app.add_option("--terrain-amplitude", run.terrain.amplitude, "rough ground: peak height, m");
+  app.add_option("--terrain-wavelength", run.terrain.wavelength, "rough ground: control point spacing, m");
+  run.terrain.seed = 3;
+  run.terrain.amplitude = 0.03;
+  run.terrain.wavelength = 0.4;
   CLI11_PARSE(app, argc, argv);
+  if (rough) run.terrain.kind = zimp::sim::TerrainKind::Rough;
   try {
     run.regime = zimp::parse_regime(regime, "--regime", "regime");
     const auto params = zimp::controller::load_controller_params(config, "", zimp::test::stock_config(run.gait_file));
@@ -31,6 +40,7 @@ int main(int argc, char** argv) {
                         {"regime", regime},
                         {"speed_command", run.speed},
                         {"duration_s", run.duration_s},
+                        {"terrain", zimp::sim::describe(run.terrain)},
                         {"fell", r.fell},
                         {"fell_at_s", r.fell_at_s},
                         {"safe_mode", r.safe_mode},
