@@ -79,7 +79,7 @@ std::vector<Recorded> capture_problems() {
     s.seq = k;
     s.utime = 1'000'000 + 2000 * k;
     truth.utime = s.utime;
-    ControllerInputs in{&s, nullptr, nullptr, &truth, &start};
+    ControllerInputs in{&s, nullptr, nullptr, &truth, &start, nullptr, std::nullopt};
     step(p, state, in, rec);
   }
   return rec.seen;

@@ -67,7 +67,9 @@ class ControllerNode {
 
   void on_state(const zimp::aliengo_state_t& msg) {
     last_state_utime_ = msg.utime;
-    const zimp::controller::ControllerInputs in{&msg, ptr(arm_), ptr(wrench_), ptr(truth_), ptr(teleop_), ptr(terrain_)};
+    const zimp::controller::ControllerInputs in{&msg,          ptr(arm_),     ptr(wrench_),    ptr(truth_),
+                                                ptr(teleop_), ptr(terrain_), last_solve_time_s_};
+    last_solve_time_s_.reset();  // each solve's time is given once, to the tick after it
     const auto t0 = std::chrono::steady_clock::now();
     zimp::controller::ControllerOutputs out = zimp::controller::step(params_, state_, in, solver_);
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -75,6 +77,7 @@ class ControllerNode {
     if (out.gait) lcm_.publish(zimp::channel::kGait, &*out.gait);
     if (out.plan) {
       out.plan->solve_time_s = elapsed;  // measured here so that replay reads it as data
+      last_solve_time_s_ = elapsed;
       lcm_.publish(zimp::channel::kPlan, &*out.plan);
     }
     lcm_.publish(zimp::channel::kAliengoCommand, &out.command);  // last: in lockstep it releases the sim
@@ -90,6 +93,7 @@ class ControllerNode {
   std::optional<zimp::teleop_t> teleop_;
   std::optional<zimp::terrain_t> terrain_;
   std::int64_t last_state_utime_ = 0;
+  std::optional<double> last_solve_time_s_;  // of the solve in the previous tick
   std::unique_ptr<zimp::CheckedSubscription<zimp::aliengo_state_t>> state_sub_;
   std::unique_ptr<zimp::CheckedSubscription<zimp::arm_state_t>> arm_sub_;
   std::unique_ptr<zimp::CheckedSubscription<zimp::wrench_t>> wrench_sub_;

@@ -149,7 +149,8 @@ ControllerOutputs step(const ControllerParams& p, ControllerState& state, const 
   if (state.mode == Mode::Stand) {
     fill_stand_command(p, state, body, t, c);
   } else if (state.mode == Mode::Walk || state.mode == Mode::Hold) {
-    const WalkInputs walk_in{fresh(in.arm, s, p.safety), fresh(in.wrench, s, p.safety), fresh(in.truth, s, p.safety)};
+    const WalkInputs walk_in{fresh(in.arm, s, p.safety), fresh(in.wrench, s, p.safety), fresh(in.truth, s, p.safety),
+                             in.last_solve_time_s};
     walk_tick(p, state, body, s, walk_in, solver, t, out, refs);
   }
   if (state.mode == Mode::Damping) fill_damping_command(p.safety, s, c);

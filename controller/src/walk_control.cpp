@@ -442,6 +442,25 @@ void walk_tick(const ControllerParams& p, ControllerState& state, const BodyStat
   if (changed) state.ground_height = ground_estimate(p.robot, body, contact);
   w.contacts = contact;
 
+  // A late solve (its time arrives on the tick after it): the plan it gave is the newest there
+  // is and stays applied, but the controller says it holds, and too many in a row are a failure.
+  if (in.last_solve_time_s && p.safety.solve_deadline_s > 0) {
+    if (*in.last_solve_time_s > p.safety.solve_deadline_s) {
+      ++w.late_solves;
+      out.events.push_back(make_event(state.event_seq++, s.utime, "late_solve",
+                                      std::to_string(*in.last_solve_time_s) + " s against a deadline of " +
+                                          std::to_string(p.safety.solve_deadline_s) + " s",
+                                      {state_ref(s)}, *in.last_solve_time_s));
+      state.mode = Mode::Hold;
+      if (w.late_solves > p.safety.max_solver_failures) {
+        enter_damping(state, out, s, {"late_solve", std::to_string(w.late_solves) + " consecutive MPC solves over the deadline"});
+        return;
+      }
+    } else {
+      w.late_solves = 0;
+    }
+  }
+
   // The MPC at its rate, and at every contact change (so no plan assumes a foot that lifted).
   if (!wrench_used.channel.empty()) refs.push_back(wrench_used);
   if (in.arm != nullptr) refs.push_back(ref(channel::kArmState, in.arm->seq, in.arm->utime));

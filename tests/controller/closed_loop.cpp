@@ -127,7 +127,7 @@ WalkResult run_walk(const controller::ControllerParams& params, const WalkRun& r
     const int64_t utime = 1'000'000 + 2000LL * k;
     aliengo_state_t s = read_state(plant, ps, k, utime);
     sim_truth_t truth = read_truth(plant, ps, k, utime, params.arm_mount);
-    controller::ControllerInputs in{&s, nullptr, nullptr, &truth, k >= ticks_stand ? &start : nullptr, k == 0 ? &terrain : nullptr};
+    controller::ControllerInputs in{&s, nullptr, nullptr, &truth, k >= ticks_stand ? &start : nullptr, k == 0 ? &terrain : nullptr, std::nullopt};
     const controller::ControllerOutputs out = controller::step(params, cs, in, solver);
     for (const event_t& e : out.events) {
       if (e.kind == "safe_mode" && r.safe_mode.empty()) r.safe_mode = e.text;

@@ -176,6 +176,43 @@ TEST_F(StepTest, SolverFailureHoldsThenGoesToDamping) {
   EXPECT_EQ(outs.back().command.mode, int8_t{aliengo_command_t::MODE_DAMPING});
 }
 
+TEST_F(StepTest, LateSolvesHoldThenGoToDamping) {
+  // The shell gives each solve's measured time to the next tick; over the deadline it is late.
+  p.safety.solve_deadline_s = 0.02;
+  teleop_t t{};
+  t.seq = 1;
+  t.command = teleop_t::COMMAND_START;
+  t.base_velocity[0] = 0.1;
+  ControllerInputs in;
+  in.teleop = &t;
+  auto run = [&](double solve_time_s, int ticks) {
+    std::vector<ControllerOutputs> outs;
+    std::optional<double> last;
+    for (int k = 0; k < ticks; ++k) {
+      aliengo_state_t s = next();
+      in.state = &s;
+      in.last_solve_time_s = last;
+      outs.push_back(step(p, state, in, solver));
+      last = outs.back().solved ? std::optional<double>(solve_time_s) : std::nullopt;
+    }
+    return outs;
+  };
+  const auto fast = run(0.015, 100);
+  for (const auto& o : fast) EXPECT_FALSE(has_event(o, "late_solve"));
+  EXPECT_EQ(fast.back().command.mode, int8_t{aliengo_command_t::MODE_WALK});
+
+  const auto slow = run(0.040, p.mpc.update_every * (p.safety.max_solver_failures + 3));
+  ASSERT_TRUE(has_event(slow[1], "late_solve", "0.040000 s against a deadline of 0.020000 s"));
+  EXPECT_EQ(slow[1].command.mode, int8_t{aliengo_command_t::MODE_HOLD});
+  bool damped = false;
+  for (const auto& o : slow) {
+    EXPECT_TRUE(command_is_finite(o.command));
+    if (has_event(o, "safe_mode", "late_solve")) damped = true;
+  }
+  EXPECT_TRUE(damped);
+  EXPECT_EQ(slow.back().command.mode, int8_t{aliengo_command_t::MODE_DAMPING});
+}
+
 TEST_F(StepTest, WalkingStartsTheMpcAndNamesPlanAndTruth) {
   teleop_t t{};
   t.seq = 1;

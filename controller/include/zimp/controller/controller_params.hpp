@@ -28,7 +28,11 @@ struct SafetyParams {
   double min_base_height = 0.15;      // m above the ground estimate: fall
   double max_tilt_rad = 0.7;          // roll or pitch beyond this: fall
   Vec3 damping_kd = Vec3(4, 4, 4);    // joint damping in damping mode
-  int max_solver_failures = 5;        // consecutive failed MPC solves held before damping
+  int max_solver_failures = 5;        // consecutive failed (or late) MPC solves held before damping
+  // A solve that took longer than this (measured by the shell, given to the next step as an
+  // input and recorded in ZIMP_PLAN.solve_time_s) is late: hold, then damping like a failure.
+  // 0: no deadline (lockstep simulation waits for the controller).
+  double solve_deadline_s = 0.0;
 };
 
 // Where the disturbance wrench of the nominal MPC comes from.

@@ -32,6 +32,10 @@ struct ControllerInputs {
   const sim_truth_t* truth = nullptr;
   const teleop_t* teleop = nullptr;
   const terrain_t* terrain = nullptr;
+  // How long the last MPC solve took, measured by the shell, on the first tick after it (what
+  // ZIMP_PLAN.solve_time_s recorded, so a replay gives the same). Checked against
+  // safety.solve_deadline_s.
+  std::optional<double> last_solve_time_s;
 };
 
 enum class Mode { Stand, Walk, Hold, Damping };

@@ -38,6 +38,7 @@ struct WalkState {
   bool force_solve = false;                   // solve at the next tick (after a start)
   CurrentPlan plan;
   int solver_failures = 0;
+  int late_solves = 0;  // consecutive solves over safety.solve_deadline_s
 };
 
 }  // namespace zimp::controller

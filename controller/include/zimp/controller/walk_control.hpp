@@ -14,6 +14,7 @@ struct WalkInputs {
   const arm_state_t* arm = nullptr;
   const wrench_t* wrench = nullptr;
   const sim_truth_t* truth = nullptr;
+  std::optional<double> last_solve_time_s;  // see ControllerInputs
 };
 
 void start_walking(const ControllerParams& p, ControllerState& state, const BodyState& body, double t, const Vec3& velocity,
