@@ -1,5 +1,6 @@
 #include "zimp/controller/step.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "zimp/channels.hpp"
@@ -81,6 +82,18 @@ void handle_requests(const ControllerParams& p, ControllerState& state, const Co
   }
 }
 
+// The robot's own limits on what is commanded. A motor saturates at its torque limit anyway, but
+// the Unitree low level (and zimp-sim, as it) refuses a command whose feed-forward is far beyond
+// it and keeps the previous one: one stance spike from -J^T f then loses the whole command.
+void clamp_to_robot_limits(const RobotParams& r, aliengo_command_t& c) {
+  for (int i = 0; i < kNumLegs * 3; ++i) {
+    const int j = i % 3;
+    c.tau_ff[i] = std::clamp(c.tau_ff[i], -r.torque_limit[j], r.torque_limit[j]);
+    c.q_des[i] = std::clamp(c.q_des[i], r.joint_lower[j], r.joint_upper[j]);
+    c.dq_des[i] = std::clamp(c.dq_des[i], -r.velocity_limit[j], r.velocity_limit[j]);
+  }
+}
+
 }  // namespace
 
 void enter_damping(ControllerState& state, ControllerOutputs& out, const aliengo_state_t& s, const SafeModeCause& cause) {
@@ -155,6 +168,7 @@ ControllerOutputs step(const ControllerParams& p, ControllerState& state, const 
   }
   if (state.mode == Mode::Damping) fill_damping_command(p.safety, s, c);
 
+  clamp_to_robot_limits(p.robot, c);
   if (!command_is_finite(c)) {
     enter_damping(state, out, s, {"non_finite_command", "the computed command was not finite"});
     fill_damping_command(p.safety, s, c);

@@ -83,6 +83,24 @@ TEST_F(StepTest, StandsTowardTheStandingPoseAndNamesTheState) {
   EXPECT_TRUE(out.events.empty());
 }
 
+TEST_F(StepTest, CommandsStayWithinTheRobotsLimits) {
+  // zimp-sim, like the Unitree low level, refuses a feed-forward far beyond the torque limit and
+  // keeps the previous command: a stance spike must be clamped, never sent.
+  p.arm_and_payload_mass = 400.0;  // a weight no leg can carry
+  p.stand.ramp_s = 0.0;
+  if (p.wrench_source == WrenchSource::None) p.wrench_source = WrenchSource::SimTruth;
+  const ControllerOutputs out = tick(next());
+  bool saturated = false;
+  for (int i = 0; i < 12; ++i) {
+    const double limit = p.robot.torque_limit[i % 3];
+    EXPECT_LE(std::abs(out.command.tau_ff[i]), limit) << "joint " << i;
+    saturated = saturated || std::abs(out.command.tau_ff[i]) == limit;
+    EXPECT_GE(out.command.q_des[i], p.robot.joint_lower[i % 3]);
+    EXPECT_LE(out.command.q_des[i], p.robot.joint_upper[i % 3]);
+  }
+  EXPECT_TRUE(saturated);
+}
+
 TEST_F(StepTest, NanStateGoesToDampingWithinOneTickAndSaysWhy) {
   tick(next());
   aliengo_state_t s = next();
