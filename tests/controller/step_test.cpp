@@ -55,6 +55,16 @@ class StepTest : public ::testing::Test {
     const int64_t k = seq++;
     return test::standing_state(p.robot, k, 1'000'000 + k * kTick);
   }
+  // Every command finite, a safe_mode event for `cause` on the way, and damping at the end.
+  static void expect_ends_damped_by(const std::vector<ControllerOutputs>& outs, const std::string& cause) {
+    bool damped = false;
+    for (const auto& o : outs) {
+      EXPECT_TRUE(command_is_finite(o.command));
+      damped = damped || has_event(o, "safe_mode", cause);
+    }
+    EXPECT_TRUE(damped) << cause;
+    EXPECT_EQ(outs.back().command.mode, int8_t{aliengo_command_t::MODE_DAMPING});
+  }
   void expect_damping(const ControllerOutputs& out) {
     EXPECT_EQ(out.command.mode, int8_t{aliengo_command_t::MODE_DAMPING});
     EXPECT_TRUE(command_is_finite(out.command));
@@ -185,13 +195,7 @@ TEST_F(StepTest, SolverFailureHoldsThenGoesToDamping) {
   EXPECT_EQ(outs[0].command.mode, int8_t{aliengo_command_t::MODE_HOLD});
   EXPECT_TRUE(has_event(outs[0], "solver_failure", "test failure"));
   EXPECT_TRUE(command_is_finite(outs[0].command));
-  bool damped = false;
-  for (const auto& o : outs) {
-    EXPECT_TRUE(command_is_finite(o.command));
-    if (has_event(o, "safe_mode", "solver_failure")) damped = true;
-  }
-  EXPECT_TRUE(damped);
-  EXPECT_EQ(outs.back().command.mode, int8_t{aliengo_command_t::MODE_DAMPING});
+  expect_ends_damped_by(outs, "solver_failure");
 }
 
 TEST_F(StepTest, LateSolvesHoldThenGoToDamping) {
@@ -222,13 +226,7 @@ TEST_F(StepTest, LateSolvesHoldThenGoToDamping) {
   const auto slow = run(0.040, p.mpc.update_every * (p.safety.max_solver_failures + 3));
   ASSERT_TRUE(has_event(slow[1], "late_solve", "0.040000 s against a deadline of 0.020000 s"));
   EXPECT_EQ(slow[1].command.mode, int8_t{aliengo_command_t::MODE_HOLD});
-  bool damped = false;
-  for (const auto& o : slow) {
-    EXPECT_TRUE(command_is_finite(o.command));
-    if (has_event(o, "safe_mode", "late_solve")) damped = true;
-  }
-  EXPECT_TRUE(damped);
-  EXPECT_EQ(slow.back().command.mode, int8_t{aliengo_command_t::MODE_DAMPING});
+  expect_ends_damped_by(slow, "late_solve");
 }
 
 TEST_F(StepTest, WalkingStartsTheMpcAndNamesPlanAndTruth) {
