@@ -65,6 +65,14 @@ class StepTest : public ::testing::Test {
     EXPECT_TRUE(damped) << cause;
     EXPECT_EQ(outs.back().command.mode, int8_t{aliengo_command_t::MODE_DAMPING});
   }
+  // ZIMP_TELEOP START at 0.1 m/s: how the walking tests begin.
+  teleop_t start = [] {
+    teleop_t t{};
+    t.seq = 1;
+    t.command = teleop_t::COMMAND_START;
+    t.base_velocity[0] = 0.1;
+    return t;
+  }();
   void expect_damping(const ControllerOutputs& out) {
     EXPECT_EQ(out.command.mode, int8_t{aliengo_command_t::MODE_DAMPING});
     EXPECT_TRUE(command_is_finite(out.command));
@@ -178,12 +186,8 @@ TEST_F(StepTest, TeleopStartLeavesDampingForStand) {
 
 TEST_F(StepTest, SolverFailureHoldsThenGoesToDamping) {
   FailingSolver failing;
-  teleop_t t{};
-  t.seq = 1;
-  t.command = teleop_t::COMMAND_START;
-  t.base_velocity[0] = 0.1;
   ControllerInputs in;
-  in.teleop = &t;
+  in.teleop = &start;
   std::vector<ControllerOutputs> outs;
   for (int k = 0; k < 25 * (p.safety.max_solver_failures + 2); ++k) {
     aliengo_state_t s = next();
@@ -201,12 +205,8 @@ TEST_F(StepTest, SolverFailureHoldsThenGoesToDamping) {
 TEST_F(StepTest, LateSolvesHoldThenGoToDamping) {
   // The shell gives each solve's measured time to the next tick; over the deadline it is late.
   p.safety.solve_deadline_s = 0.02;
-  teleop_t t{};
-  t.seq = 1;
-  t.command = teleop_t::COMMAND_START;
-  t.base_velocity[0] = 0.1;
   ControllerInputs in;
-  in.teleop = &t;
+  in.teleop = &start;
   auto run = [&](double solve_time_s, int ticks) {
     std::vector<ControllerOutputs> outs;
     std::optional<double> last;
