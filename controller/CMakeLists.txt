@@ -10,7 +10,12 @@ add_library(zimp_controller
   src/plan_message.cpp
   src/safety.cpp
   src/srbd_mpc.cpp
+  src/solvers.cpp
   src/step.cpp
+  src/structured_problem.cpp
+  src/structured_residuals.cpp
+  src/structured_riccati.cpp
+  src/structured_solver.cpp
   src/swing.cpp
   src/terrain_map.cpp
   src/walk_control.cpp)
@@ -27,9 +32,3 @@ zimp_defaults(zimp_controller_config)
 add_executable(zimp-controller node/main.cpp)
 target_link_libraries(zimp-controller PRIVATE zimp_controller_config zimp_lcm_schema CLI11::CLI11 PkgConfig::LCM)
 zimp_defaults(zimp-controller)
-
-# Solve-time distribution of the Ipopt MPC at the configured horizon (README.md "Solve time").
-add_executable(zimp_controller_bench bench/mpc_solve_benchmark.cpp)
-target_link_libraries(zimp_controller_bench PRIVATE zimp_controller_config benchmark::benchmark)
-target_compile_definitions(zimp_controller_bench PRIVATE ZIMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-zimp_defaults(zimp_controller_bench)

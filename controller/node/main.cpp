@@ -14,9 +14,9 @@
 #include "zimp/channels.hpp"
 #include "zimp/checked_subscription.hpp"
 #include "zimp/cli/verb.hpp"
-#include "zimp/controller/ipopt_solver.hpp"
 #include "zimp/controller/messages.hpp"
 #include "zimp/controller/node_config.hpp"
+#include "zimp/controller/solvers.hpp"
 #include "zimp/controller/step.hpp"
 
 namespace {
@@ -26,7 +26,8 @@ void on_signal(int) { g_stop = 1; }
 
 class ControllerNode {
  public:
-  ControllerNode(lcm::LCM& lcm, zimp::controller::ControllerParams params) : lcm_(lcm), params_(std::move(params)) {}
+  ControllerNode(lcm::LCM& lcm, zimp::controller::ControllerParams params)
+      : lcm_(lcm), params_(std::move(params)), solver_(zimp::controller::make_mpc_solver(params_.mpc)) {}
 
   // Every channel through CheckedSubscription: a damaged packet is refused with an event, never
   // decoded by LCM's resize-first code (which would end the process).
@@ -71,7 +72,7 @@ class ControllerNode {
                                                 ptr(teleop_), ptr(terrain_), last_solve_time_s_};
     last_solve_time_s_.reset();  // each solve's time is given once, to the tick after it
     const auto t0 = std::chrono::steady_clock::now();
-    zimp::controller::ControllerOutputs out = zimp::controller::step(params_, state_, in, solver_);
+    zimp::controller::ControllerOutputs out = zimp::controller::step(params_, state_, in, *solver_);
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     for (const auto& e : out.events) lcm_.publish(zimp::channel::kEvent, &e);
     if (out.gait) lcm_.publish(zimp::channel::kGait, &*out.gait);
@@ -86,7 +87,7 @@ class ControllerNode {
   lcm::LCM& lcm_;
   zimp::controller::ControllerParams params_;
   zimp::controller::ControllerState state_;
-  zimp::controller::IpoptMpcSolver solver_;
+  std::unique_ptr<zimp::controller::MpcSolver> solver_;  // the one mpc.solver names
   std::optional<zimp::arm_state_t> arm_;
   std::optional<zimp::wrench_t> wrench_;
   std::optional<zimp::sim_truth_t> truth_;

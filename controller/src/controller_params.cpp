@@ -23,7 +23,23 @@ WrenchSource parse_wrench_source(const ConfigReader& r, const std::string& key) 
   r.fail(key, "unknown source '" + s + "' (expected none, sim_truth or observer)");
 }
 
+MpcSolverKind parse_solver(const ConfigReader& r, const std::string& key) {
+  const std::string s = r.text(key);
+  for (MpcSolverKind k : {MpcSolverKind::Structured, MpcSolverKind::Ipopt}) {
+    if (s == to_string(k)) return k;
+  }
+  r.fail(key, "unknown solver '" + s + "' (expected structured or ipopt)");
+}
+
 }  // namespace
+
+const char* to_string(MpcSolverKind k) {
+  switch (k) {
+    case MpcSolverKind::Structured: return "structured";
+    case MpcSolverKind::Ipopt: return "ipopt";
+  }
+  return "?";
+}
 
 const char* to_string(WrenchSource s) {
   switch (s) {
@@ -79,6 +95,7 @@ ControllerParams parse_controller_config(const std::string& yaml_text, const std
   p.stance.gains = parse_gains(r.child("stance"));
 
   const ConfigReader mpc = r.child("mpc");
+  p.mpc.solver = parse_solver(mpc, "solver");
   p.mpc.dt = mpc.positive("dt");
   p.mpc.horizon = positive_int(mpc, "horizon");
   p.mpc.update_every = positive_int(mpc, "update_every");

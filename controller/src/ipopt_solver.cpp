@@ -3,6 +3,8 @@
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
+#include <dlfcn.h>
+
 #include <cmath>
 #include <cstdlib>
 #include <exception>
@@ -214,6 +216,18 @@ SolveStatus status_from(Ipopt::ApplicationReturnStatus s) {
 
 }  // namespace
 
+void force_single_threaded_blas() {
+  for (const char* variable : {"OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS", "BLIS_NUM_THREADS"}) {
+    setenv(variable, "1", 1);  // for BLAS libraries loaded later and for child processes
+  }
+  using SetThreads = void (*)(int);
+  for (const char* symbol : {"openblas_set_num_threads", "bli_thread_set_num_threads", "MKL_Set_Num_Threads"}) {
+    if (void* f = dlsym(RTLD_DEFAULT, symbol)) reinterpret_cast<SetThreads>(f)(1);
+  }
+}
+
+IpoptMpcSolver::IpoptMpcSolver(IpoptOptions options) : options_(options) { force_single_threaded_blas(); }
+
 SolveResult IpoptMpcSolver::solve(const MpcProblem& problem, const WarmStart& warm) const {
   SolveResult out;
   if (const std::string bad = validate_problem(problem); !bad.empty()) {
@@ -232,7 +246,6 @@ SolveResult IpoptMpcSolver::solve(const MpcProblem& problem, const WarmStart& wa
     opt->SetStringValue("mehrotra_algorithm", "yes");
     opt->SetIntegerValue("max_iter", options_.max_iterations);
     opt->SetNumericValue("tol", options_.tolerance);
-    opt->SetNumericValue("max_cpu_time", options_.max_cpu_time_s);
     if (app->Initialize(std::string()) != Ipopt::Solve_Succeeded) {
       out.message = "Ipopt initialisation failed";
       return out;

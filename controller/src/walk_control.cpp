@@ -472,7 +472,7 @@ void walk_tick(const ControllerParams& p, ControllerState& state, const BodyStat
     x0.rpy.z() = w.reference_position.z() + std::remainder(x0.rpy.z() - w.reference_position.z(), 2 * M_PI);
     const Horizon h = plan_horizon(p, state, body, x0, d, t);
     const MpcProblem prob = build_srbd_problem(p.mpc, x0, h.stages, d);
-    const SolveResult result = solver.solve(prob, w.plan.valid ? shift_solution(w.plan.trajectory) : WarmStart{});
+    const SolveResult result = solver.solve(prob, w.plan.valid ? shift_solution(w.plan.trajectory, t - w.plan.time, p.mpc.dt) : WarmStart{});
     out.solved = true;
     const bool ok = result.status == SolveStatus::Ok && !result.solution.empty();
     std::vector<input_ref_t> plan_refs = refs;

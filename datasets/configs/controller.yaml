@@ -41,6 +41,7 @@ controller:
     kd: [1, 1, 1]
 
   mpc:
+    solver: structured           # structured (Riccati interior point) | ipopt (the reference it is checked against)
     dt: 0.05                     # s between nodes
     horizon: 20                  # nodes: 1.0 s, sees the next two lift-offs
     update_every: 10             # ALIENGO_STATE ticks between solves (20 ms at 500 Hz)

@@ -1,6 +1,6 @@
 # Controller unit tests: gait schedule, MPC rows, Ipopt solver, step (stand, safe mode, inputs).
 zimp_add_test(controller_test
-  SOURCES gait_test.cpp srbd_rows_test.cpp ipopt_solver_test.cpp step_test.cpp config_test.cpp terrain_test.cpp
+  SOURCES gait_test.cpp srbd_rows_test.cpp ipopt_solver_test.cpp structured_solver_test.cpp step_test.cpp config_test.cpp terrain_test.cpp
   LIBS zimp_controller_config ${OCTOMAP_LIBRARIES} LABELS controller)
 target_include_directories(controller_test SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 
@@ -12,7 +12,7 @@ add_dependencies(controller_node_test zimp-controller)
 
 # Closed loop on the MuJoCo plant, in-process (tests may link sim/; controller/ never does).
 if(TARGET zimp_sim)
-  add_library(zimp_controller_closed_loop STATIC closed_loop.cpp)
+  add_library(zimp_controller_closed_loop STATIC closed_loop.cpp mpc_capture.cpp)
   target_link_libraries(zimp_controller_closed_loop PUBLIC zimp_controller_config zimp_sim)
   zimp_defaults(zimp_controller_closed_loop)
   target_compile_definitions(zimp_controller_closed_loop PRIVATE ZIMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -24,4 +24,10 @@ if(TARGET zimp_sim)
   zimp_defaults(controller_walk)
 
   zimp_add_test(controller_walk_test SOURCES walk_test.cpp LIBS zimp_controller_closed_loop LABELS controller)
+
+  # The structured solver against Ipopt on problems of walking sessions (controller/README.md).
+  add_executable(zimp_mpc_solver_bench mpc_solver_bench.cpp)
+  target_link_libraries(zimp_mpc_solver_bench PRIVATE zimp_controller_closed_loop benchmark::benchmark)
+  target_compile_definitions(zimp_mpc_solver_bench PRIVATE ZIMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  zimp_defaults(zimp_mpc_solver_bench)
 endif()

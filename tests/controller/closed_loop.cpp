@@ -6,7 +6,7 @@
 
 #include "../core/test_configs.hpp"
 #include "zimp/channels.hpp"
-#include "zimp/controller/ipopt_solver.hpp"
+#include "zimp/controller/solvers.hpp"
 #include "zimp/controller/step.hpp"
 #include "zimp/core/arm_modes.hpp"
 #include "zimp/core/leg_kinematics.hpp"
@@ -110,7 +110,8 @@ WalkResult run_walk(const controller::ControllerParams& params, const WalkRun& r
   terrain.n_bytes = static_cast<int32_t>(terrain.octree.size());
   PlantState ps = sim::make_state(plant);
   controller::ControllerState cs;
-  const controller::IpoptMpcSolver solver;
+  const std::unique_ptr<controller::MpcSolver> stock_solver = controller::make_mpc_solver(params.mpc);
+  const controller::MpcSolver& solver = run.solver != nullptr ? *run.solver : *stock_solver;
   WalkResult r;
 
   teleop_t start{};
@@ -180,7 +181,8 @@ WalkResult run_walk(const controller::ControllerParams& params, const WalkRun& r
       }
       std::fprintf(stderr, "\n");
     }
-    sim::step_tick(plant, ps, jc, Vec3::Zero());
+    const Vec3 push = k >= ticks_stand ? sim::disturbance_force(run.disturbances, (k - ticks_stand) * 0.002) : Vec3::Zero();
+    sim::step_tick(plant, ps, jc, push);
     if (sim::has_fallen(plant, ps) || !r.safe_mode.empty()) {
       r.fell = true;
       r.fell_at_s = (k - ticks_stand) * 0.002;

@@ -6,7 +6,9 @@
 #include <string>
 
 #include "zimp/controller/controller_params.hpp"
+#include "zimp/controller/mpc_problem.hpp"
 #include "zimp/core/types.hpp"
+#include "zimp/sim/disturbance.hpp"
 #include "zimp/sim/terrain.hpp"
 
 namespace zimp::test {
@@ -20,6 +22,8 @@ struct WalkRun {
   double stand_s = 1.0;       // standing before the start command
   double trace_every_s = 0.0; // > 0: one line to stderr this often (debugging)
   sim::TerrainSpec terrain;   // the plant's ground; the controller gets it as ZIMP_TERRAIN, as from zimp-sim
+  std::vector<sim::Disturbance> disturbances;  // at the end-effector, times from the start command
+  const controller::MpcSolver* solver = nullptr;  // nullptr: the one the config's mpc.solver names
 };
 
 struct WalkResult {

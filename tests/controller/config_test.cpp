@@ -15,7 +15,7 @@ const std::string kMinimal = R"(controller:
   walk: {autostart_after_s: -1, velocity: [0.1, 0, 0], max_acceleration: 0.1, start_delay_s: 0.5}
   swing: {kp: [1, 1, 1], kd: [1, 1, 1], foothold_velocity_gain: 0.05, foothold_lateral_offset: 0, touchdown_depth: 0, foothold_zmp_shift: 0.5, max_reach: 0.15}
   stance: {kp: [0, 0, 0], kd: [1, 1, 1]}
-  mpc: {dt: 0.05, horizon: 20, update_every: 25, mass: 24.64, inertia: [0.2, 0.9, 0.9], com_offset: [0, 0, 0],
+  mpc: {solver: structured, dt: 0.05, horizon: 20, update_every: 25, mass: 24.64, inertia: [0.2, 0.9, 0.9], com_offset: [0, 0, 0],
         mu: 0.5, fz_min: 5, fz_max: 250, zmp_margin: 0.04, base_height: 0.35, max_position_lead: 0.1, sway_gain: 1, sway_lead_s: 0.3, max_sway_onto_segment: 0.25, sway_time_constant_s: 0.15, sway_centering: 0.5,
         weights: {rpy: [1, 1, 1], position: [1, 1, 1], angular_velocity: [1, 1, 1], linear_velocity: [1, 1, 1],
                   force: 1.0e-5, slack_linear: 1, slack_quadratic: 1}}
@@ -31,6 +31,7 @@ TEST(ControllerConfig, StockFileLoads) {
   EXPECT_DOUBLE_EQ(p.mpc.zmp_margin, 0.04);
   EXPECT_EQ(p.mpc.horizon, 20);
   EXPECT_EQ(p.wrench_source, WrenchSource::SimTruth);
+  EXPECT_EQ(p.mpc.solver, MpcSolverKind::Structured);
   EXPECT_NEAR(p.safety.max_tilt_rad, 40 * M_PI / 180, 1e-12);
 }
 
@@ -53,6 +54,8 @@ TEST(ControllerConfig, BadFieldIsNamed) {
             "c.yaml: controller.wrench_source: unknown source 'magic' (expected none, sim_truth or observer)");
   EXPECT_EQ(message("fz_max: 250", "fz_max: 1"), "c.yaml: controller.mpc.fz_max: must be above fz_min");
   EXPECT_NE(message("mu: 0.5,", "").find("controller.mpc.mu: missing"), std::string::npos);
+  EXPECT_EQ(message("solver: structured", "solver: qpoases"),
+            "c.yaml: controller.mpc.solver: unknown solver 'qpoases' (expected structured or ipopt)");
 }
 
 TEST(ControllerConfig, MissingReferencedFileIsAnInputError) {

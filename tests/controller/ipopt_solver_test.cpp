@@ -1,34 +1,14 @@
 // The Ipopt MPC solver on problems with known answers.
 #include <gtest/gtest.h>
 
+#include "mpc_fixtures.hpp"
 #include "zimp/controller/ipopt_solver.hpp"
 #include "zimp/controller/srbd_mpc.hpp"
 
 namespace zimp::controller {
 namespace {
 
-// x1 = x0 + u; cost q (x1 - r)^2 + w u^2; soft row u + s >= lo.
-MpcProblem scalar(double x0, double r, double q, double w, double u_max, double soft_lo) {
-  MpcProblem p;
-  p.x0 = Eigen::VectorXd::Constant(1, x0);
-  MpcStage s;
-  s.a = Eigen::MatrixXd::Identity(1, 1);
-  s.b = Eigen::MatrixXd::Identity(1, 1);
-  s.c = Eigen::VectorXd::Zero(1);
-  s.q_diag = Eigen::VectorXd::Constant(1, q);
-  s.x_ref = Eigen::VectorXd::Constant(1, r);
-  s.r_diag = Eigen::VectorXd::Constant(1, w);
-  s.u_ref = Eigen::VectorXd::Zero(1);
-  s.u_lower = Eigen::VectorXd::Constant(1, -u_max);
-  s.u_upper = Eigen::VectorXd::Constant(1, u_max);
-  s.hard = {Eigen::MatrixXd::Zero(0, 1), Eigen::MatrixXd::Zero(0, 1), Eigen::VectorXd(0), Eigen::VectorXd(0)};
-  s.soft = {Eigen::MatrixXd::Zero(1, 1), Eigen::MatrixXd::Identity(1, 1), Eigen::VectorXd::Constant(1, soft_lo),
-            Eigen::VectorXd::Constant(1, 1e20)};
-  s.slack_linear = 1.0;
-  s.slack_quadratic = 10.0;
-  p.stages = {s};
-  return p;
-}
+using mpc_fixtures::scalar;
 
 TEST(IpoptSolver, UnconstrainedScalarMatchesTheClosedForm) {
   const SolveResult r = IpoptMpcSolver().solve(scalar(0, 1, 3, 1, 10, -10), {});
@@ -71,7 +51,7 @@ TEST(IpoptSolver, StandingSrbdCarriesTheWeightEvenlyWithoutSlack) {
   EXPECT_NEAR(r.solution.slack[0], 0.0, 1e-6);
   EXPECT_NEAR(r.solution.x.back()[2], 0.35, 1e-3);
   // The warm-started re-solve lands on the same answer.
-  const SolveResult again = IpoptMpcSolver().solve(p, shift_solution(r.solution));
+  const SolveResult again = IpoptMpcSolver().solve(p, shift_solution(r.solution, m.dt, m.dt));
   ASSERT_EQ(again.status, SolveStatus::Ok);
   EXPECT_NEAR(again.solution.u[0][2], r.solution.u[0][2], 1e-3);
 }

@@ -58,8 +58,14 @@ struct StanceParams {
   JointGains gains{Vec3(0, 0, 0), Vec3(1, 1, 1)};  // on top of the -J^T f feed-forward
 };
 
+// Which MpcSolver solves the MPC: the structured interior point (structured_solver.hpp) or
+// Ipopt, the reference it is checked against.
+enum class MpcSolverKind { Structured, Ipopt };
+const char* to_string(MpcSolverKind k);
+
 // The single-rigid-body model and the nominal MPC (paper's PACC baseline).
 struct MpcParams {
+  MpcSolverKind solver = MpcSolverKind::Structured;
   double dt = 0.05;            // s between horizon nodes
   int horizon = 20;            // nodes
   int update_every = 25;       // ALIENGO_STATE ticks between solves (lockstep)

@@ -78,10 +78,29 @@ class MpcSolver {
   virtual std::string name() const = 0;
 };
 
-// Checks dimensions of every stage against x0 and stage 0; an empty string when consistent.
+// Checks dimensions of every stage against x0 and stage 0, that the data is finite (bounds may
+// be +-1e20, none) and the cost convex; an empty string when it is.
 std::string validate_problem(const MpcProblem& problem);
 
-// The warm start for the next solve: drop the first stage, repeat the last.
-WarmStart shift_solution(const MpcTrajectory& solution);
+// The problem's cost at a trajectory (what IpoptMpcSolver minimises, term for term). Allocates
+// nothing.
+double mpc_objective(const MpcProblem& problem, const MpcTrajectory& trajectory);
+
+// How far a trajectory is from satisfying the problem, each the largest violation of its kind
+// (0 when satisfied): what two solvers' answers are checked with.
+struct MpcViolation {
+  double dynamics = 0.0;  // |A x_k + B u_k + c - x_{k+1}|
+  double bounds = 0.0;    // inputs outside [lower, upper]
+  double hard_rows = 0.0;
+  double soft_rows = 0.0; // a soft row not met even with its stage's slack, or a negative slack
+  double max() const;
+};
+MpcViolation mpc_violation(const MpcProblem& problem, const MpcTrajectory& trajectory);
+
+// The warm start for a solve `elapsed_s` after the one that gave `solution` (nodes `dt` apart):
+// node k of the new horizon takes the old trajectory at its own time, k dt + elapsed_s, the
+// inputs of the old node covering the new node's middle and the states interpolated; past the
+// old horizon's end the last node is held. elapsed_s = dt drops exactly one node.
+WarmStart shift_solution(const MpcTrajectory& solution, double elapsed_s, double dt);
 
 }  // namespace zimp::controller

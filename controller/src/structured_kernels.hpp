@@ -1,0 +1,222 @@
+#pragma once
+// The structured solver's products with a stage's A and rows, each through the sparsity found at
+// load time when there is any (structured_workspace.hpp): SparseColumns for A, RowPattern for Du.
+// Dense Eigen products otherwise.
+
+#include "structured_workspace.hpp"
+
+namespace zimp::controller::structured {
+
+// ---- small dense kernels on column-major storage (leading dimension ld) ----
+// At the solver's sizes (12 to 31) Eigen's general product kernels spend more on set-up than on
+// arithmetic (a 12 x 12 matrix-vector product took ~900 instructions, these loops ~150).
+
+// y += s x over n entries (the compiler vectorises it: no overlap)
+inline void axpy(double* __restrict y, const double* __restrict x, double s, int n) {
+  for (int i = 0; i < n; ++i) y[i] += s * x[i];
+}
+
+inline double dot(const double* a, const double* b, int n) {
+  double sum = 0.0;
+  for (int i = 0; i < n; ++i) sum += a[i] * b[i];
+  return sum;
+}
+
+// y += alpha A x, A rows x cols
+inline void gemv(const double* a, Eigen::Index ld, int rows, int cols, const double* x, double alpha, double* y) {
+  for (int c = 0; c < cols; ++c) axpy(y, a + c * ld, alpha * x[c], rows);
+}
+
+// y += alpha A' x, A rows x cols
+inline void gemv_transposed(const double* a, Eigen::Index ld, int rows, int cols, const double* x, double alpha, double* y) {
+  for (int c = 0; c < cols; ++c) y[c] += alpha * dot(a + c * ld, x, rows);
+}
+
+// y = L^-1 y and y = L^-T y for the lower triangle L of the leading n x n block, given the
+// reciprocals of its diagonal (a division is several times the latency of a multiplication, and
+// these loops are a chain of them)
+inline void solve_lower(const double* l, Eigen::Index ld, const double* inv_diagonal, int n, double* y) {
+  for (int j = 0; j < n; ++j) {
+    y[j] *= inv_diagonal[j];
+    axpy(y + j + 1, l + j * ld + j + 1, -y[j], n - j - 1);
+  }
+}
+inline void solve_lower_transposed(const double* l, Eigen::Index ld, const double* inv_diagonal, int n, double* y) {
+  for (int j = n - 1; j >= 0; --j) y[j] = (y[j] - dot(l + j * ld + j + 1, y + j + 1, n - j - 1)) * inv_diagonal[j];
+}
+
+// ---- B through its column pattern ----
+
+// y += B(:, 0..cols) u
+inline void b_times_add(const Stage& g, int cols, const double* u, double* y) {
+  for (int j = 0; j < cols; ++j) {
+    const auto& rows = g.b_pattern.row[static_cast<std::size_t>(j)];
+    const double uj = u[j];
+    for (int e = 0; e < g.b_pattern.count[static_cast<std::size_t>(j)]; ++e) y[rows[e]] += g.b(rows[e], j) * uj;
+  }
+}
+
+// y(0..cols) += B(:, 0..cols)' x
+inline void b_transpose_times_add(const Stage& g, int cols, const double* x, double* y) {
+  for (int j = 0; j < cols; ++j) {
+    const auto& rows = g.b_pattern.row[static_cast<std::size_t>(j)];
+    double sum = 0.0;
+    for (int e = 0; e < g.b_pattern.count[static_cast<std::size_t>(j)]; ++e) sum += g.b(rows[e], j) * x[rows[e]];
+    y[j] += sum;
+  }
+}
+
+// out = P B(:, 0..cols) (nx x cols) for a symmetric P
+inline void p_times_b(const Stage& g, const MatXX& p, int cols, MatXU& out) {
+  const int nx = static_cast<int>(p.rows());
+  out.setZero(nx, cols);
+  for (int j = 0; j < cols; ++j) {
+    const auto& rows = g.b_pattern.row[static_cast<std::size_t>(j)];
+    for (int e = 0; e < g.b_pattern.count[static_cast<std::size_t>(j)]; ++e) {
+      axpy(out.col(j).data(), p.col(rows[e]).data(), g.b(rows[e], j), nx);
+    }
+  }
+}
+
+// lower triangle of G(0..cols, 0..cols) += B' (P B)
+template <typename Out>
+void add_b_transpose_times_lower(const Stage& g, const MatXU& pb, int cols, Out& out) {
+  for (int j = 0; j < cols; ++j) {
+    for (int i = j; i < cols; ++i) {
+      const auto& rows = g.b_pattern.row[static_cast<std::size_t>(i)];
+      double sum = 0.0;
+      for (int e = 0; e < g.b_pattern.count[static_cast<std::size_t>(i)]; ++e) sum += g.b(rows[e], i) * pb(rows[e], j);
+      out(i, j) += sum;
+    }
+  }
+}
+
+// Finds whether A is the identity plus a few entries (at most a sixth of A off the diagonal)
+// and each row's non-zero columns.
+inline void find_sparsity(Stage& g, int nx) {
+  IdentityPlusSparse& s = g.a_sparse;
+  s.used = true;
+  s.count = 0;
+  for (int j = 0; j < nx && s.used; ++j) {
+    for (int i = 0; i < nx; ++i) {
+      const double v = g.a(i, j);
+      if (i == j) {
+        s.used = s.used && v == 1.0;
+      } else if (v != 0.0) {
+        const auto e = static_cast<std::size_t>(s.count++);
+        s.row[e] = i;
+        s.col[e] = j;
+        s.value[e] = v;
+      }
+    }
+  }
+  s.used = s.used && 6 * s.count <= nx * nx;
+  for (int j = 0; j < g.m; ++j) {
+    int c = 0;
+    for (int i = 0; i < nx; ++i) {
+      if (g.b(i, j) != 0.0) g.b_pattern.row[static_cast<std::size_t>(j)][static_cast<std::size_t>(c++)] = i;
+    }
+    g.b_pattern.count[static_cast<std::size_t>(j)] = c;
+  }
+  for (int r = 0; r < g.ng; ++r) {
+    int c = 0;
+    for (int j = 0; j < g.m; ++j) {
+      if (g.du(r, j) != 0.0) g.du_pattern.column[static_cast<std::size_t>(r)][static_cast<std::size_t>(c++)] = j;
+    }
+    g.du_pattern.count[static_cast<std::size_t>(r)] = c;
+  }
+}
+
+// out = A x
+inline void a_times(const Stage& g, const VecX& x, VecX& out) {
+  if (!g.a_sparse.used) {
+    out.noalias() = g.a * x;
+    return;
+  }
+  const IdentityPlusSparse& s = g.a_sparse;
+  out = x;
+  for (int e = 0; e < s.count; ++e) out[s.row[e]] += s.value[e] * x[s.col[e]];
+}
+
+// out += A' y
+inline void add_a_transpose_times(const Stage& g, const VecX& y, VecX& out) {
+  if (!g.a_sparse.used) {
+    out.noalias() += g.a.transpose() * y;
+    return;
+  }
+  const IdentityPlusSparse& s = g.a_sparse;
+  out += y;
+  for (int e = 0; e < s.count; ++e) out[s.col[e]] += s.value[e] * y[s.row[e]];
+}
+
+// out = M A, for M with nx columns and `out` already of M's size
+template <typename In, typename Out>
+void times_a(const In& m, const Stage& g, Out& out) {
+  if (!g.a_sparse.used) {
+    out.noalias() = m * g.a;
+    return;
+  }
+  const IdentityPlusSparse& s = g.a_sparse;
+  out = m;
+  for (int e = 0; e < s.count; ++e) out.col(s.col[e]) += s.value[e] * m.col(s.row[e]);
+}
+
+// out = A' X, for X with nx rows and `out` already of X's size
+template <typename In, typename Out>
+void a_transpose_times(const Stage& g, const In& x, Out&& out) {
+  if (!g.a_sparse.used) {
+    out.noalias() = g.a.transpose() * x;
+    return;
+  }
+  const IdentityPlusSparse& s = g.a_sparse;
+  out = x;
+  for (int e = 0; e < s.count; ++e) out.row(s.col[e]) += s.value[e] * x.row(s.row[e]);
+}
+
+// out = A' X, the lower triangle only (the result is symmetric: A' P A); `out` of X's size
+template <typename Out>
+void a_transpose_times_lower(const Stage& g, const MatXX& x, Out&& out) {
+  if (!g.a_sparse.used) {
+    out.template triangularView<Eigen::Lower>() = g.a.transpose() * x;
+    return;
+  }
+  a_transpose_times(g, x, out);  // E has a few entries: the whole product costs little more
+}
+
+// out = Du u (the rows' input part)
+inline void du_times(const Stage& g, const VecU& u, VecG& out) {
+  for (int r = 0; r < g.ng; ++r) {
+    const auto& cols = g.du_pattern.column[static_cast<std::size_t>(r)];
+    double sum = 0.0;
+    for (int c = 0; c < g.du_pattern.count[static_cast<std::size_t>(r)]; ++c) sum += g.du(r, cols[static_cast<std::size_t>(c)]) * u[cols[static_cast<std::size_t>(c)]];
+    out[r] = sum;
+  }
+}
+
+// out += scale * Du' y
+inline void add_du_transpose_times(const Stage& g, const VecG& y, double scale, VecU& out) {
+  for (int r = 0; r < g.ng; ++r) {
+    const auto& cols = g.du_pattern.column[static_cast<std::size_t>(r)];
+    const double yr = scale * y[r];
+    for (int c = 0; c < g.du_pattern.count[static_cast<std::size_t>(r)]; ++c) out[cols[static_cast<std::size_t>(c)]] += g.du(r, cols[static_cast<std::size_t>(c)]) * yr;
+  }
+}
+
+// lower triangle of out += Du' diag(sigma) Du (the top-left m x m block of out)
+template <typename Out>
+void add_du_weighted_gram_lower(const Stage& g, const VecG& sigma, Out& out) {
+  for (int r = 0; r < g.ng; ++r) {
+    const auto& cols = g.du_pattern.column[static_cast<std::size_t>(r)];
+    const int n = g.du_pattern.count[static_cast<std::size_t>(r)];
+    for (int a = 0; a < n; ++a) {
+      const int ca = cols[static_cast<std::size_t>(a)];
+      const double da = sigma[r] * g.du(r, ca);
+      for (int b = 0; b < n; ++b) {
+        const int cb = cols[static_cast<std::size_t>(b)];
+        if (cb <= ca) out(ca, cb) += da * g.du(r, cb);  // columns are ascending: the lower part
+      }
+    }
+  }
+}
+
+}  // namespace zimp::controller::structured

@@ -1,0 +1,278 @@
+// The structured solver's interior-point iteration (Mehrotra predictor-corrector) and its
+// public face (structured_solver.hpp).
+
+#include "zimp/controller/structured_solver.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <utility>
+
+#include "structured_internal.hpp"
+
+namespace zimp::controller {
+namespace structured {
+namespace {
+
+constexpr double kFractionToBoundary = 0.995;
+
+// The largest step in (0, 1] that keeps every t and lam of the block positive.
+template <typename Ineq>
+double max_step(const Ineq& q, int n, const auto& dt, const auto& dlam, double alpha) {
+  for (int i = 0; i < n; ++i) {
+    if (q.mask[i] == 0.0) continue;
+    if (dt[i] < 0) alpha = std::min(alpha, -q.t[i] / dt[i]);
+    if (dlam[i] < 0) alpha = std::min(alpha, -q.lam[i] / dlam[i]);
+  }
+  return alpha;
+}
+
+double step_to_boundary(const Workspace& w, bool affine) {
+  double alpha = 1.0;
+  for (int k = 0; k < w.horizon; ++k) {
+    const Stage& g = w.stages[static_cast<std::size_t>(k)];
+    for (const auto* q : {&g.box_lo, &g.box_hi}) {
+      alpha = max_step(*q, g.m, affine ? q->dt_aff : q->dt, affine ? q->dlam_aff : q->dlam, alpha);
+    }
+    alpha = max_step(g.rows, g.ng, affine ? g.rows.dt_aff : g.rows.dt, affine ? g.rows.dlam_aff : g.rows.dlam, alpha);
+  }
+  return alpha;
+}
+
+// Mean complementarity product after a step alpha along the affine direction.
+double gap_after_affine_step(const Workspace& w, double alpha) {
+  double gap = 0.0;
+  for (int k = 0; k < w.horizon; ++k) {
+    const Stage& g = w.stages[static_cast<std::size_t>(k)];
+    const auto add = [&](const auto& q, int n) {
+      for (int i = 0; i < n; ++i) gap += q.mask[i] * (q.t[i] + alpha * q.dt_aff[i]) * (q.lam[i] + alpha * q.dlam_aff[i]);
+    };
+    add(g.box_lo, g.m);
+    add(g.box_hi, g.m);
+    add(g.rows, g.ng);
+  }
+  return w.inequalities > 0 ? gap / w.inequalities : 0.0;
+}
+
+template <typename Ineq>
+void set_rc(Ineq& q, int n, double target, double second_order_weight) {
+  for (int i = 0; i < n; ++i) {
+    q.rc[i] = q.mask[i] * (q.t[i] * q.lam[i] + second_order_weight * q.dt_aff[i] * q.dlam_aff[i] - target);
+  }
+}
+
+// rc = t lam + weight dt_aff dlam_aff - target in every block (the predictor: weight 0, target 0).
+void set_complementarity_rhs(Workspace& w, double target, double second_order_weight) {
+  for (int k = 0; k < w.horizon; ++k) {
+    Stage& g = w.stages[static_cast<std::size_t>(k)];
+    set_rc(g.box_lo, g.m, target, second_order_weight);
+    set_rc(g.box_hi, g.m, target, second_order_weight);
+    set_rc(g.rows, g.ng, target, second_order_weight);
+  }
+}
+
+template <typename Ineq>
+void keep_affine(Ineq& q) {
+  q.dt_aff = q.dt;
+  q.dlam_aff = q.dlam;
+}
+
+void keep_affine_direction(Workspace& w) {
+  for (int k = 0; k < w.horizon; ++k) {
+    Stage& g = w.stages[static_cast<std::size_t>(k)];
+    keep_affine(g.box_lo);
+    keep_affine(g.box_hi);
+    keep_affine(g.rows);
+  }
+}
+
+void take_step(Workspace& w, double alpha) {
+  for (int k = 0; k < w.horizon; ++k) {
+    Stage& g = w.stages[static_cast<std::size_t>(k)];
+    g.u += alpha * g.du_dir;
+    g.x += alpha * g.dx_dir;
+    g.pi += alpha * g.dpi_dir;
+    for (auto* q : {&g.box_lo, &g.box_hi}) {
+      q->t += alpha * q->dt;
+      q->lam += alpha * q->dlam;
+    }
+    g.rows.t += alpha * g.rows.dt;
+    g.rows.lam += alpha * g.rows.dlam;
+  }
+}
+
+bool iterate_is_finite(const Workspace& w) {
+  for (int k = 0; k < w.horizon; ++k) {
+    const Stage& g = w.stages[static_cast<std::size_t>(k)];
+    if (!g.u.allFinite() || !g.x.allFinite() || !g.pi.allFinite() || !g.rows.lam.allFinite() || !g.rows.t.allFinite() ||
+        !g.box_lo.lam.allFinite() || !g.box_hi.lam.allFinite()) {
+      return false;
+    }
+  }
+  return true;
+}
+
+bool converged(const Residuals& r, const Workspace& w, double tolerance) {
+  const double scaled = tolerance * (1.0 + w.data_scale);
+  return r.stationarity <= scaled && r.dynamics <= scaled && r.inequality <= scaled && r.largest_product <= scaled;
+}
+
+// The iterate as the problem's trajectory: fixed inputs at their value, the slack apart.
+void write_solution(const MpcProblem& prob, const Workspace& w, MpcTrajectory& out) {
+  const int n = w.horizon, nu = w.nu;
+  out.x.resize(static_cast<std::size_t>(n));
+  out.u.resize(static_cast<std::size_t>(n));
+  out.slack.resize(static_cast<std::size_t>(n));
+  for (int k = 0; k < n; ++k) {
+    const auto kk = static_cast<std::size_t>(k);
+    const Stage& g = w.stages[kk];
+    const MpcStage& s = prob.stages[kk];
+    out.x[kk] = g.x;
+    out.u[kk] = s.u_lower;  // the fixed inputs' value; the free ones follow
+    out.slack[kk] = 0.0;
+    for (int jj = 0; jj < g.m; ++jj) {
+      const int j = g.input_of[static_cast<std::size_t>(jj)];
+      if (j == nu) {
+        out.slack[kk] = std::max(0.0, g.u[jj]);
+      } else {
+        out.u[kk][j] = std::clamp(g.u[jj], s.u_lower[j], s.u_upper[j]);
+      }
+    }
+  }
+}
+
+void fail(SolveResult& out, SolveStatus status, const char* why) {
+  out.status = status;
+  out.message.assign(why);
+}
+
+// Keeps the iterate's primal part as the last one that met the acceptable tolerance.
+void keep_acceptable(Workspace& w) {
+  for (int k = 0; k < w.horizon; ++k) {
+    Stage& g = w.stages[static_cast<std::size_t>(k)];
+    g.u_acceptable = g.u;
+    g.x_acceptable = g.x;
+  }
+  w.have_acceptable = true;
+}
+
+void restore_acceptable(Workspace& w) {
+  for (int k = 0; k < w.horizon; ++k) {
+    Stage& g = w.stages[static_cast<std::size_t>(k)];
+    g.u = g.u_acceptable;
+    g.x = g.x_acceptable;
+  }
+}
+
+// One predictor-corrector step from the current iterate (its residuals `res`), or false when
+// the Newton system cannot be factored.
+bool predictor_corrector_step(Workspace& w, const Residuals& res, int it, const StructuredOptions& options) {
+  if (!factor_newton(w)) return false;
+  // Predictor: the affine-scaling direction, and how far it would cut the gap.
+  set_complementarity_rhs(w, 0.0, 0.0);
+  solve_newton(w);
+  keep_affine_direction(w);
+  const double alpha_aff = step_to_boundary(w, true);
+  const double gap_aff = gap_after_affine_step(w, alpha_aff);
+  const double centering = res.gap > 0 ? std::pow(std::clamp(gap_aff / res.gap, 0.0, 1.0), 3) : 0.0;
+  // Corrector: second-order term and the centring target, on the same factorisation.
+  // Mehrotra's second-order term only when the affine step got somewhere: after a blocked one
+  // (alpha_aff < 0.1) it is a poor model and its correction made the iteration cycle between
+  // the friction bounds of a foot whose force is all but free (weight 1e-5).
+  set_complementarity_rhs(w, centering * res.gap, alpha_aff < 0.1 ? 0.0 : 1.0);
+  solve_newton(w);
+  const double alpha = std::min(1.0, kFractionToBoundary * step_to_boundary(w, false));
+  if (options.print_level > 0) {
+    std::fprintf(stderr,
+                 "structured %2d: stat %9.2e dyn %9.2e ineq %9.2e gap %9.2e max %9.2e | aff %6.4f sigma %8.2e alpha %6.4f\n",
+                 it, res.stationarity, res.dynamics, res.inequality, res.gap, res.largest_product, alpha_aff, centering, alpha);
+  }
+  take_step(w, alpha);
+  return true;
+}
+
+}  // namespace
+
+void run(const MpcProblem& prob, const WarmStart& warm, const StructuredOptions& options, Workspace& w, SolveResult& out) {
+  out.iterations = 0;
+  out.objective = 0.0;
+  out.message.clear();
+  const LoadResult load = load_problem(prob, w);
+  if (load.status != SolveStatus::Ok) {
+    fail(out, load.status, load.message);
+    return;
+  }
+  initial_point(prob, warm, w);
+  w.have_acceptable = false;
+  out.status = SolveStatus::MaxIterations;
+  for (int it = 0;; ++it) {
+    const Residuals res = compute_residuals(w);
+    if (!std::isfinite(res.stationarity + res.dynamics + res.inequality + res.gap)) {
+      fail(out, SolveStatus::Failed, "non-finite iterate");
+      break;
+    }
+    if (converged(res, w, options.tolerance)) {
+      out.status = SolveStatus::Ok;
+      break;
+    }
+    if (converged(res, w, options.acceptable_tolerance)) keep_acceptable(w);
+    if (const char* why = primal_infeasibility(w)) {
+      fail(out, SolveStatus::Infeasible, why);
+      break;
+    }
+    if (const char* why = dual_infeasibility(w)) {
+      fail(out, SolveStatus::Infeasible, why);
+      break;
+    }
+    if (it == options.max_iterations) break;
+    if (!predictor_corrector_step(w, res, it, options)) {
+      fail(out, SolveStatus::Failed, "Newton system not positive definite");
+      break;
+    }
+    out.iterations = it + 1;
+  }
+  // Rounding can stop the last digits of a hard problem: the last iterate that met the
+  // acceptable tolerance is then the answer (Ipopt's "solved to acceptable level").
+  if ((out.status == SolveStatus::MaxIterations || out.status == SolveStatus::Failed) && w.have_acceptable) {
+    restore_acceptable(w);
+    out.status = SolveStatus::Ok;
+    out.message.assign("acceptable");
+  }
+  if (!iterate_is_finite(w)) {
+    // Never hand out a non-finite input: the failure keeps the problem's own references.
+    fail(out, SolveStatus::Failed, "non-finite iterate");
+    initial_point(prob, WarmStart{}, w);
+  }
+  write_solution(prob, w, out.solution);
+  out.objective = mpc_objective(prob, out.solution);
+  if (out.status == SolveStatus::MaxIterations) out.message.assign("iteration limit");
+}
+
+}  // namespace structured
+
+StructuredMpcSolver::StructuredMpcSolver(StructuredOptions options)
+    : options_(options), work_(std::make_unique<StructuredWorkspace>()) {}
+
+StructuredMpcSolver::~StructuredMpcSolver() = default;
+
+void StructuredMpcSolver::reserve(int horizon) const {
+  if (static_cast<int>(work_->stages.size()) < horizon) work_->stages.resize(static_cast<std::size_t>(horizon));
+}
+
+void StructuredMpcSolver::solve_into(const MpcProblem& problem, const WarmStart& warm, SolveResult& out) const {
+  if (const std::string bad = validate_problem(problem); !bad.empty()) {
+    out = {};
+    out.message = "invalid problem: " + bad;
+    return;
+  }
+  structured::run(problem, warm, options_, *work_, out);
+}
+
+SolveResult StructuredMpcSolver::solve(const MpcProblem& problem, const WarmStart& warm) const {
+  SolveResult out;
+  solve_into(problem, warm, out);
+  return out;
+}
+
+}  // namespace zimp::controller

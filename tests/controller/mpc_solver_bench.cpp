@@ -1,0 +1,140 @@
+// The structured MPC solver against Ipopt, both in the same run, on the problems of walking
+// sessions (controller/README.md "The structured solver"). The problems come from closed-loop
+// walks on the MuJoCo plant: back-diagonal and circular crawl (duty 0.8), 2 kg under the
+// Table I impulse train and 5 kg under the 20 N sinusoid, at horizons 10, 20 and 30; and the
+// same problems grown to the ARMPC's 18 states with the core arm model.
+//
+// Each benchmark solves every problem once with each solver, the structured one first, each
+// with the warm start the controller gave it; the counters are thread CPU time in ms (the figure
+// to trust on a shared machine), the median speed-up, mean iterations, failures, and how far the
+// two answers are apart (cost relative, largest input difference in N, structured violation).
+//
+//   build/release/tests/controller/zimp_mpc_solver_bench [--benchmark_filter=H20]
+//   ZIMP_BENCH_WALK_S=6 (seconds of walking per session, default 6)
+
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <ctime>
+#include <map>
+
+#include "controller_fixtures.hpp"
+#include "mpc_capture.hpp"
+#include "zimp/controller/ipopt_solver.hpp"
+#include "zimp/controller/structured_solver.hpp"
+
+namespace zimp::test {
+namespace {
+
+double thread_cpu_ms() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return 1e3 * static_cast<double>(ts.tv_sec) + 1e-6 * static_cast<double>(ts.tv_nsec);
+}
+
+double percentile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, static_cast<std::size_t>(q * static_cast<double>(v.size())))];
+}
+
+const std::vector<CapturedProblem>& problems(int horizon) {
+  static std::map<int, std::vector<CapturedProblem>> by_horizon;
+  auto& set = by_horizon[horizon];
+  if (!set.empty()) return set;
+  const char* env = std::getenv("ZIMP_BENCH_WALK_S");
+  const double walk_s = env != nullptr ? std::atof(env) : 6.0;
+  for (const WalkRun& run : benchmark_walks(walk_s)) {
+    controller::ControllerParams params = stock_controller(run.gait_file);
+    params.mpc.horizon = horizon;
+    for (CapturedProblem& c : capture_walk(params, run)) set.push_back(std::move(c));
+  }
+  return set;
+}
+
+const std::vector<CapturedProblem>& armpc_problems() {
+  static std::vector<CapturedProblem> set;
+  if (!set.empty()) return set;
+  const double dt = stock_controller().mpc.dt;
+  for (const CapturedProblem& c : problems(20)) set.push_back({armpc_shaped(c.problem, 2.0, dt), {}});
+  return set;
+}
+
+void compare(benchmark::State& st, const std::vector<CapturedProblem>& set) {
+  const controller::StructuredMpcSolver structured;
+  const controller::IpoptMpcSolver ipopt;  // the controller's options (tol 1e-6)
+  structured.reserve(set.front().problem.horizon());
+  std::vector<double> s_ms, i_ms, ratio;
+  double s_iter = 0, i_iter = 0, cost_rel = 0, input_diff = 0, violation = 0;
+  int s_fail = 0, i_fail = 0;
+  std::size_t next = 0;
+  controller::SolveResult s;
+  for (auto _ : st) {
+    const CapturedProblem& c = set[next++ % set.size()];
+    double t0 = thread_cpu_ms();
+    structured.solve_into(c.problem, c.warm, s);
+    const double ts = thread_cpu_ms() - t0;
+    t0 = thread_cpu_ms();
+    const controller::SolveResult i = ipopt.solve(c.problem, c.warm);
+    const double ti = thread_cpu_ms() - t0;
+    s_ms.push_back(ts);
+    i_ms.push_back(ti);
+    ratio.push_back(ti / std::max(ts, 1e-6));
+    s_iter += s.iterations;
+    i_iter += i.iterations;
+    s_fail += s.status == controller::SolveStatus::Ok ? 0 : 1;
+    i_fail += i.status == controller::SolveStatus::Ok ? 0 : 1;
+    if (s.status == controller::SolveStatus::Ok && i.status == controller::SolveStatus::Ok) {
+      const double fs = controller::mpc_objective(c.problem, s.solution), fi = controller::mpc_objective(c.problem, i.solution);
+      cost_rel = std::max(cost_rel, std::abs(fs - fi) / std::max(1.0, std::abs(fi)));
+      for (std::size_t k = 0; k < s.solution.u.size(); ++k) {
+        input_diff = std::max(input_diff, (s.solution.u[k] - i.solution.u[k]).cwiseAbs().maxCoeff());
+      }
+      violation = std::max(violation, controller::mpc_violation(c.problem, s.solution).max());
+    }
+    benchmark::DoNotOptimize(s);
+  }
+  const auto n = static_cast<double>(s_ms.size());
+  st.counters["problems"] = static_cast<double>(set.size());
+  st.counters["nx"] = set.front().problem.nx();
+  st.counters["structured_median_ms"] = percentile(s_ms, 0.5);
+  st.counters["structured_p99_ms"] = percentile(s_ms, 0.99);
+  st.counters["structured_iterations"] = s_iter / n;
+  st.counters["structured_failures"] = s_fail;
+  st.counters["ipopt_median_ms"] = percentile(i_ms, 0.5);
+  st.counters["ipopt_p99_ms"] = percentile(i_ms, 0.99);
+  st.counters["ipopt_iterations"] = i_iter / n;
+  st.counters["ipopt_failures"] = i_fail;
+  st.counters["speedup_median"] = percentile(i_ms, 0.5) / std::max(percentile(s_ms, 0.5), 1e-9);
+  st.counters["speedup_of_medians_per_problem"] = percentile(ratio, 0.5);
+  st.counters["max_rel_cost_diff"] = cost_rel;
+  st.counters["max_input_diff_n"] = input_diff;
+  st.counters["max_violation"] = violation;
+}
+
+void BM_SolversH10(benchmark::State& st) { compare(st, problems(10)); }
+void BM_SolversH20(benchmark::State& st) { compare(st, problems(20)); }
+void BM_SolversH30(benchmark::State& st) { compare(st, problems(30)); }
+void BM_SolversArmpc18(benchmark::State& st) { compare(st, armpc_problems()); }
+
+// One pass over each problem set (the iteration counts are set at registration time).
+int count(int horizon) { return static_cast<int>(problems(horizon).size()); }
+
+}  // namespace
+}  // namespace zimp::test
+
+int main(int argc, char** argv) {
+  using namespace zimp::test;
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RegisterBenchmark("SolversH10", BM_SolversH10)->Iterations(count(10))->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("SolversH20", BM_SolversH20)->Iterations(count(20))->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("SolversH30", BM_SolversH30)->Iterations(count(30))->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("SolversArmpc18", BM_SolversArmpc18)
+      ->Iterations(static_cast<int>(armpc_problems().size()))
+      ->Unit(benchmark::kMillisecond);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
