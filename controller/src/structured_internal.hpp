@@ -15,9 +15,14 @@ struct LoadResult {
 // Fills the stage data of `w` from the problem (structured_problem.cpp).
 LoadResult load_problem(const MpcProblem& problem, Workspace& w);
 
-// Inputs from the warm start (else the references) inside their bounds, states rolled out
-// through the dynamics, inequality slacks and multipliers strictly positive.
-void initial_point(const MpcProblem& problem, const WarmStart& warm, Workspace& w);
+// Inputs from the warm start when one is given (else the optimum without the inequalities)
+// inside their bounds, states rolled out through the dynamics, inequality slacks and multipliers
+// strictly positive, every complementarity product the same.
+void initial_point(const MpcProblem& problem, const WarmStart* warm, Workspace& w);
+
+// The inputs alone: the warm start's or the references, inside their bounds, states rolled out.
+// Finite whatever happened before (the failure fallback).
+void reference_point(const MpcProblem& problem, const WarmStart* warm, Workspace& w);
 
 // Infinity norms of the residual blocks and the mean complementarity product.
 struct Residuals {

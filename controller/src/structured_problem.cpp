@@ -147,10 +147,65 @@ LoadResult load_problem(const MpcProblem& prob, Workspace& w) {
   return {SolveStatus::Ok, nullptr};
 }
 
-void initial_point(const MpcProblem& prob, const WarmStart& warm, Workspace& w) {
+namespace {
+
+// Inputs strictly inside their box, by a share of its width or of the bound's size.
+double inside_box(const Stage& g, int jj, double u) {
+  const double lo = g.lo[jj], hi = g.hi[jj];
+  const bool has_lo = g.box_lo.mask[jj] != 0.0, has_hi = g.box_hi.mask[jj] != 0.0;
+  const double width = has_lo && has_hi ? hi - lo : std::numeric_limits<double>::infinity();
+  const double inset = std::min(0.25 * width, 1e-2 * std::max(1.0, std::max(std::abs(lo), std::abs(hi))));
+  if (has_lo) u = std::max(u, lo + inset);
+  if (has_hi) u = std::min(u, hi - inset);
+  return u;
+}
+
+// The states from x_0 through the dynamics, so that the first Newton step starts on them.
+void roll_out(Workspace& w) {
+  for (int k = 0; k < w.horizon; ++k) {
+    Stage& g = w.stages[static_cast<std::size_t>(k)];
+    const VecX& x_prev = k == 0 ? w.x0 : w.stages[static_cast<std::size_t>(k - 1)].x;
+    a_times(g, x_prev, g.x);
+    g.x.noalias() += g.b * g.u;
+    g.x += g.c;
+  }
+}
+
+// Without a warm start: the optimum of the LQ problem without its inequalities (one Newton step
+// with every multiplier zero), then put inside the boxes. From the references instead (zero
+// forces for the SRBD) the first steps were cut to a few percent and a cold ARMPC solve took
+// 18 iterations.
+void unconstrained_guess(Workspace& w) {
+  for (int k = 0; k < w.horizon; ++k) {
+    Stage& g = w.stages[static_cast<std::size_t>(k)];
+    for (auto* q : {&g.box_lo, &g.box_hi}) {
+      q->t.setOnes();
+      q->lam.setZero();
+      q->rc.setZero();
+    }
+    g.rows.t.setOnes();
+    g.rows.lam.setZero();
+    g.rows.rc.setZero();
+  }
+  compute_residuals(w);
+  if (!factor_newton(w)) return;  // keep the references
+  solve_newton(w);
+  for (int k = 0; k < w.horizon; ++k) {
+    Stage& g = w.stages[static_cast<std::size_t>(k)];
+    for (int jj = 0; jj < g.m; ++jj) {
+      const double u = g.u[jj] + g.du_dir[jj];
+      if (std::isfinite(u)) g.u[jj] = inside_box(g, jj, u);
+    }
+  }
+  roll_out(w);
+}
+
+}  // namespace
+
+void reference_point(const MpcProblem& prob, const WarmStart* warm, Workspace& w) {
   const int n = w.horizon, nx = w.nx, nu = w.nu;
-  const MpcTrajectory& guess = warm.guess;
-  const bool use_guess = static_cast<int>(guess.u.size()) == n && static_cast<int>(guess.slack.size()) == n;
+  const bool use_guess = warm != nullptr && static_cast<int>(warm->guess.u.size()) == n &&
+                         static_cast<int>(warm->guess.slack.size()) == n;
   for (int k = 0; k < n; ++k) {
     const auto kk = static_cast<std::size_t>(k);
     const MpcStage& s = prob.stages[kk];
@@ -159,24 +214,23 @@ void initial_point(const MpcProblem& prob, const WarmStart& warm, Workspace& w) 
     for (int jj = 0; jj < g.m; ++jj) {
       const int j = g.input_of[static_cast<std::size_t>(jj)];
       double u = j == nu ? 0.0 : s.u_ref[j];
-      if (use_guess) u = j == nu ? guess.slack[kk] : (guess.u[kk].size() == nu ? guess.u[kk][j] : u);
+      if (use_guess) {
+        const MpcTrajectory& guess = warm->guess;
+        u = j == nu ? guess.slack[kk] : (guess.u[kk].size() == nu ? guess.u[kk][j] : u);
+      }
       if (!std::isfinite(u)) u = 0.0;
-      // Strictly inside the box, by a share of its width or of the bound's size.
-      const double lo = g.lo[jj], hi = g.hi[jj];
-      const bool has_lo = g.box_lo.mask[jj] != 0.0, has_hi = g.box_hi.mask[jj] != 0.0;
-      const double width = has_lo && has_hi ? hi - lo : std::numeric_limits<double>::infinity();
-      const double inset = std::min(0.25 * width, 1e-2 * std::max(1.0, std::max(std::abs(lo), std::abs(hi))));
-      if (has_lo) u = std::max(u, lo + inset);
-      if (has_hi) u = std::min(u, hi - inset);
-      g.u[jj] = u;
+      g.u[jj] = inside_box(g, jj, u);
     }
-    // The states follow the dynamics from those inputs, so the first Newton step starts on them.
-    const VecX& x_prev = k == 0 ? w.x0 : w.stages[kk - 1].x;
-    a_times(g, x_prev, g.x);
-    g.x.noalias() += g.b * g.u;
-    g.x += g.c;
     g.pi.setZero(nx);
   }
+  roll_out(w);
+}
+
+void initial_point(const MpcProblem& prob, const WarmStart* warm, Workspace& w) {
+  const int n = w.horizon;
+  reference_point(prob, warm, w);
+  const bool have_guess = warm != nullptr && static_cast<int>(warm->guess.u.size()) == n;
+  if (!have_guess) unconstrained_guess(w);
   // Inequality slacks at the constraint values, kept away from zero; multipliers so that every
   // complementarity product starts at the same value: a centred start. Both relative to the
   // data's scale (tuned on the problems of walking sessions: 8.6 iterations on average at

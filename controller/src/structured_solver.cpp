@@ -203,7 +203,7 @@ void run(const MpcProblem& prob, const WarmStart& warm, const StructuredOptions&
     fail(out, load.status, load.message);
     return;
   }
-  initial_point(prob, warm, w);
+  initial_point(prob, options.use_warm_start ? &warm : nullptr, w);
   w.have_acceptable = false;
   out.status = SolveStatus::MaxIterations;
   for (int it = 0;; ++it) {
@@ -242,7 +242,7 @@ void run(const MpcProblem& prob, const WarmStart& warm, const StructuredOptions&
   if (!iterate_is_finite(w)) {
     // Never hand out a non-finite input: the failure keeps the problem's own references.
     fail(out, SolveStatus::Failed, "non-finite iterate");
-    initial_point(prob, WarmStart{}, w);
+    reference_point(prob, nullptr, w);
   }
   write_solution(prob, w, out.solution);
   out.objective = mpc_objective(prob, out.solution);

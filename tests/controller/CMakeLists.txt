@@ -4,6 +4,10 @@ zimp_add_test(controller_test
   LIBS zimp_controller_config ${OCTOMAP_LIBRARIES} LABELS controller)
 target_include_directories(controller_test SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 
+# No heap allocation inside a structured solve: its own binary, which replaces malloc to count
+# (not under the sanitizers, which replace it themselves).
+zimp_add_test(controller_solver_memory_test SOURCES structured_alloc_test.cpp LIBS zimp_controller LABELS controller)
+
 # The zimp-controller binary: --help, bad input, and one LCM round trip.
 zimp_add_test(controller_node_test SOURCES node_test.cpp LIBS zimp_lcmtypes zimp_cli_support LABELS controller)
 target_compile_definitions(controller_node_test PRIVATE ZIMP_CONTROLLER="$<TARGET_FILE:zimp-controller>")
@@ -23,7 +27,8 @@ if(TARGET zimp_sim)
   target_compile_definitions(controller_walk PRIVATE ZIMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   zimp_defaults(controller_walk)
 
-  zimp_add_test(controller_walk_test SOURCES walk_test.cpp LIBS zimp_controller_closed_loop LABELS controller)
+  zimp_add_test(controller_walk_test SOURCES walk_test.cpp solver_agreement_test.cpp LIBS zimp_controller_closed_loop
+    LABELS controller)
 
   # The structured solver against Ipopt on problems of walking sessions (controller/README.md).
   add_executable(zimp_mpc_solver_bench mpc_solver_bench.cpp)

@@ -35,6 +35,11 @@ struct StructuredOptions {
   double tolerance = 1e-13;
   // An iteration stopped by the limit or by rounding returns its last iterate that met this.
   double acceptable_tolerance = 1e-9;
+  // Start from the warm start's inputs instead of the optimum without the inequalities. Off, as
+  // in HPIPM: an interior point gains little from a primal guess that sits on the bounds the last
+  // solution had active. Measured on the 800 problems of four walking sessions (horizon 20):
+  // 8.3 iterations on average from the unconstrained optimum, 9.4 from the shifted last solution.
+  bool use_warm_start = false;
   int print_level = 0;  // 1: one line an iteration on stderr (residuals, gap, step), to debug a problem
 };
 
