@@ -11,15 +11,40 @@ namespace zimp::controller::structured {
 // At the solver's sizes (12 to 31) Eigen's general product kernels spend more on set-up than on
 // arithmetic (a 12 x 12 matrix-vector product took ~900 instructions, these loops ~150).
 
-// y += s x over n entries (the compiler vectorises it: no overlap)
+// y += s x over n entries (the compiler vectorises it: no overlap). The state sizes of the SRBD
+// (12) and the ARMPC (18) get a loop of fixed length, unrolled without a prologue or a tail.
+template <int N>
+inline void axpy_fixed(double* __restrict y, const double* __restrict x, double s) {
+  for (int i = 0; i < N; ++i) y[i] += s * x[i];
+}
 inline void axpy(double* __restrict y, const double* __restrict x, double s, int n) {
+  if (n == 12) return axpy_fixed<12>(y, x, s);
+  if (n == 18) return axpy_fixed<18>(y, x, s);
   for (int i = 0; i < n; ++i) y[i] += s * x[i];
 }
 
+// Two running sums (even and odd entries): the compiler keeps them in one vector register.
+template <int N>
+inline double dot_fixed(const double* a, const double* b) {
+  double even = 0.0, odd = 0.0;
+  for (int i = 0; i + 1 < N; i += 2) {
+    even += a[i] * b[i];
+    odd += a[i + 1] * b[i + 1];
+  }
+  if constexpr (N % 2 == 1) even += a[N - 1] * b[N - 1];
+  return even + odd;
+}
 inline double dot(const double* a, const double* b, int n) {
-  double sum = 0.0;
-  for (int i = 0; i < n; ++i) sum += a[i] * b[i];
-  return sum;
+  if (n == 12) return dot_fixed<12>(a, b);
+  if (n == 18) return dot_fixed<18>(a, b);
+  double even = 0.0, odd = 0.0;
+  int i = 0;
+  for (; i + 1 < n; i += 2) {
+    even += a[i] * b[i];
+    odd += a[i + 1] * b[i + 1];
+  }
+  if (i < n) even += a[i] * b[i];
+  return even + odd;
 }
 
 // y += alpha A x, A rows x cols
@@ -47,23 +72,16 @@ inline void solve_lower_transposed(const double* l, Eigen::Index ld, const doubl
 
 // ---- B through its column pattern ----
 
-// y += B(:, 0..cols) u
+// y += B(:, 0..cols) u (dense columns of fixed length beat gathering B's non-zeros here)
 inline void b_times_add(const Stage& g, int cols, const double* u, double* y) {
-  for (int j = 0; j < cols; ++j) {
-    const auto& rows = g.b_pattern.row[static_cast<std::size_t>(j)];
-    const double uj = u[j];
-    for (int e = 0; e < g.b_pattern.count[static_cast<std::size_t>(j)]; ++e) y[rows[e]] += g.b(rows[e], j) * uj;
-  }
+  const int nx = static_cast<int>(g.b.rows());
+  for (int j = 0; j < cols; ++j) axpy(y, g.b.col(j).data(), u[j], nx);
 }
 
 // y(0..cols) += B(:, 0..cols)' x
 inline void b_transpose_times_add(const Stage& g, int cols, const double* x, double* y) {
-  for (int j = 0; j < cols; ++j) {
-    const auto& rows = g.b_pattern.row[static_cast<std::size_t>(j)];
-    double sum = 0.0;
-    for (int e = 0; e < g.b_pattern.count[static_cast<std::size_t>(j)]; ++e) sum += g.b(rows[e], j) * x[rows[e]];
-    y[j] += sum;
-  }
+  const int nx = static_cast<int>(g.b.rows());
+  for (int j = 0; j < cols; ++j) y[j] += dot(g.b.col(j).data(), x, nx);
 }
 
 // out = P B(:, 0..cols) (nx x cols) for a symmetric P
@@ -78,16 +96,13 @@ inline void p_times_b(const Stage& g, const MatXX& p, int cols, MatXU& out) {
   }
 }
 
-// lower triangle of G(0..cols, 0..cols) += B' (P B)
+// lower triangle of G(0..cols, 0..cols) += B' (P B), by dot products of contiguous columns
+// (cheaper than gathering B's non-zeros at these lengths)
 template <typename Out>
 void add_b_transpose_times_lower(const Stage& g, const MatXU& pb, int cols, Out& out) {
+  const int nx = static_cast<int>(pb.rows());
   for (int j = 0; j < cols; ++j) {
-    for (int i = j; i < cols; ++i) {
-      const auto& rows = g.b_pattern.row[static_cast<std::size_t>(i)];
-      double sum = 0.0;
-      for (int e = 0; e < g.b_pattern.count[static_cast<std::size_t>(i)]; ++e) sum += g.b(rows[e], i) * pb(rows[e], j);
-      out(i, j) += sum;
-    }
+    for (int i = j; i < cols; ++i) out(i, j) += dot(g.b.col(i).data(), pb.col(j).data(), nx);
   }
 }
 
@@ -158,7 +173,8 @@ void times_a(const In& m, const Stage& g, Out& out) {
   }
   const IdentityPlusSparse& s = g.a_sparse;
   out = m;
-  for (int e = 0; e < s.count; ++e) out.col(s.col[e]) += s.value[e] * m.col(s.row[e]);
+  const int rows = static_cast<int>(m.rows());
+  for (int e = 0; e < s.count; ++e) axpy(out.col(s.col[e]).data(), m.col(s.row[e]).data(), s.value[e], rows);
 }
 
 // out = A' X, for X with nx rows and `out` already of X's size
@@ -170,7 +186,10 @@ void a_transpose_times(const Stage& g, const In& x, Out&& out) {
   }
   const IdentityPlusSparse& s = g.a_sparse;
   out = x;
-  for (int e = 0; e < s.count; ++e) out.row(s.col[e]) += s.value[e] * x.row(s.row[e]);
+  const int cols = static_cast<int>(x.cols());
+  for (int c = 0; c < cols; ++c) {
+    for (int e = 0; e < s.count; ++e) out(s.col[e], c) += s.value[e] * x(s.row[e], c);
+  }
 }
 
 // out = A' X, the lower triangle only (the result is symmetric: A' P A); `out` of X's size

@@ -12,50 +12,68 @@
 namespace zimp::controller::structured {
 namespace {
 
-// y -= s1 x1 + s2 x2 over n entries; the columns never overlap, so the compiler vectorises it.
-void subtract_scaled(double* __restrict y, const double* __restrict x1, double s1, const double* __restrict x2,
-                     double s2, int n) {
-  for (int i = 0; i < n; ++i) y[i] -= s1 * x1[i] + s2 * x2[i];
+// y -= sum over the block's W columns q of s[q] x[q] (n entries; the columns never overlap, so
+// the compiler vectorises it). Four columns at a time: each pass over y does four times the work
+// of a rank-one update, and at these lengths (1 to 37) the passes' set-up is what costs.
+template <int W>
+inline void subtract_block(double* __restrict y, const double* const* x, const double* s, int n) {
+  for (int i = 0; i < n; ++i) {
+    double sum = s[0] * x[0][i];
+    for (int q = 1; q < W; ++q) sum += s[q] * x[q][i];
+    y[i] -= sum;
+  }
+}
+
+inline void subtract_block(int width, double* __restrict y, const double* const* x, const double* s, int n) {
+  switch (width) {
+    case 4: return subtract_block<4>(y, x, s, n);
+    case 3: return subtract_block<3>(y, x, s, n);
+    case 2: return subtract_block<2>(y, x, s, n);
+    default: return subtract_block<1>(y, x, s, n);
+  }
 }
 
 // Cholesky on the first m columns of the lower triangle of the n x n matrix w, in place: L_uu
 // and L_xu, and the trailing block becomes its Schur complement; the pivots' reciprocals into
-// inv_pivot. Right-looking, two pivot columns at a time, in plain loops over contiguous columns:
-// at these sizes (n <= 31 for the SRBD, 37 for the ARMPC) Eigen's per-expression set-up costs
-// more than the arithmetic. A pivot that falls below 1e-13 of its own diagonal entry is raised
-// to that: in exact arithmetic G = Rt + B' P B is positive definite (Rt holds the input cost and
-// the barrier), so such a pivot is cancellation, and the floor keeps the step finite. The floor
-// is per column because G's diagonal spans twenty decades near the end (1e-5 force weights
-// beside 1e15 barrier terms of active bounds).
+// inv_pivot. Right-looking over blocks of four pivot columns (left-looking inside a block), in
+// plain loops over contiguous columns: at these sizes (n <= 31 for the SRBD, 37 for the ARMPC)
+// Eigen's per-expression set-up costs more than the arithmetic. A pivot that falls below 1e-13
+// of its own diagonal entry is raised to that: in exact arithmetic G = Rt + B' P B is positive
+// definite (Rt holds the input cost and the barrier), so such a pivot is cancellation, and the
+// floor keeps the step finite. The floor is per column because G's diagonal spans twenty decades
+// near the end (1e-5 force weights beside 1e15 barrier terms of active bounds).
 bool partial_cholesky(MatWW& w, int n, int m, VecU& inv_pivot) {
+  constexpr int kBlock = 4;
   double* const a = w.data();
   const Eigen::Index ld = w.outerStride();
   inv_pivot.resize(m);
   std::array<double, kMaxU> floor{};
   for (int j = 0; j < m; ++j) floor[static_cast<std::size_t>(j)] = 1e-13 * std::abs(a[j + j * ld]);
-  const auto factor_column = [&](int j) {
-    double* const cj = a + j * ld;
-    const double entry = cj[j];
-    if (!std::isfinite(entry)) return false;
-    const double pivot = std::sqrt(std::max(entry, std::max(floor[static_cast<std::size_t>(j)], 1e-300)));
-    cj[j] = pivot;
-    inv_pivot[j] = 1.0 / pivot;
-    for (int i = j + 1; i < n; ++i) cj[i] *= inv_pivot[j];
-    return true;
-  };
-  int j = 0;
-  for (; j + 1 < m; j += 2) {
-    double* const c0 = a + j * ld;
-    double* const c1 = c0 + ld;
-    if (!factor_column(j)) return false;
-    subtract_scaled(c1 + j + 1, c0 + j + 1, c0[j + 1], c0 + j + 1, 0.0, n - j - 1);
-    if (!factor_column(j + 1)) return false;
-    for (int c = j + 2; c < n; ++c) subtract_scaled(a + c * ld + c, c0 + c, c0[c], c1 + c, c1[c], n - c);
-  }
-  if (j < m) {
-    double* const c0 = a + j * ld;
-    if (!factor_column(j)) return false;
-    for (int c = j + 1; c < n; ++c) subtract_scaled(a + c * ld + c, c0 + c, c0[c], c0 + c, 0.0, n - c);
+  for (int j = 0; j < m; j += kBlock) {
+    const int width = std::min(kBlock, m - j);
+    std::array<const double*, kBlock> cols{};
+    std::array<double, kBlock> scale{};
+    for (int p = j; p < j + width; ++p) {
+      double* const cp = a + p * ld;
+      for (int q = j; q < p; ++q) {  // the block's earlier columns, on this one
+        cols[static_cast<std::size_t>(q - j)] = a + q * ld + p;
+        scale[static_cast<std::size_t>(q - j)] = a[p + q * ld];
+      }
+      if (p > j) subtract_block(p - j, cp + p, cols.data(), scale.data(), n - p);
+      const double entry = cp[p];
+      if (!std::isfinite(entry)) return false;
+      const double pivot = std::sqrt(std::max(entry, std::max(floor[static_cast<std::size_t>(p)], 1e-300)));
+      cp[p] = pivot;
+      inv_pivot[p] = 1.0 / pivot;
+      for (int i = p + 1; i < n; ++i) cp[i] *= inv_pivot[p];
+    }
+    for (int c = j + width; c < n; ++c) {  // the trailing columns, by the whole block at once
+      for (int q = 0; q < width; ++q) {
+        cols[static_cast<std::size_t>(q)] = a + (j + q) * ld + c;
+        scale[static_cast<std::size_t>(q)] = a[c + (j + q) * ld];
+      }
+      subtract_block(width, a + c * ld + c, cols.data(), scale.data(), n - c);
+    }
   }
   return true;
 }

@@ -57,7 +57,11 @@ const std::vector<CapturedProblem>& armpc_problems() {
   static std::vector<CapturedProblem> set;
   if (!set.empty()) return set;
   const double dt = stock_controller().mpc.dt;
-  for (const CapturedProblem& c : problems(20)) set.push_back({armpc_shaped(c.problem, 2.0, dt), {}});
+  for (const CapturedProblem& c : problems(20)) {
+    CapturedProblem grown{armpc_shaped(c.problem, 2.0, dt), c.warm};
+    for (Eigen::VectorXd& x : grown.warm.guess.x) x.conservativeResizeLike(Eigen::VectorXd::Zero(grown.problem.nx()));
+    set.push_back(std::move(grown));
+  }
   return set;
 }
 
