@@ -5,6 +5,7 @@ add_library(zimp_controller
   src/controller_params.cpp
   src/gait.cpp
   src/ipopt_solver.cpp
+  src/leg_command.cpp
   src/messages.cpp
   src/mpc_problem.cpp
   src/plan_message.cpp
@@ -13,7 +14,11 @@ add_library(zimp_controller
   src/step.cpp
   src/swing.cpp
   src/terrain_map.cpp
-  src/walk_control.cpp)
+  src/walk_control.cpp
+  src/walk_footholds.cpp
+  src/walk_horizon.cpp
+  src/walk_legs.cpp
+  src/walk_sway.cpp)
 target_include_directories(zimp_controller PUBLIC include)
 target_link_libraries(zimp_controller PUBLIC zimp_core zimp_lcmtypes PRIVATE PkgConfig::IPOPT ${OCTOMAP_LIBRARIES})
 target_include_directories(zimp_controller SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})

@@ -107,6 +107,7 @@ ControllerParams parse_controller_config(const std::string& yaml_text, const std
   p.mpc.sway_centering = mpc.non_negative("sway_centering");
   if (p.mpc.sway_centering > 1.0) mpc.fail("sway_centering", "must be within [0, 1]");
   p.mpc.sway_time_constant_s = mpc.non_negative("sway_time_constant_s");
+  p.mpc.sway_extra_inset = mpc.non_negative("sway_extra_inset");
 
   p.wrench_source = parse_wrench_source(r, "wrench_source");
   p.arm_and_payload_mass = r.non_negative("arm_and_payload_mass");

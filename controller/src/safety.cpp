@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "zimp/controller/leg_command.hpp"
+
 namespace zimp::controller {
 namespace {
 
@@ -69,12 +71,11 @@ bool command_is_finite(const aliengo_command_t& c) {
 
 void fill_damping_command(const SafetyParams& safety, const aliengo_state_t& s, aliengo_command_t& c) {
   c.mode = aliengo_command_t::MODE_DAMPING;
-  for (int i = 0; i < 12; ++i) {
-    c.q_des[i] = std::isfinite(s.q[i]) ? s.q[i] : 0.0;
-    c.dq_des[i] = 0.0;
-    c.kp[i] = 0.0;
-    c.kd[i] = safety.damping_kd[i % 3];
-    c.tau_ff[i] = 0.0;
+  for (int l = 0; l < kNumLegs; ++l) {
+    LegCommand lc;
+    for (int j = 0; j < 3; ++j) lc.q_des[j] = std::isfinite(s.q[3 * l + j]) ? s.q[3 * l + j] : 0.0;
+    lc.kd = safety.damping_kd;
+    set_leg_command(c, static_cast<Leg>(l), lc);
   }
 }
 

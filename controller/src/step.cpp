@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "zimp/channels.hpp"
+#include "zimp/controller/leg_command.hpp"
 #include "zimp/controller/messages.hpp"
 #include "zimp/controller/walk_control.hpp"
 #include "zimp/core/leg_kinematics.hpp"
@@ -33,17 +34,12 @@ void fill_stand_command(const ControllerParams& p, const ControllerState& state,
   c.mode = aliengo_command_t::MODE_STAND;
   for (int l = 0; l < kNumLegs; ++l) {
     const auto leg = static_cast<Leg>(l);
-    const Vec3 tau = p.stand.gravity_feedforward
-                         ? Vec3(a * leg_stance_torque(p.robot, leg, leg_joints(body.q, leg), foot_force_base))
-                         : Vec3::Zero();
-    for (int j = 0; j < 3; ++j) {
-      const int i = 3 * l + j;
-      c.q_des[i] = (1 - a) * state.stand_from[i] + a * p.robot.standing_joints[j];
-      c.dq_des[i] = 0.0;
-      c.kp[i] = p.stand.gains.kp[j];
-      c.kd[i] = p.stand.gains.kd[j];
-      c.tau_ff[i] = tau[j];
-    }
+    LegCommand lc;
+    lc.q_des = (1 - a) * leg_joints(state.stand_from, leg) + a * p.robot.standing_joints;
+    lc.kp = p.stand.gains.kp;
+    lc.kd = p.stand.gains.kd;
+    if (p.stand.gravity_feedforward) lc.tau_ff = a * leg_stance_torque(p.robot, leg, leg_joints(body.q, leg), foot_force_base);
+    set_leg_command(c, leg, lc);
   }
 }
 

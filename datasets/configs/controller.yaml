@@ -58,6 +58,7 @@ controller:
     max_sway_onto_segment: 0.34  # m: a two-leg segment nearer the static ZMP is aimed at; a farther one: the middle of the supports around it
     sway_time_constant_s: 0.15   # s: first-order lag of the sway reference along the horizon
     sway_centering: 1.0          # 0..1: aim the static ZMP this far toward the support's centroid (load sharing)
+    sway_extra_inset: 0.01       # m: aim the static ZMP this much deeper inside the support than zmp_margin
     weights:
       rpy: [300, 300, 50]
       position: [200, 200, 1000]

@@ -81,7 +81,8 @@ struct MpcParams {
   double sway_time_constant_s = 0.15;  // s: lag of the sway reference along the horizon
   double sway_lead_s = 0.3;
   double max_sway_onto_segment = 0.25;  // m: aim at a two-foot segment's middle only if the static ZMP is this close
-  double sway_centering = 0.5;  // 0..1: how far the static ZMP is aimed from where it is toward the support's centroid    // s: sway into the support of the feet that stay down this long
+  double sway_centering = 0.5;  // 0..1: how far the static ZMP is aimed from where it is toward the support's centroid
+  double sway_extra_inset = 0.01;  // m: the sway aims the static ZMP this much deeper inside the support than zmp_margin
 };
 
 struct ControllerParams {

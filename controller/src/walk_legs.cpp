@@ -1,0 +1,58 @@
+#include "walk_legs.hpp"
+
+#include <cmath>
+#include <optional>
+
+#include "zimp/core/leg_kinematics.hpp"
+
+namespace zimp::controller {
+namespace {
+
+// A swing target out of reach is pulled toward the hip, from kReachStart of the way down to
+// kReachEnd in steps of kReachStep, until the inverse kinematics has a solution.
+constexpr double kReachStart = 0.95;
+constexpr double kReachEnd = 0.3;
+constexpr double kReachStep = 0.05;
+constexpr double kSingularJacobian = 1e-6;  // |det J| below: no joint velocity from the foot's
+
+}  // namespace
+
+LegCommand stance_leg_command(const ControllerParams& p, const BodyState& body, Leg leg, const Vec3& force_world) {
+  LegCommand c;
+  c.q_des = leg_joints(body.q, leg);
+  c.kp = p.stance.gains.kp;
+  c.kd = p.stance.gains.kd;
+  c.tau_ff = leg_stance_torque(p.robot, leg, c.q_des, body.rotation.transpose() * force_world);
+  return c;
+}
+
+LegCommand swing_leg_command(const ControllerParams& p, const BodyState& body, Leg leg, const SwingPoint& target) {
+  const Vec3 rel = target.position - body.position;
+  const Vec3 foot_base = body.rotation.transpose() * rel;
+  const Vec3 vel_base = body.rotation.transpose() * (target.velocity - body.velocity - body.omega.cross(rel));
+  // Out of reach: aim at the nearest reachable point on the way to the target, not hold the
+  // joints where they are (a stretched leg that never comes down).
+  std::optional<Vec3> q = leg_inverse_kinematics(p.robot, leg, foot_base);
+  const Vec3 hip = p.robot.hip_position[static_cast<std::size_t>(leg)];
+  for (double s = kReachStart; !q && s > kReachEnd; s -= kReachStep) q = leg_inverse_kinematics(p.robot, leg, hip + s * (foot_base - hip));
+  LegCommand c;
+  c.q_des = q ? *q : leg_joints(body.q, leg);
+  const Mat3 jac = leg_foot_jacobian(p.robot, leg, c.q_des);
+  if (std::abs(jac.determinant()) > kSingularJacobian) c.dq_des = jac.inverse() * vel_base;
+  c.kp = p.swing.gains.kp;
+  c.kd = p.swing.gains.kd;
+  return c;
+}
+
+Eigen::VectorXd static_forces(const ControllerParams& p, const Disturbance& d, const Contacts& contact) {
+  int n = 0;
+  for (bool c : contact) n += c ? 1 : 0;
+  Eigen::VectorXd u = Eigen::VectorXd::Zero(kSrbdInputs);
+  if (n == 0) return u;
+  for (int i = 0; i < kNumLegs; ++i) {
+    if (contact[static_cast<std::size_t>(i)]) u[3 * i + 2] = expected_normal_force(p.mpc, d) / n;
+  }
+  return u;
+}
+
+}  // namespace zimp::controller
