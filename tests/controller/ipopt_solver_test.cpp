@@ -1,6 +1,7 @@
 // The Ipopt MPC solver on problems with known answers.
 #include <gtest/gtest.h>
 
+#include "mpc_fixtures.hpp"
 #include "zimp/controller/ipopt_solver.hpp"
 #include "zimp/controller/srbd_mpc.hpp"
 
@@ -56,7 +57,7 @@ TEST(IpoptSolver, InvalidProblemIsAFailureNotACrash) {
 }
 
 TEST(IpoptSolver, StandingSrbdCarriesTheWeightEvenlyWithoutSlack) {
-  MpcParams m;
+  MpcParams m = test::reference_mpc_params();
   m.com_offset = Vec3::Zero();
   const Feet feet{Vec3(0.24, -0.134, 0), Vec3(0.24, 0.134, 0), Vec3(-0.24, -0.134, 0), Vec3(-0.24, 0.134, 0)};
   SrbdStage st;

@@ -1,13 +1,14 @@
 // The nominal MPC's constraint rows: a known stance gives known force bounds, friction and ZMP rows.
 #include <gtest/gtest.h>
 
+#include "mpc_fixtures.hpp"
 #include "zimp/controller/srbd_mpc.hpp"
 
 namespace zimp::controller {
 namespace {
 
 MpcParams params() {
-  MpcParams m;
+  MpcParams m = test::reference_mpc_params();
   m.mu = 0.5;
   m.fz_min = 5;
   m.fz_max = 250;

@@ -1,6 +1,8 @@
 #pragma once
 // Immutable parameters of the controller (the "model" in the params/state/step split). Filled
 // from YAML by parse_controller_config; every field is documented in controller/README.md.
+// No field has a value of its own here (all zero): the values are the YAML's
+// (datasets/configs/controller.yaml), so a number in this header cannot disagree with the file run.
 
 #include <string>
 
@@ -15,74 +17,74 @@ struct JointGains {
 };
 
 struct StandParams {
-  JointGains gains{Vec3(80, 80, 80), Vec3(3, 3, 3)};
-  double ramp_s = 1.0;               // blend from the first measured pose to the standing pose
-  bool gravity_feedforward = true;   // add -J^T f with the weight split over the stance feet
+  JointGains gains;
+  double ramp_s{};  // blend from the first measured pose to the standing pose
+  bool gravity_feedforward{};  // add -J^T f with the weight split over the stance feet
 };
 
 // What sends the controller to damping (DESIGN.md reliability rules).
 struct SafetyParams {
-  double stale_after_s = 0.02;        // ALIENGO_STATE utime gap above this: stale
-  double aux_stale_after_s = 0.05;    // ARM_STATE / ZIMP_WRENCH / SIM_TRUTH older than this: not used
-  double quaternion_tolerance = 1e-3; // | |q| - 1 | above this: bad orientation
-  double min_base_height = 0.15;      // m above the ground estimate: fall
-  double max_tilt_rad = 0.7;          // roll or pitch beyond this: fall
-  Vec3 damping_kd = Vec3(4, 4, 4);    // joint damping in damping mode
-  int max_solver_failures = 5;        // consecutive failed (or late) MPC solves held before damping
+  double stale_after_s{};  // ALIENGO_STATE utime gap above this: stale
+  double aux_stale_after_s{};  // ARM_STATE / ZIMP_WRENCH / SIM_TRUTH older than this: not used
+  double quaternion_tolerance{};  // | |q| - 1 | above this: bad orientation
+  double min_base_height{};  // m above the ground estimate: fall
+  double max_tilt_rad{};  // roll or pitch beyond this: fall
+  Vec3 damping_kd = Vec3::Zero();  // joint damping in damping mode
+  int max_solver_failures{};  // consecutive failed (or late) MPC solves held before damping
   // A solve that took longer than this (measured by the shell, given to the next step as an
   // input and recorded in ZIMP_PLAN.solve_time_s) is late: hold, then damping like a failure.
   // 0: no deadline (lockstep simulation waits for the controller).
-  double solve_deadline_s = 0.0;
+  double solve_deadline_s{};
 };
 
 // Where the disturbance wrench of the nominal MPC comes from.
 enum class WrenchSource { None, SimTruth, Observer };
 
 struct WalkParams {
-  double autostart_after_s = -1.0;   // walk this long after the first state; < 0: wait for ZIMP_TELEOP
-  Vec3 velocity = Vec3(0.1, 0, 0);   // forward, lateral (m/s), yaw rate (rad/s), base frame, for autostart
-  double max_acceleration = 0.1;     // m/s^2 ramp of the commanded velocity (smooth start and stop)
-  double start_delay_s = 0.5;        // four-leg stance after the start before the first lift-off
+  double autostart_after_s{};  // walk this long after the first state; < 0: wait for ZIMP_TELEOP
+  Vec3 velocity = Vec3::Zero();  // forward, lateral (m/s), yaw rate (rad/s), base frame, for autostart
+  double max_acceleration{};  // m/s^2 ramp of the commanded velocity (smooth start and stop)
+  double start_delay_s{};  // four-leg stance after the start before the first lift-off
 };
 
 struct SwingParams {
-  JointGains gains{Vec3(60, 60, 60), Vec3(2, 2, 2)};
-  double foothold_velocity_gain = 0.05;  // Raibert term k (v - v_des), s
-  double foothold_lateral_offset = 0.0;  // m, outward from the hip, widens the support polygon
-  double foothold_zmp_shift = 0.5;       // 0..1: share of the static ZMP offset the footholds move by
-  double touchdown_depth = 0.005;        // m below the ground at the end of swing, for a firm contact
-  double max_reach = 0.15;               // m: a foothold stays this close (xy) to its hip at touchdown
+  JointGains gains;
+  double foothold_velocity_gain{};  // Raibert term k (v - v_des), s
+  double foothold_lateral_offset{};  // m, outward from the hip, widens the support polygon
+  double foothold_zmp_shift{};  // 0..1: share of the static ZMP offset the footholds move by
+  double touchdown_depth{};  // m below the ground at the end of swing, for a firm contact
+  double max_reach{};  // m: a foothold stays this close (xy) to its hip at touchdown
 };
 
 struct StanceParams {
-  JointGains gains{Vec3(0, 0, 0), Vec3(1, 1, 1)};  // on top of the -J^T f feed-forward
+  JointGains gains;  // on top of the -J^T f feed-forward
 };
 
 // The single-rigid-body model and the nominal MPC (paper's PACC baseline).
 struct MpcParams {
-  double dt = 0.05;            // s between horizon nodes
-  int horizon = 20;            // nodes
-  int update_every = 25;       // ALIENGO_STATE ticks between solves (lockstep)
-  double mass = 24.64;         // kg, the robot without the arm (arm and payload: disturbance wrench)
-  Vec3 inertia = Vec3(0.2, 0.9, 0.9);  // body-frame inertia of trunk + legs lumped, kg m^2
-  Vec3 com_offset = Vec3(0.008, 0.004, 0.0);  // CoM in the base frame, m
-  double mu = 0.6;             // friction cone coefficient (the MPC uses the inscribed pyramid)
-  double fz_min = 5.0;         // N, per stance foot
-  double fz_max = 250.0;
-  double zmp_margin = 0.04;    // m (paper)
-  double base_height = 0.35;   // m above the ground, reference
+  double dt{};  // s between horizon nodes
+  int horizon{};  // nodes
+  int update_every{};  // ALIENGO_STATE ticks between solves (lockstep)
+  double mass{};  // kg, the robot without the arm (arm and payload: disturbance wrench)
+  Vec3 inertia = Vec3::Zero();  // body-frame inertia of trunk + legs lumped, kg m^2
+  Vec3 com_offset = Vec3::Zero();  // CoM in the base frame, m
+  double mu{};  // friction cone coefficient (the MPC uses the inscribed pyramid)
+  double fz_min{};  // N, per stance foot
+  double fz_max{};
+  double zmp_margin{};  // m (paper)
+  double base_height{};  // m above the ground, reference
   // Diagonal weights on (rpy, position, angular velocity, linear velocity) errors and on forces.
-  Vec3 w_rpy = Vec3(200, 200, 50), w_pos = Vec3(20, 20, 500), w_omega = Vec3(1, 1, 1), w_vel = Vec3(10, 10, 10);
-  double w_force = 1e-5;
-  double slack_linear = 1e3;   // cost per metre of ZMP slack per node
-  double slack_quadratic = 1e5;
-  double max_position_lead = 0.1;  // m: the position reference never runs further ahead than this
-  double sway_gain = 1.0;      // 0..1: how far the position reference moves the static ZMP into the support
-  double sway_time_constant_s = 0.15;  // s: lag of the sway reference along the horizon
-  double sway_lead_s = 0.3;
-  double max_sway_onto_segment = 0.25;  // m: aim at a two-foot segment's middle only if the static ZMP is this close
-  double sway_centering = 0.5;  // 0..1: how far the static ZMP is aimed from where it is toward the support's centroid
-  double sway_extra_inset = 0.01;  // m: the sway aims the static ZMP this much deeper inside the support than zmp_margin
+  Vec3 w_rpy = Vec3::Zero(), w_pos = Vec3::Zero(), w_omega = Vec3::Zero(), w_vel = Vec3::Zero();
+  double w_force{};
+  double slack_linear{};  // cost per metre of ZMP slack per node
+  double slack_quadratic{};
+  double max_position_lead{};  // m: the position reference never runs further ahead than this
+  double sway_gain{};  // 0..1: how far the position reference moves the static ZMP into the support
+  double sway_time_constant_s{};  // s: lag of the sway reference along the horizon
+  double sway_lead_s{};
+  double max_sway_onto_segment{};  // m: aim at a two-foot segment's middle only if the static ZMP is this close
+  double sway_centering{};  // 0..1: how far the static ZMP is aimed from where it is toward the support's centroid
+  double sway_extra_inset{};  // m: the sway aims the static ZMP this much deeper inside the support than zmp_margin
 };
 
 struct ControllerParams {
@@ -94,9 +96,9 @@ struct ControllerParams {
   SwingParams swing;
   StanceParams stance;
   MpcParams mpc;
-  WrenchSource wrench_source = WrenchSource::SimTruth;
-  double arm_and_payload_mass = 3.5;  // kg: the weight the arm adds (observer source; stand feed-forward)
-  Vec3 arm_mount = Vec3(0.25, 0.0, 0.06);  // base frame: where SIM_TRUTH's arm_base_torque is taken
+  WrenchSource wrench_source{};
+  double arm_and_payload_mass{};  // kg: the weight the arm adds (observer source; stand feed-forward)
+  Vec3 arm_mount = Vec3::Zero();  // base frame: where SIM_TRUTH's arm_base_torque is taken
 };
 
 // The controller section of a YAML file (key `controller`); robot and gait come from their own
