@@ -24,6 +24,7 @@ enable_testing()
 
 add_subdirectory(lcmtypes)
 add_subdirectory(core)
+add_subdirectory(common)
 # Folders that later issues fill; each is added as soon as it has a CMakeLists.txt.
 foreach(part controller sim recorder replay checks deploy)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt")

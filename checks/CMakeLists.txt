@@ -16,11 +16,11 @@ add_library(zimp_checks
   src/thresholds.cpp
   src/verdict.cpp)
 target_include_directories(zimp_checks PUBLIC include)
-target_link_libraries(zimp_checks PUBLIC zimp_core zimp_cli_support zimp_lcmtypes zimp_lcm_schema zimp_recorder PRIVATE yaml-cpp::yaml-cpp Threads::Threads SQLite::SQLite3)
+target_link_libraries(zimp_checks PUBLIC zimp_core zimp_common zimp_lcmtypes zimp_lcm_schema zimp_log PRIVATE yaml-cpp::yaml-cpp Threads::Threads SQLite::SQLite3)
 zimp_defaults(zimp_checks)
 
 add_library(zimp_checks_verbs src/verbs.cpp src/verb_campaign.cpp src/verb_campaign_slurm.cpp src/verb_catalog.cpp src/verb_check.cpp src/verb_fft.cpp)
-target_link_libraries(zimp_checks_verbs PUBLIC zimp_checks zimp_cli_support)
+target_link_libraries(zimp_checks_verbs PUBLIC zimp_checks CLI11::CLI11)
 zimp_defaults(zimp_checks_verbs)
 
 # Check speed (target: 100 MB of log per second).

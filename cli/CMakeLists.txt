@@ -1,17 +1,9 @@
-# The `zimp` dispatcher and the helpers every verb shares (exit codes, files, JSON, figures),
-# plus the `analyze` verbs over core/. Other folders register their verbs in src/main.cpp.
-add_library(zimp_cli_support
-  src/configs.cpp
-  src/figures.cpp
-  src/json_fields.cpp
-  src/lcm_url.cpp
-  src/verb.cpp)
-target_include_directories(zimp_cli_support PUBLIC include)
-target_link_libraries(zimp_cli_support PUBLIC zimp_core nlohmann_json::nlohmann_json CLI11::CLI11)
-zimp_defaults(zimp_cli_support)
-
+# cli/: the top of the tree. The `zimp` dispatcher (each part's verbs register themselves, see
+# src/main.cpp) and the `analyze` verbs that are pure analysis over core/. Nothing links cli/
+# (cmake/ZimpLinkRules.cmake fails the configure if something does).
 add_library(zimp_analyze src/analyze_arm.cpp src/analyze_zmp.cpp)
-target_link_libraries(zimp_analyze PUBLIC zimp_cli_support)
+target_include_directories(zimp_analyze PUBLIC include)
+target_link_libraries(zimp_analyze PUBLIC zimp_common CLI11::CLI11)
 zimp_defaults(zimp_analyze)
 
 add_executable(zimp src/main.cpp)
@@ -22,5 +14,4 @@ foreach(part recorder sim checks replay deploy)
     target_link_libraries(zimp PRIVATE zimp_${part}_verbs)
   endif()
 endforeach()
-target_compile_definitions(zimp PRIVATE ZIMP_VERSION="${PROJECT_VERSION}")
 zimp_defaults(zimp)

@@ -26,7 +26,7 @@ zimp_defaults(zimp_controller)
 
 # Reading config files (the shell's side; step() does no I/O).
 add_library(zimp_controller_config src/node_config.cpp)
-target_link_libraries(zimp_controller_config PUBLIC zimp_controller zimp_cli_support)
+target_link_libraries(zimp_controller_config PUBLIC zimp_controller zimp_common)
 zimp_defaults(zimp_controller_config)
 
 add_executable(zimp-controller node/main.cpp)

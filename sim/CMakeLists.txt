@@ -11,7 +11,7 @@ add_library(zimp_sim
   src/terrain.cpp)
 target_include_directories(zimp_sim PUBLIC include)
 target_include_directories(zimp_sim SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
-target_link_libraries(zimp_sim PUBLIC zimp_core zimp_lcmtypes mujoco::mujoco PRIVATE zimp_recorder ${OCTOMAP_LIBRARIES})
+target_link_libraries(zimp_sim PUBLIC zimp_common zimp_lcmtypes mujoco::mujoco PRIVATE ${OCTOMAP_LIBRARIES})
 zimp_defaults(zimp_sim)
 
 add_executable(sim_benchmark bench/plant_benchmark.cpp)
@@ -20,7 +20,7 @@ target_compile_definitions(sim_benchmark PRIVATE ZIMP_SOURCE_DIR="${PROJECT_SOUR
 zimp_defaults(sim_benchmark)
 
 add_library(zimp_sim_verbs src/verb_tf_validate.cpp src/verb_session.cpp src/session.cpp)
-target_link_libraries(zimp_sim_verbs PUBLIC zimp_cli_support zimp_sim zimp_recorder PkgConfig::LCM)
+target_link_libraries(zimp_sim_verbs PUBLIC zimp_sim zimp_recorder CLI11::CLI11 PkgConfig::LCM)
 # Where `zimp session` finds the node binaries in the build tree (ZIMP_SIM_BIN /
 # ZIMP_CONTROLLER_BIN override, PATH otherwise) and what it writes into ZIMP_SESSION.builds.
 execute_process(COMMAND git rev-parse HEAD WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}"
@@ -36,5 +36,5 @@ endif()
 zimp_defaults(zimp_sim_verbs)
 
 add_executable(zimp-sim apps/zimp_sim_main.cpp)
-target_link_libraries(zimp-sim PRIVATE zimp_sim zimp_cli_support zimp_lcm_schema PkgConfig::LCM)
+target_link_libraries(zimp-sim PRIVATE zimp_sim zimp_lcm_schema CLI11::CLI11 PkgConfig::LCM)
 zimp_defaults(zimp-sim)

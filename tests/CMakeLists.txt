@@ -24,6 +24,8 @@ zimp_add_test(core_test
     core/zmp_test.cpp
   LIBS zimp_core LABELS core)
 
+add_subdirectory(common)
+
 foreach(part recorder sim controller checks replay deploy)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt")
     add_subdirectory(${part})

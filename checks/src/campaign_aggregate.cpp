@@ -6,7 +6,9 @@
 #include <sstream>
 
 #include "zimp/checks/campaign.hpp"
-#include "zimp/cli/verb.hpp"
+#include "zimp/common/error.hpp"
+#include "zimp/common/figures.hpp"
+#include "zimp/common/files.hpp"
 
 namespace zimp::checks {
 namespace {
@@ -140,7 +142,7 @@ void write_violin(const CampaignFile& c, const std::vector<RunOutcome>& outcomes
         for (std::size_t i = 0; i < ys.size(); ++i) csv << x0 + 0.4 * ds[i] / peak << "," << ys[i] << "\n";
         for (std::size_t i = ys.size(); i-- > 0;) csv << x0 - 0.4 * ds[i] / peak << "," << ys[i] << "\n";
         const std::string file = out_dir + "/violin_" + std::to_string(r) + "_" + std::to_string(col) + "_" + std::to_string(xi) + ".csv";
-        cli::write_text_file(file, csv.str());
+        write_text_file(file, csv.str());
         files.push_back(file);
         plots.push_back("'" + file + "' using 1:2 with filledcurves closed lc " + std::to_string(xi + 1));
       }
@@ -154,10 +156,8 @@ void write_violin(const CampaignFile& c, const std::vector<RunOutcome>& outcomes
     }
   }
   gp << "unset multiplot\n";
-  cli::write_text_file(out_dir + "/violin.gp", gp.str());
-  if (std::system(("gnuplot '" + out_dir + "/violin.gp' 2>'" + out_dir + "/violin.gnuplot.log'").c_str()) != 0) {
-    throw cli::InputError(out_dir + "/violin.png: gnuplot failed (see violin.gnuplot.log)");
-  }
+  write_text_file(out_dir + "/violin.gp", gp.str());
+  run_gnuplot(out_dir + "/violin.gp", out_dir + "/violin.png");
   doc["violin"] = out_dir + "/violin.png";
 }
 
@@ -228,10 +228,10 @@ nlohmann::json write_campaign_aggregates(const CampaignFile& c, const std::vecto
     md << "\n";
     csv << "\n";
   }
-  cli::write_text_file(out_dir + "/aggregate.md", md.str());
-  cli::write_text_file(out_dir + "/aggregate.csv", csv.str());
+  write_text_file(out_dir + "/aggregate.md", md.str());
+  write_text_file(out_dir + "/aggregate.csv", csv.str());
   if (!c.violin_x.empty()) write_violin(c, outcomes, out_dir, doc);
-  cli::write_text_file(out_dir + "/aggregate.json", doc.dump(2) + "\n");
+  write_text_file(out_dir + "/aggregate.json", doc.dump(2) + "\n");
   return doc;
 }
 

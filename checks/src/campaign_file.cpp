@@ -6,7 +6,8 @@
 #include <filesystem>
 #include <functional>
 
-#include "zimp/cli/verb.hpp"
+#include "zimp/common/error.hpp"
+#include "zimp/common/files.hpp"
 #include "zimp/core/config.hpp"
 
 namespace zimp::checks {
@@ -79,8 +80,8 @@ CampaignFile parse_campaign(const std::string& yaml_text, const std::string& sou
   const fs::path base = fs::path(base_dir) / c.text("base_scenario");
   f.base_scenario = fs::weakly_canonical(base).string();
   try {
-    f.base_text = cli::read_text_file(f.base_scenario);
-  } catch (const cli::InputError& e) {
+    f.base_text = read_text_file(f.base_scenario);
+  } catch (const InputError& e) {
     c.fail("base_scenario", e.what());
   }
   const YAML::Node doc = YAML::Load(yaml_text)["campaign"];
@@ -163,7 +164,7 @@ CampaignFile parse_campaign(const std::string& yaml_text, const std::string& sou
 }
 
 CampaignFile load_campaign(const std::string& path) {
-  return parse_campaign(cli::read_text_file(path), path, fs::path(path).parent_path().string());
+  return parse_campaign(read_text_file(path), path, fs::path(path).parent_path().string());
 }
 
 std::vector<CampaignRun> expand_campaign(const CampaignFile& f) {

@@ -14,7 +14,9 @@
 
 #include "zimp/checks/campaign.hpp"
 #include "zimp/checks/log_check.hpp"
-#include "zimp/cli/verb.hpp"
+#include "zimp/common/error.hpp"
+#include "zimp/common/files.hpp"
+#include "zimp/common/json.hpp"
 
 namespace zimp::checks {
 namespace {
@@ -85,7 +87,7 @@ RunOutcome load_run_outcome(const CampaignRun& run, const std::string& out_dir) 
   const std::string dir = out_dir + "/runs/" + run.id;
   if (fs::exists(dir + "/verdict.json")) {
     try {
-      r.verdict = nlohmann::json::parse(cli::read_text_file(dir + "/verdict.json"));
+      r.verdict = nlohmann::json::parse(read_text_file(dir + "/verdict.json"));
       r.margins = read_margins(dir + "/margins.csv");
       r.checked = r.reused = true;
       return r;
@@ -96,7 +98,7 @@ RunOutcome load_run_outcome(const CampaignRun& run, const std::string& out_dir) 
   }
   if (fs::exists(dir + "/failed.json")) {
     try {
-      r.error = nlohmann::json::parse(cli::read_text_file(dir + "/failed.json")).value("error", "failed");
+      r.error = nlohmann::json::parse(read_text_file(dir + "/failed.json")).value("error", "failed");
     } catch (const std::exception&) {
       r.error = "failed (unreadable failed.json)";
     }
@@ -120,7 +122,7 @@ RunOutcome run_campaign_session(const CampaignFile& campaign, const CampaignRun&
   std::string out, log;
   int code = 0;
   if (o.recheck && fs::exists(dir + "/session.json")) {
-    out = cli::read_text_file(dir + "/session.json");
+    out = read_text_file(dir + "/session.json");
     log = find_log(dir, out);
   }
   if (log.empty()) {
@@ -128,20 +130,20 @@ RunOutcome run_campaign_session(const CampaignFile& campaign, const CampaignRun&
     wait_for_earlier_session(lock, run.id);
     fs::remove_all(dir);
     fs::create_directories(dir);
-    cli::write_text_file(dir + "/scenario.yaml", run.scenario_yaml);
+    write_text_file(dir + "/scenario.yaml", run.scenario_yaml);
     std::string cmd = o.session_command.empty() ? campaign.session_command : o.session_command;
     cmd = replace_all(cmd, "{zimp}", shell_quote(o.zimp_path));
     cmd = replace_all(cmd, "{scenario}", shell_quote(dir + "/scenario.yaml"));
     cmd = replace_all(cmd, "{out}", shell_quote(dir));
-    cli::write_text_file(dir + "/command.sh", cmd + "\n");
+    write_text_file(dir + "/command.sh", cmd + "\n");
     const std::string redirected = cmd + " >" + shell_quote(dir + "/session.json") + " 2>" + shell_quote(dir + "/session.err");
     const int status = std::system(("flock " + shell_quote(lock) + " -c " + shell_quote(redirected)).c_str());
     code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    out = fs::exists(dir + "/session.json") ? cli::read_text_file(dir + "/session.json") : "";
+    out = fs::exists(dir + "/session.json") ? read_text_file(dir + "/session.json") : "";
     log = find_log(dir, out);
   }
   if (log.empty()) {
-    std::string err = fs::exists(dir + "/session.err") ? cli::read_text_file(dir + "/session.err") : "";
+    std::string err = fs::exists(dir + "/session.err") ? read_text_file(dir + "/session.err") : "";
     if (err.size() > 300) err = err.substr(err.size() - 300);
     r.error = "session exited " + std::to_string(code) + " without a log" + (err.empty() ? "" : ": " + err);
   } else {
@@ -149,7 +151,7 @@ RunOutcome run_campaign_session(const CampaignFile& campaign, const CampaignRun&
       LogCheckOptions lo;
       lo.log_path = log;
       lo.scenario_path = dir + "/scenario.yaml";
-      lo.config_dir = cli::default_config_dir();
+      lo.config_dir = default_config_dir();
       lo.record_series = true;
       const LogCheckResult c = check_log(lo);
       r.verdict = to_json(c.verdict);
@@ -168,34 +170,34 @@ RunOutcome run_campaign_session(const CampaignFile& campaign, const CampaignRun&
           r.margins.push_back(t.margin);
         }
       }
-      cli::write_text_file(dir + "/margins.csv", m.str());
-      cli::write_text_file(verdict_path, r.verdict.dump(2) + "\n");  // last: marks the run done
+      write_text_file(dir + "/margins.csv", m.str());
+      write_text_file(verdict_path, r.verdict.dump(2) + "\n");  // last: marks the run done
       r.checked = true;
     } catch (const std::exception& e) {
       r.error = std::string("check failed: ") + e.what();
     }
   }
-  if (!r.error.empty()) cli::write_text_file(dir + "/failed.json", nlohmann::json{{"error", r.error}, {"exit_code", code}}.dump(2) + "\n");
+  if (!r.error.empty()) write_text_file(dir + "/failed.json", nlohmann::json{{"error", r.error}, {"exit_code", code}}.dump(2) + "\n");
   return r;
 }
 
 void write_campaign_record(const std::string& out_dir, const std::string& campaign_path, const std::string& session_command) {
-  cli::make_directories(out_dir);
-  cli::write_text_file(out_dir + "/campaign.yaml", cli::read_text_file(campaign_path));
+  make_directories(out_dir);
+  write_text_file(out_dir + "/campaign.yaml", read_text_file(campaign_path));
   const nlohmann::json record = {{"file", fs::absolute(campaign_path).lexically_normal().string()}, {"session_command", session_command}};
-  cli::write_text_file(out_dir + "/campaign.json", record.dump(2) + "\n");
+  write_text_file(out_dir + "/campaign.json", record.dump(2) + "\n");
 }
 
 CampaignRecord read_campaign_record(const std::string& out_dir) {
   if (!fs::exists(out_dir + "/campaign.json") || !fs::exists(out_dir + "/campaign.yaml")) {
-    throw cli::InputError(out_dir + ": not a campaign folder (no campaign.json and campaign.yaml; run `zimp campaign FILE --out " +
+    throw InputError(out_dir + ": not a campaign folder (no campaign.json and campaign.yaml; run `zimp campaign FILE --out " +
                           out_dir + "` first)");
   }
-  const nlohmann::json record = cli::parse_json(cli::read_text_file(out_dir + "/campaign.json"), out_dir + "/campaign.json");
-  if (!record.contains("file") || !record["file"].is_string()) throw cli::InputError(out_dir + "/campaign.json: file: expected a path");
+  const nlohmann::json record = parse_json(read_text_file(out_dir + "/campaign.json"), out_dir + "/campaign.json");
+  if (!record.contains("file") || !record["file"].is_string()) throw InputError(out_dir + "/campaign.json: file: expected a path");
   const std::string file = record["file"].get<std::string>();
   CampaignRecord r;
-  r.campaign = parse_campaign(cli::read_text_file(out_dir + "/campaign.yaml"), file, fs::path(file).parent_path().string());
+  r.campaign = parse_campaign(read_text_file(out_dir + "/campaign.yaml"), file, fs::path(file).parent_path().string());
   r.session_command = record.value("session_command", "");
   return r;
 }

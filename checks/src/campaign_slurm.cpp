@@ -1,13 +1,7 @@
 // The Slurm backend of `zimp campaign`: sbatch of one job array, squeue to follow it.
 #include "zimp/checks/campaign_slurm.hpp"
 
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
-
-#include <cerrno>
 #include <chrono>
-#include <cstring>
 #include <ctime>
 #include <filesystem>
 #include <iostream>
@@ -15,9 +9,10 @@
 #include <sstream>
 #include <thread>
 
-#include "zimp/cli/verb.hpp"
-
-extern char** environ;
+#include "zimp/common/error.hpp"
+#include "zimp/common/files.hpp"
+#include "zimp/common/json.hpp"
+#include "zimp/common/process.hpp"
 
 namespace zimp::checks {
 namespace {
@@ -29,31 +24,17 @@ struct ProcessResult {
   std::string out, err;
 };
 
-// Runs argv[0] from PATH with stdout and stderr in files under `scratch` (no shell, no quoting).
+// Runs argv[0] from PATH with stdout and stderr in files under `scratch` and waits for it.
 // InputError when the program is not on PATH.
 ProcessResult run_process(const std::vector<std::string>& argv, const std::string& scratch) {
-  cli::make_directories(scratch);
+  make_directories(scratch);
   const std::string out_path = scratch + "/" + argv[0] + ".out", err_path = scratch + "/" + argv[0] + ".err";
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  std::vector<char*> args;
-  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-  args.push_back(nullptr);
-  pid_t pid = 0;
-  const int spawn_error = posix_spawnp(&pid, argv[0].c_str(), &actions, nullptr, args.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (spawn_error == ENOENT) throw cli::InputError(argv[0] + ": not found on PATH (Slurm's client commands are needed on this machine)");
-  if (spawn_error != 0) throw cli::InputError(argv[0] + ": cannot start (" + std::strerror(spawn_error) + ")");
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
+  if (!find_program(argv[0])) throw InputError(argv[0] + ": not found on PATH (Slurm's client commands are needed on this machine)");
+  Process p = Process::start({argv[0], argv, out_path, err_path});
   ProcessResult r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  r.out = cli::read_text_file(out_path);
-  r.err = cli::read_text_file(err_path);
+  r.exit_code = p.wait().shell_code();
+  r.out = read_text_file(out_path);
+  r.err = read_text_file(err_path);
   return r;
 }
 
@@ -77,8 +58,8 @@ std::string jobs_path(const std::string& out_dir) { return out_dir + "/slurm/job
 nlohmann::json read_jobs(const std::string& out_dir) {
   const std::string path = jobs_path(out_dir);
   if (!fs::exists(path)) return nlohmann::json::array();
-  nlohmann::json jobs = cli::parse_json(cli::read_text_file(path), path);
-  if (!jobs.is_array()) throw cli::InputError(path + ": expected an array of submissions");
+  nlohmann::json jobs = parse_json(read_text_file(path), path);
+  if (!jobs.is_array()) throw InputError(path + ": expected an array of submissions");
   return jobs;
 }
 
@@ -121,7 +102,7 @@ std::vector<QueuedTask> queued_tasks(const std::vector<std::string>& job_ids, co
   const ProcessResult r = run_process({"squeue", "--me", "--noheader", "--array", "--format=%F %K %T"}, scratch_dir);
   if (r.exit_code != 0) {
     const std::string line = first_line(r.err + r.out);
-    throw cli::InputError(line.starts_with("squeue:") ? line : "squeue: " + line);
+    throw InputError(line.starts_with("squeue:") ? line : "squeue: " + line);
   }
   const std::set<std::string> ours(job_ids.begin(), job_ids.end());
   std::vector<QueuedTask> queued;
@@ -138,7 +119,7 @@ std::vector<QueuedTask> queued_tasks(const std::vector<std::string>& job_ids, co
 
 SlurmSubmission submit_campaign_array(const CampaignFile& campaign, const std::vector<CampaignRun>& runs, const SlurmSubmitOptions& o) {
   const std::string slurm_dir = o.out_dir + "/slurm";
-  cli::make_directories(slurm_dir);
+  make_directories(slurm_dir);
   nlohmann::json jobs = read_jobs(o.out_dir);
   std::set<std::size_t> queued;
   if (!jobs.empty()) {
@@ -156,7 +137,7 @@ SlurmSubmission submit_campaign_array(const CampaignFile& campaign, const std::v
   }
   if (s.indices.empty()) return s;
   s.array = array_spec(s.indices);
-  cli::write_text_file(slurm_dir + "/array.sh", batch_script(campaign, o));
+  write_text_file(slurm_dir + "/array.sh", batch_script(campaign, o));
   fs::permissions(slurm_dir + "/array.sh", fs::perms::owner_exec | fs::perms::group_exec, fs::perm_options::add);
   std::string array_arg = "--array=" + s.array;
   if (o.max_running > 0) array_arg.append("%").append(std::to_string(o.max_running));
@@ -166,21 +147,21 @@ SlurmSubmission submit_campaign_array(const CampaignFile& campaign, const std::v
   argv.insert(argv.end(), o.sbatch_args.begin(), o.sbatch_args.end());
   argv.push_back(slurm_dir + "/array.sh");
   const ProcessResult r = run_process(argv, slurm_dir);
-  if (r.exit_code != 0) throw cli::InputError("sbatch refused the job array: " + first_line(r.err + r.out));
+  if (r.exit_code != 0) throw InputError("sbatch refused the job array: " + first_line(r.err + r.out));
   const std::string printed = first_line(r.out);
   const std::string id = printed.substr(0, printed.find(';'));  // --parsable: "ID[;CLUSTER]"
   if (id.empty() || id.find_first_not_of("0123456789") != std::string::npos) {
-    throw cli::InputError("sbatch: no job id in its output '" + printed + "'");
+    throw InputError("sbatch: no job id in its output '" + printed + "'");
   }
   s.job_id = id;
   jobs.push_back({{"job_id", id}, {"array", s.array}, {"indices", s.indices}, {"submitted_utc", utc_now()}});
-  cli::write_text_file(jobs_path(o.out_dir), jobs.dump(2) + "\n");
+  write_text_file(jobs_path(o.out_dir), jobs.dump(2) + "\n");
   return s;
 }
 
 void wait_for_campaign(const std::string& out_dir, double poll_s, const std::function<void(const std::vector<QueuedTask>&)>& progress) {
   const std::vector<std::string> ids = recorded_jobs(out_dir);
-  if (ids.empty()) throw cli::InputError(jobs_path(out_dir) + ": no Slurm submission to wait for (`zimp campaign FILE --backend slurm`)");
+  if (ids.empty()) throw InputError(jobs_path(out_dir) + ": no Slurm submission to wait for (`zimp campaign FILE --backend slurm`)");
   // A busy controller times squeue out now and then: only kKeptFailures in a row end the wait.
   constexpr int kKeptFailures = 5;
   for (int failures = 0;; std::this_thread::sleep_for(std::chrono::duration<double>(poll_s))) {
@@ -188,7 +169,7 @@ void wait_for_campaign(const std::string& out_dir, double poll_s, const std::fun
     try {
       queued = queued_tasks(ids, out_dir + "/slurm");
       failures = 0;
-    } catch (const cli::InputError& e) {
+    } catch (const InputError& e) {
       if (++failures == kKeptFailures) throw;
       std::cerr << "zimp campaign collect: " << e.what() << " (retrying)\n";
       continue;

@@ -9,7 +9,8 @@
 #include "zimp/checks/log_check.hpp"
 #include "zimp/checks/log_events.hpp"
 #include "zimp/safe_decode.hpp"
-#include "zimp/cli/verb.hpp"
+#include "zimp/common/error.hpp"
+#include "zimp/common/files.hpp"
 #include "zimp/core/config.hpp"
 
 namespace zimp::checks {
@@ -38,7 +39,7 @@ struct Db {
     if (sqlite3_exec(db, sql.c_str(), nullptr, nullptr, &err) != SQLITE_OK) {
       const std::string msg = err ? err : "unknown error";
       sqlite3_free(err);
-      throw cli::InputError(path + ": " + msg);
+      throw InputError(path + ": " + msg);
     }
   }
 };
@@ -48,7 +49,7 @@ std::unique_ptr<Db> open_db(const std::string& path, bool create) {
   d->path = path;
   const int flags = create ? SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE : SQLITE_OPEN_READONLY;
   if (sqlite3_open_v2(path.c_str(), &d->db, flags, nullptr) != SQLITE_OK) {
-    throw cli::InputError(path + ": cannot open the catalog (" + std::string(sqlite3_errmsg(d->db)) + ")");
+    throw InputError(path + ": cannot open the catalog (" + std::string(sqlite3_errmsg(d->db)) + ")");
   }
   return d;
 }
@@ -97,7 +98,7 @@ void bind_real(sqlite3_stmt* st, int i, const nlohmann::json& v) {
 
 CatalogUpdate update_catalog(const CatalogOptions& o) {
   std::error_code ec;
-  if (!fs::is_directory(o.dir, ec)) throw cli::InputError(o.dir + ": not a folder");
+  if (!fs::is_directory(o.dir, ec)) throw InputError(o.dir + ": not a folder");
   CatalogUpdate u;
   u.db_path = o.db_path.empty() ? (fs::path(o.dir) / "catalog.sqlite").string() : o.db_path;
   const auto db = open_db(u.db_path, true);
@@ -147,8 +148,8 @@ CatalogUpdate update_catalog(const CatalogOptions& o) {
           }
           return false;  // ZIMP_SESSION is the first event
         });
-        if (fs::exists(beside)) verdict = nlohmann::json::parse(cli::read_text_file(beside.string()));
-        if (lo.scenario_path) info.scenario_text = cli::read_text_file(*lo.scenario_path);
+        if (fs::exists(beside)) verdict = nlohmann::json::parse(read_text_file(beside.string()));
+        if (lo.scenario_path) info.scenario_text = read_text_file(*lo.scenario_path);
       } else {
         const LogCheckResult r = check_log(lo);
         verdict = to_json(r.verdict);
@@ -183,7 +184,7 @@ CatalogUpdate update_catalog(const CatalogOptions& o) {
     }
     bind_text(put, i++, verdict.is_null() ? "" : verdict.dump());
     bind_text(put, i++, error);
-    if (sqlite3_step(put) != SQLITE_DONE) throw cli::InputError(u.db_path + ": " + sqlite3_errmsg(db->db));
+    if (sqlite3_step(put) != SQLITE_DONE) throw InputError(u.db_path + ": " + sqlite3_errmsg(db->db));
   }
   sqlite3_finalize(known);
   sqlite3_finalize(put);
@@ -192,11 +193,11 @@ CatalogUpdate update_catalog(const CatalogOptions& o) {
 }
 
 nlohmann::ordered_json query_catalog(const std::string& db_path, const std::string& sql) {
-  if (!fs::exists(db_path)) throw cli::InputError(db_path + ": no catalog (run zimp catalog DIR first)");
+  if (!fs::exists(db_path)) throw InputError(db_path + ": no catalog (run zimp catalog DIR first)");
   const auto db = open_db(db_path, false);
   sqlite3_stmt* st = nullptr;
   if (sqlite3_prepare_v2(db->db, sql.c_str(), -1, &st, nullptr) != SQLITE_OK) {
-    throw cli::InputError(db_path + ": query: " + sqlite3_errmsg(db->db));
+    throw InputError(db_path + ": query: " + sqlite3_errmsg(db->db));
   }
   nlohmann::ordered_json rows = nlohmann::ordered_json::array();
   int rc;
@@ -215,7 +216,7 @@ nlohmann::ordered_json query_catalog(const std::string& db_path, const std::stri
   }
   const std::string err = rc == SQLITE_DONE ? "" : sqlite3_errmsg(db->db);
   sqlite3_finalize(st);
-  if (!err.empty()) throw cli::InputError(db_path + ": query: " + err);
+  if (!err.empty()) throw InputError(db_path + ": query: " + err);
   return rows;
 }
 

@@ -5,7 +5,7 @@
 #include "zimp/checks/log_events.hpp"
 #include "zimp/safe_decode.hpp"
 #include "zimp/checks/scenario_params.hpp"
-#include "zimp/cli/verb.hpp"
+#include "zimp/common/error.hpp"
 #include "zimp/core/config.hpp"
 
 namespace zimp::checks {
@@ -31,7 +31,7 @@ bool decode(const RawEvent& e, T& out) {
 LogCheckResult check_log(const LogCheckOptions& options) {
   LogCheckResult result;
   std::unique_ptr<SessionChecker> checker;
-  std::vector<ConfigText> session_configs;
+  std::vector<ConfigFile> session_configs;
   long long decode_errors = 0;
   std::string first_bad_channel;
 
@@ -99,7 +99,7 @@ LogCheckResult check_log(const LogCheckOptions& options) {
   };
   const RawReadStats raw = for_each_log_event(options.log_path, handle);
   if (!checker) make_checker();
-  if (states == 0) throw cli::InputError(options.log_path + ": channel ALIENGO_STATE: no messages (nothing to check)");
+  if (states == 0) throw InputError(options.log_path + ": channel ALIENGO_STATE: no messages (nothing to check)");
 
   result.stats = {raw.bytes, raw.events, decode_errors, raw.damaged_bytes, raw.damaged_ranges};
   if (raw.damaged_bytes > 0) {

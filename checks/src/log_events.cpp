@@ -2,7 +2,7 @@
 
 #include <filesystem>
 
-#include "zimp/cli/verb.hpp"
+#include "zimp/common/error.hpp"
 #include "zimp/recorder/log_reader.hpp"
 
 namespace zimp::checks {
@@ -11,7 +11,7 @@ RawReadStats for_each_log_event(const std::string& path, const std::function<boo
   std::error_code ec;
   RawReadStats stats;
   stats.bytes = static_cast<long long>(std::filesystem::file_size(path, ec));
-  if (ec) throw cli::InputError(path + ": cannot read (" + ec.message() + ")");
+  if (ec) throw InputError(path + ": cannot read (" + ec.message() + ")");
   try {
     recorder::LogReader reader(path);
     while (const recorder::LogEvent* e = reader.next()) {
@@ -20,13 +20,11 @@ RawReadStats for_each_log_event(const std::string& path, const std::function<boo
     }
     stats.damaged_bytes = static_cast<long long>(reader.damaged_bytes());
     stats.damaged_ranges = static_cast<long long>(reader.damaged_range_count());
-  } catch (const recorder::LogError& e) {
-    throw cli::InputError(e.what());
   } catch (const std::bad_alloc&) {
-    throw cli::InputError(path + ": the log reader ran out of memory on a damaged event after " + std::to_string(stats.events) +
+    throw InputError(path + ": the log reader ran out of memory on a damaged event after " + std::to_string(stats.events) +
                           " intact events (try zimp log repair)");
   }
-  if (stats.events == 0 && stats.bytes > 0) throw cli::InputError(path + ": not an LCM log (no intact event in it)");
+  if (stats.events == 0 && stats.bytes > 0) throw InputError(path + ": not an LCM log (no intact event in it)");
   return stats;
 }
 

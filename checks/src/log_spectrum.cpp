@@ -6,7 +6,7 @@
 #include "zimp/checks/log_events.hpp"
 #include "zimp/safe_decode.hpp"
 #include "zimp/checks/system_model.hpp"
-#include "zimp/cli/verb.hpp"
+#include "zimp/common/error.hpp"
 
 namespace zimp::checks {
 namespace {
@@ -57,13 +57,13 @@ LogSpectrum log_spectrum(const LogSpectrumOptions& o) {
     }
     return true;
   });
-  if (imu.empty()) throw cli::InputError(o.log_path + ": channel ALIENGO_STATE: no messages");
+  if (imu.empty()) throw InputError(o.log_path + ": channel ALIENGO_STATE: no messages");
 
   LogSpectrum out;
   out.gait = gait.empty() ? "unknown" : gait;
   out.step_frequency_hz = o.step_frequency_hz.value_or(gait_frequency);
   if (!(out.step_frequency_hz > 0)) {
-    throw cli::InputError(o.log_path + ": channel ZIMP_GAIT: no walking gait in the log (give --step-frequency)");
+    throw InputError(o.log_path + ": channel ZIMP_GAIT: no walking gait in the log (give --step-frequency)");
   }
   const std::vector<Sample>& use = truth.size() * 2 >= imu.size() ? truth : imu;
   out.source = &use == &truth ? "sim_truth" : "imu";
@@ -79,7 +79,7 @@ LogSpectrum log_spectrum(const LogSpectrumOptions& o) {
     ay.push_back(s.acc.y());
   }
   if (ax.size() < 16 || t1 <= t0) {
-    throw cli::InputError(o.log_path + ": too few samples after " + std::to_string(out.start_s) + " s for a spectrum");
+    throw InputError(o.log_path + ": too few samples after " + std::to_string(out.start_s) + " s for a spectrum");
   }
   out.samples = ax.size();
   out.sample_rate_hz = static_cast<double>(ax.size() - 1) / (static_cast<double>(t1 - t0) * 1e-6);

@@ -5,8 +5,9 @@
 #include <cstdlib>
 #include <sstream>
 
-#include "zimp/cli/figures.hpp"
-#include "zimp/cli/verb.hpp"
+#include "zimp/common/figures.hpp"
+#include "zimp/common/error.hpp"
+#include "zimp/common/files.hpp"
 
 namespace zimp::checks {
 namespace {
@@ -35,13 +36,6 @@ std::string fmt(double v) {
   return s.str();
 }
 
-void run_gnuplot(const std::string& script_path, const std::string& script) {
-  cli::write_text_file(script_path, script);
-  const std::string cmd = "gnuplot '" + script_path + "' 2>'" + script_path + ".log'";
-  if (std::system(cmd.c_str()) != 0) throw cli::InputError(script_path + ": gnuplot failed or is missing (see " + script_path + ".log)");
-  std::remove((script_path + ".log").c_str());
-}
-
 std::string gp_header(const std::string& png, const std::string& title, const std::string& xl, const std::string& yl) {
   return "set terminal pngcairo size 1000,500 enhanced font 'Sans,11'\nset output '" + png +
          "'\nset datafile separator ','\nset grid\nset key top right\nset title '" + title + "'\nset xlabel '" + xl +
@@ -59,15 +53,15 @@ std::vector<TickSample> thinned(const std::vector<TickSample>& ticks) {
 }
 
 void line_figure(const std::string& dir, const std::string& stem, const std::string& title, const std::string& y_label,
-                 const std::vector<cli::Series>& series, const std::vector<double>& markers, const std::string& caption,
+                 const std::vector<Series>& series, const std::vector<double>& markers, const std::string& caption,
                  Figures& figures) {
-  cli::LinePlot p;
+  LinePlot p;
   p.title = title;
   p.x_label = "time (s)";
   p.y_label = y_label;
   p.series = series;
   p.vertical_markers = markers;
-  cli::write_line_plot(p, dir + "/" + stem);
+  write_line_plot(p, dir + "/" + stem);
   figures.push_back({stem + ".png", caption});
 }
 
@@ -84,12 +78,13 @@ void zmp_path_figure(const SessionSeries& s, const std::vector<TickSample>& tick
   for (const TickSample& t : ticks) {
     if (t.zmp.allFinite()) path << t.zmp.x() << "," << t.zmp.y() << "\n";
   }
-  cli::write_text_file(dir + "/zmp_polygons.csv", polys.str());
-  cli::write_text_file(dir + "/zmp_path.csv", path.str());
+  write_text_file(dir + "/zmp_polygons.csv", polys.str());
+  write_text_file(dir + "/zmp_path.csv", path.str());
   std::string gp = gp_header(dir + "/zmp_path.png", "ZMP path inside the support polygons", "world x (m)", "world y (m)");
   gp += "set size ratio -1\nset offsets graph 0.05, graph 0.05, graph 0.05, graph 0.05\nplot '" + dir + "/zmp_polygons.csv' using 1:2 with lines lc rgb '#b0b0b0' title 'support polygons', '" +
         dir + "/zmp_path.csv' using 1:2 with lines lw 2 lc rgb '#c03030' title 'ZMP'\n";
-  run_gnuplot(dir + "/zmp_path.gp", gp);
+  write_text_file(dir + "/zmp_path.gp", gp);
+  run_gnuplot(dir + "/zmp_path.gp", dir + "/zmp_path.png");
   figures.push_back({"zmp_path.png", "The recomputed ZMP (red) and the support polygons of the stance feet (grey, every 0.1 s and at each contact change)."});
 }
 
@@ -106,12 +101,13 @@ void histogram_figure(const std::vector<TickSample>& ticks, double threshold, co
   std::vector<double> centers(bins), counts(bins, 0.0);
   for (int b = 0; b < bins; ++b) centers[static_cast<std::size_t>(b)] = lo + (b + 0.5) * width;
   for (double v : m) counts[static_cast<std::size_t>(std::clamp(static_cast<int>((v - lo) / width), 0, bins - 1))] += 100.0 / static_cast<double>(m.size());
-  cli::write_text_file(dir + "/margin_hist.csv", cli::to_csv({"margin_m", "percent_of_ticks"}, {centers, counts}));
+  write_text_file(dir + "/margin_hist.csv", to_csv({"margin_m", "percent_of_ticks"}, {centers, counts}));
   std::string gp = gp_header(dir + "/margin_hist.png", "Margin distribution", "margin (m)", "% of ticks");
   gp += "set style fill solid 0.6\nset arrow from " + std::to_string(threshold) + ", graph 0 to " + std::to_string(threshold) +
         ", graph 1 nohead dt 2 lw 2 lc rgb 'red'\nplot '" + dir + "/margin_hist.csv' every ::1 using 1:2:(" + std::to_string(width) +
         ") with boxes lc rgb '#3060c0' title 'margin'\n";
-  run_gnuplot(dir + "/margin_hist.gp", gp);
+  write_text_file(dir + "/margin_hist.gp", gp);
+  run_gnuplot(dir + "/margin_hist.gp", dir + "/margin_hist.png");
   figures.push_back({"margin_hist.png", "Distribution of the margin over the state ticks with support; red dashed: the violation threshold."});
 }
 
@@ -160,11 +156,11 @@ std::string page(const LogCheckResult& r, const std::string& log_path, const Fig
 }  // namespace
 
 std::string write_report(const LogCheckResult& r, const std::string& log_path, const std::string& dir) {
-  cli::make_directories(dir);
+  make_directories(dir);
   const std::vector<TickSample> ticks = thinned(r.series.ticks);
   Figures figures;
-  cli::Series margin{"margin", {}, {}}, pitch{"pitch", {}, {}}, roll{"roll", {}, {}}, effort{"horizontal effort sum |f_xy|", {}, {}};
-  std::array<cli::Series, kNumLegs> fz;
+  Series margin{"margin", {}, {}}, pitch{"pitch", {}, {}}, roll{"roll", {}, {}}, effort{"horizontal effort sum |f_xy|", {}, {}};
+  std::array<Series, kNumLegs> fz;
   for (std::size_t leg = 0; leg < kNumLegs; ++leg) fz[leg].title = std::string(kLegNames[leg]) + " f_z";
   bool have_grf = false;
   for (const TickSample& t : ticks) {
@@ -190,14 +186,14 @@ std::string write_report(const LogCheckResult& r, const std::string& log_path, c
   }
   if (!ticks.empty()) {
     const double thr = r.thresholds.violation_margin_m;
-    const cli::Series threshold{"threshold " + fmt(thr) + " m", {ticks.front().t, ticks.back().t}, {thr, thr}};
+    const Series threshold{"threshold " + fmt(thr) + " m", {ticks.front().t, ticks.back().t}, {thr, thr}};
     line_figure(dir, "margin", "ZMP margin (dashed: disturbance events)", "margin (m)", {margin, threshold}, events,
                 "Signed ZMP margin at every state tick (thinned to at most 4000 points); below the threshold is a violation; gaps are ticks without support.",
                 figures);
     zmp_path_figure(r.series, ticks, dir, figures);
     line_figure(dir, "attitude", "Base pitch and roll", "angle (deg)", {pitch, roll}, events, "Base pitch and roll (Z-Y-X).", figures);
     if (have_grf) {
-      std::vector<cli::Series> grf(fz.begin(), fz.end());
+      std::vector<Series> grf(fz.begin(), fz.end());
       grf.push_back(effort);
       line_figure(dir, "grf", "Commanded ground reaction forces (plan node 0)", "force (N)", grf, events,
                   "The MPC's commanded forces (ZIMP_PLAN node 0, held between plans): normal force per foot and the horizontal effort.",
@@ -206,7 +202,7 @@ std::string write_report(const LogCheckResult& r, const std::string& log_path, c
     histogram_figure(r.series.ticks, thr, dir, figures);
   }
   const std::string index = dir + "/index.html";
-  cli::write_text_file(index, page(r, log_path, figures));
+  write_text_file(index, page(r, log_path, figures));
   return index;
 }
 

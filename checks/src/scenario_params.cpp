@@ -2,7 +2,7 @@
 
 #include <filesystem>
 
-#include "zimp/cli/verb.hpp"
+#include "zimp/common/files.hpp"
 #include "zimp/core/config.hpp"
 
 namespace zimp::checks {
@@ -35,26 +35,26 @@ double scenario_payload_kg(const std::string& yaml_text, const std::string& sour
   return r.non_negative("payload");
 }
 
-SessionParams resolve_session_params(const std::vector<ConfigText>& session_configs, const std::string& scenario_name,
+SessionParams resolve_session_params(const std::vector<ConfigFile>& session_configs, const std::string& scenario_name,
                                      const std::optional<std::string>& scenario_path, const std::string& config_dir) {
   SessionParams p;
-  const ConfigText* robot = nullptr;
-  const ConfigText* arm = nullptr;
-  const ConfigText* scenario = nullptr;
-  for (const ConfigText& c : session_configs) {
+  const ConfigFile* robot = nullptr;
+  const ConfigFile* arm = nullptr;
+  const ConfigFile* scenario = nullptr;
+  for (const ConfigFile& c : session_configs) {
     if (!robot && has_key(c.text, "robot", "trunk")) robot = &c;
     if (!arm && has_key(c.text, "arm", "mount")) arm = &c;
     const bool named = !scenario_name.empty() && (c.name == scenario_name || stem(c.name) == stem(scenario_name));
     if (!scenario && (named || has_key(c.text, "checks") || has_key(c.text, "scenario", "payload"))) scenario = &c;
   }
   p.robot = robot ? parse_robot_config(robot->text, "ZIMP_SESSION: configs[" + robot->name + "]")
-                  : parse_robot_config(cli::read_text_file(config_dir + "/aliengo.yaml"), config_dir + "/aliengo.yaml");
+                  : load_robot_config(config_dir + "/aliengo.yaml");
   p.arm = arm ? parse_arm_config(arm->text, "ZIMP_SESSION: configs[" + arm->name + "]")
-              : parse_arm_config(cli::read_text_file(config_dir + "/arm.yaml"), config_dir + "/arm.yaml");
+              : load_arm_config(config_dir + "/arm.yaml");
 
   std::string text, source;
   if (scenario_path) {
-    text = cli::read_text_file(*scenario_path);
+    text = read_text_file(*scenario_path);
     source = *scenario_path;
   } else if (scenario) {
     text = scenario->text;

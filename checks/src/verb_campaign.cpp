@@ -9,6 +9,9 @@
 #include "verbs_internal.hpp"
 #include "zimp/checks/campaign.hpp"
 #include "zimp/checks/campaign_slurm.hpp"
+#include "zimp/common/error.hpp"
+#include "zimp/common/files.hpp"
+#include "zimp/common/json.hpp"
 
 namespace zimp::checks {
 namespace {
@@ -37,7 +40,7 @@ int submit_to_slurm(const CampaignFile& campaign, const std::vector<CampaignRun>
   const SlurmSubmission s = submit_campaign_array(campaign, runs, so);
   const std::string collect = "zimp campaign collect " + out + " --wait";
   if (o.json) {
-    cli::print_json({{"backend", "slurm"},
+    print_json({{"backend", "slurm"},
                      {"job_id", s.job_id.empty() ? nlohmann::json(nullptr) : nlohmann::json(s.job_id)},
                      {"array", s.array},
                      {"submitted", s.indices.size()},
@@ -54,11 +57,11 @@ int submit_to_slurm(const CampaignFile& campaign, const std::vector<CampaignRun>
               << s.array << "), " << s.finished << " already done, " << s.queued << " still queued\n"
               << "task output: " << so.out_dir << "/slurm/" << s.job_id << "_INDEX.out\ncollect: " << collect << "\n";
   }
-  return cli::kExitOk;
+  return kExitOk;
 }
 
 int run_campaign_verb(const CampaignVerbOptions& o) {
-  if (o.file.empty()) throw cli::InputError("zimp campaign: a campaign FILE is required (or `zimp campaign collect DIR`)");
+  if (o.file.empty()) throw InputError("zimp campaign: a campaign FILE is required (or `zimp campaign collect DIR`)");
   const CampaignFile campaign = load_campaign(o.file);
   const std::vector<CampaignRun> runs = expand_campaign(campaign);
   const std::string out = o.out_dir.empty() ? "out/campaigns/" + campaign.name : o.out_dir;
@@ -66,11 +69,11 @@ int run_campaign_verb(const CampaignVerbOptions& o) {
     nlohmann::json ids = nlohmann::json::array();
     for (const CampaignRun& r : runs) ids.push_back(r.id);
     if (o.json) {
-      cli::print_json({{"campaign", campaign.name}, {"out", out}, {"runs", ids}});
+      print_json({{"campaign", campaign.name}, {"out", out}, {"runs", ids}});
     } else {
       for (const CampaignRun& r : runs) std::cout << r.id << "\n";
     }
-    return cli::kExitOk;
+    return kExitOk;
   }
   write_campaign_record(out, o.file, o.session_command);
   if (o.backend == "slurm") return submit_to_slurm(campaign, runs, out, o);
@@ -105,18 +108,18 @@ int report_campaign(const CampaignFile& campaign, const std::vector<RunOutcome>&
   doc["failures"] = failures;
   doc["missing"] = missing;
   if (json) {
-    cli::print_json(doc);
+    print_json(doc);
   } else {
-    std::cout << cli::read_text_file(out + "/aggregate.md");
+    std::cout << read_text_file(out + "/aggregate.md");
     for (const auto& f : failures) std::cout << "failed: " << f["run"].get<std::string>() << ": " << f["error"].get<std::string>() << "\n";
     for (const auto& f : missing) std::cout << "missing: " << f["run"].get<std::string>() << ": " << f["error"].get<std::string>() << "\n";
     std::cout << "tables: " << out << "/aggregate.{md,csv,json}" << (doc.contains("violin") ? ", figure: " + out + "/violin.png" : "")
               << "\n";
   }
-  return failures.empty() && missing.empty() ? cli::kExitOk : cli::kExitCheckFailed;
+  return failures.empty() && missing.empty() ? kExitOk : kExitFailed;
 }
 
-void register_campaign(CLI::App& app, cli::VerbResult& result) {
+void register_campaign(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<CampaignVerbOptions>();
   CLI::App* sub = app.add_subcommand("campaign", "run a grid of scenarios as sessions in parallel, check each, aggregate (resumable)");
   sub->add_option("file", o->file, "campaign YAML (datasets/campaigns/)");
@@ -132,10 +135,10 @@ void register_campaign(CLI::App& app, cli::VerbResult& result) {
   sub->add_flag("--recheck", o->recheck, "check the kept session logs again (sessions with a log are not re-run)");
   sub->add_flag("--list", o->list, "print the run ids of the grid and stop");
   sub->add_flag("--json", o->json, "print one JSON document (the aggregate; with slurm, the submission)");
-  register_campaign_slurm(*sub, result);
-  sub->callback([o, sub, &result] {
+  register_campaign_slurm(*sub, exit_code);
+  sub->callback([o, sub, &exit_code] {
     if (!sub->get_subcommands().empty()) return;  // `campaign task` / `campaign collect` ran
-    result.code = run_campaign_verb(*o);
+    exit_code = run_campaign_verb(*o);
   });
 }
 

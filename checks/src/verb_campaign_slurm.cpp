@@ -9,6 +9,7 @@
 #include "verbs_internal.hpp"
 #include "zimp/checks/campaign.hpp"
 #include "zimp/checks/campaign_slurm.hpp"
+#include "zimp/common/error.hpp"
 
 namespace zimp::checks {
 namespace {
@@ -29,7 +30,7 @@ int run_task(const TaskOptions& o) {
   const CampaignRecord record = read_campaign_record(o.out_dir);
   const std::vector<CampaignRun> runs = expand_campaign(record.campaign);
   if (o.index < 0 || static_cast<std::size_t>(o.index) >= runs.size()) {
-    throw cli::InputError(o.out_dir + "/campaign.yaml: --index " + std::to_string(o.index) + " is outside the grid of " +
+    throw InputError(o.out_dir + "/campaign.yaml: --index " + std::to_string(o.index) + " is outside the grid of " +
                           std::to_string(runs.size()) + " runs");
   }
   CampaignOptions co;
@@ -39,11 +40,11 @@ int run_task(const TaskOptions& o) {
   const RunOutcome r = run_campaign_session(record.campaign, runs[static_cast<std::size_t>(o.index)], co);
   if (!r.checked) {
     std::cerr << "zimp campaign task: " << r.run.id << ": " << r.error << "\n";
-    return cli::kExitCheckFailed;
+    return kExitFailed;
   }
   std::cout << r.run.id << ": " << (r.reused ? "already checked" : "checked") << ", " << (r.verdict.value("pass", false) ? "pass" : "fail")
             << "\n";
-  return cli::kExitOk;
+  return kExitOk;
 }
 
 // A progress line on stderr when a poll changes the picture: results in OUT against the queue.
@@ -81,12 +82,12 @@ int run_collect(const CollectOptions& o) {
 
 }  // namespace
 
-void register_campaign_slurm(CLI::App& campaign, cli::VerbResult& result) {
+void register_campaign_slurm(CLI::App& campaign, int& exit_code) {
   auto t = std::make_shared<TaskOptions>();
   CLI::App* task = campaign.add_subcommand("task", "run, log and check one session of a campaign folder (what a Slurm array task runs)");
   task->add_option("dir", t->out_dir, "the campaign's output folder (written by `zimp campaign FILE --out DIR`)")->required();
   task->add_option("--index", t->index, "the run's index in the grid ($SLURM_ARRAY_TASK_ID)")->required();
-  task->callback([t, &result] { result.code = run_task(*t); });
+  task->callback([t, &exit_code] { exit_code = run_task(*t); });
 
   auto c = std::make_shared<CollectOptions>();
   CLI::App* collect = campaign.add_subcommand("collect", "aggregate a campaign folder's results; exit 1 naming missing or failed sessions");
@@ -94,7 +95,7 @@ void register_campaign_slurm(CLI::App& campaign, cli::VerbResult& result) {
   collect->add_flag("--wait", c->wait, "first wait (squeue) until no task of its Slurm job arrays is queued or running");
   collect->add_option("--poll", c->poll_s, "seconds between squeue polls with --wait (default 10)")->check(CLI::PositiveNumber);
   collect->add_flag("--json", c->json, "print one JSON document (the aggregate)");
-  collect->callback([c, &result] { result.code = run_collect(*c); });
+  collect->callback([c, &exit_code] { exit_code = run_collect(*c); });
 }
 
 }  // namespace zimp::checks

@@ -5,6 +5,9 @@
 
 #include "verbs_internal.hpp"
 #include "zimp/checks/catalog.hpp"
+#include "zimp/common/error.hpp"
+#include "zimp/common/files.hpp"
+#include "zimp/common/json.hpp"
 
 namespace zimp::checks {
 namespace {
@@ -52,12 +55,12 @@ int run_catalog(const CatalogVerbOptions& o) {
   CatalogOptions co;
   co.dir = o.dir;
   co.db_path = o.db;
-  co.config_dir = cli::default_config_dir();
+  co.config_dir = default_config_dir();
   co.check = !o.no_check;
   const CatalogUpdate u = update_catalog(co);
   const nlohmann::ordered_json rows = query_catalog(u.db_path, o.query.empty() ? kDefaultQuery : o.query);
   if (o.json) {
-    cli::print_json({{"db", u.db_path},
+    print_json({{"db", u.db_path},
                      {"logs", u.logs},
                      {"indexed", u.indexed},
                      {"unchanged", u.unchanged},
@@ -68,12 +71,12 @@ int run_catalog(const CatalogVerbOptions& o) {
               << u.unreadable << " unreadable)\n";
     print_rows(rows);
   }
-  return cli::kExitOk;
+  return kExitOk;
 }
 
 }  // namespace
 
-void register_catalog(CLI::App& app, cli::VerbResult& result) {
+void register_catalog(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<CatalogVerbOptions>();
   CLI::App* sub = app.add_subcommand("catalog", "SQLite index of the session logs under a folder: what each was and its verdict");
   sub->add_option("dir", o->dir, "folder of session logs (searched recursively)")->required();
@@ -81,7 +84,7 @@ void register_catalog(CLI::App& app, cli::VerbResult& result) {
   sub->add_flag("--no-check", o->no_check, "do not check logs that have no verdict.json beside them");
   sub->add_option("--query", o->query, "SQL over the `sessions` table (default: a listing)");
   sub->add_flag("--json", o->json, "print one JSON document");
-  sub->callback([o, &result] { result.code = run_catalog(*o); });
+  sub->callback([o, &exit_code] { exit_code = run_catalog(*o); });
 }
 
 }  // namespace zimp::checks

@@ -7,7 +7,10 @@
 
 #include "verbs_internal.hpp"
 #include "zimp/checks/log_spectrum.hpp"
-#include "zimp/cli/figures.hpp"
+#include "zimp/common/figures.hpp"
+#include "zimp/common/error.hpp"
+#include "zimp/common/files.hpp"
+#include "zimp/common/json.hpp"
 
 namespace zimp::checks {
 namespace {
@@ -27,8 +30,8 @@ nlohmann::json axis_json(const AxisSpectrum& a) {
   return {{"dominant_hz", a.dominant_hz}, {"rms_m_s2", a.rms}, {"harmonics", h}};
 }
 
-cli::Series clipped(const std::string& title, const Spectrum& s, double fmax) {
-  cli::Series out{title, {}, {}};
+Series clipped(const std::string& title, const Spectrum& s, double fmax) {
+  Series out{title, {}, {}};
   for (std::size_t i = 0; i < s.frequency_hz.size() && s.frequency_hz[i] <= fmax; ++i) {
     out.x.push_back(s.frequency_hz[i]);
     out.y.push_back(s.magnitude[i]);
@@ -53,8 +56,8 @@ int run_fft(const FftOptions& o) {
                         {"x", axis_json(s.x)},
                         {"y", axis_json(s.y)}};
   if (!o.out_dir.empty()) {
-    cli::make_directories(o.out_dir);
-    cli::LinePlot plot;
+    make_directories(o.out_dir);
+    LinePlot plot;
     std::string gait = s.gait, source = s.source;  // gnuplot's enhanced text reads '_' as a subscript
     std::replace(gait.begin(), gait.end(), '_', ' ');
     std::replace(source.begin(), source.end(), '_', ' ');
@@ -69,8 +72,8 @@ int run_fft(const FftOptions& o) {
     doc["figure"] = o.out_dir + "/fft.png";
   }
   if (o.json) {
-    cli::print_json(doc);
-    return cli::kExitOk;
+    print_json(doc);
+    return kExitOk;
   }
   std::cout << std::setprecision(4) << "horizontal base acceleration from " << s.source << ", " << s.samples << " samples at "
             << s.sample_rate_hz << " Hz from " << s.start_s << " s; gait " << s.gait << " at " << s.step_frequency_hz << " Hz\n";
@@ -80,12 +83,12 @@ int run_fft(const FftOptions& o) {
     std::cout << "\n";
   }
   if (!o.out_dir.empty()) std::cout << "figure: " << o.out_dir << "/fft.png\n";
-  return cli::kExitOk;
+  return kExitOk;
 }
 
 }  // namespace
 
-void register_analyze_fft(CLI::App& analyze, cli::VerbResult& result) {
+void register_analyze_fft(CLI::App& analyze, int& exit_code) {
   auto o = std::make_shared<FftOptions>();
   CLI::App* sub = analyze.add_subcommand("fft", "spectra of the horizontal base acceleration in a log, gait harmonics marked");
   sub->add_option("log", o->log, "session log (.lcmlog)")->required();
@@ -96,7 +99,7 @@ void register_analyze_fft(CLI::App& analyze, cli::VerbResult& result) {
   sub->add_option("--max-frequency", o->max_frequency, "upper end of the figure, Hz")->check(CLI::PositiveNumber);
   sub->add_option("--out", o->out_dir, "write fft.png, fft.csv and fft.gp into this folder");
   sub->add_flag("--json", o->json, "print one JSON document");
-  sub->callback([o, &result] { result.code = run_fft(*o); });
+  sub->callback([o, &exit_code] { exit_code = run_fft(*o); });
 }
 
 }  // namespace zimp::checks

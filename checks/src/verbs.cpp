@@ -4,12 +4,12 @@
 
 namespace zimp::checks {
 
-void register_verbs(CLI::App& app, cli::VerbResult& result) {
-  register_check(app, result);
-  register_campaign(app, result);
-  register_catalog(app, result);
+void register_verbs(CLI::App& app, int& exit_code) {
+  register_check(app, exit_code);
+  register_campaign(app, exit_code);
+  register_catalog(app, exit_code);
 }
 
-void register_analyze_verbs(CLI::App& analyze, cli::VerbResult& result) { register_analyze_fft(analyze, result); }
+void register_analyze_verbs(CLI::App& analyze, int& exit_code) { register_analyze_fft(analyze, exit_code); }
 
 }  // namespace zimp::checks

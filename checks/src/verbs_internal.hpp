@@ -4,14 +4,13 @@
 #include <vector>
 
 #include "zimp/checks/campaign.hpp"
-#include "zimp/cli/verb.hpp"
 
 namespace zimp::checks {
-void register_check(CLI::App& app, cli::VerbResult& result);
-void register_campaign(CLI::App& app, cli::VerbResult& result);
-void register_campaign_slurm(CLI::App& campaign, cli::VerbResult& result);  // `campaign task`, `campaign collect`
-void register_catalog(CLI::App& app, cli::VerbResult& result);
-void register_analyze_fft(CLI::App& analyze, cli::VerbResult& result);
+void register_check(CLI::App& app, int& exit_code);
+void register_campaign(CLI::App& app, int& exit_code);
+void register_campaign_slurm(CLI::App& campaign, int& exit_code);  // `campaign task`, `campaign collect`
+void register_catalog(CLI::App& app, int& exit_code);
+void register_analyze_fft(CLI::App& analyze, int& exit_code);
 
 // The running zimp binary (what sessions and Slurm tasks run).
 std::string self_path();

@@ -6,10 +6,13 @@
 #include <nlohmann/json.hpp>
 
 #include "analyze_verbs.hpp"
-#include "zimp/cli/configs.hpp"
-#include "zimp/cli/figures.hpp"
+#include "zimp/common/config_files.hpp"
+#include "zimp/common/figures.hpp"
 #include "zimp/core/arm_analysis.hpp"
 #include "zimp/core/config.hpp"
+#include "zimp/common/error.hpp"
+#include "zimp/common/files.hpp"
+#include "zimp/common/json.hpp"
 
 namespace zimp::cli {
 namespace {
@@ -205,7 +208,7 @@ int run_modes(const ModesOptions& opt) {
                 << to_string(a.modes[i].direction) << (static_cast<int>(i) == a.dominant_mode ? "  <- dominant along x" : "") << "\n";
     }
   }
-  return configured == a.regime ? kExitOk : kExitCheckFailed;
+  return configured == a.regime ? kExitOk : kExitFailed;
 }
 
 // ---- advise --------------------------------------------------------------------------------
@@ -274,7 +277,7 @@ int run_advise(const AdviseOptions& opt) {
 
 }  // namespace
 
-void register_analyze_bode(CLI::App& analyze, VerbResult& result) {
+void register_analyze_bode(CLI::App& analyze, int& exit_code) {
   auto opt = std::make_shared<BodeOptions>();
   CLI::App* sub = analyze.add_subcommand("bode", "Bode magnitude and phase of G(s), paper eq. 10, over 0.1-100 Hz");
   add_arm_options(sub, opt->arm);
@@ -287,20 +290,20 @@ void register_analyze_bode(CLI::App& analyze, VerbResult& result) {
   sub->add_option("--step-frequency", opt->step_frequency_hz, "gait step frequency, Hz: marks its first four harmonics");
   sub->add_option("--out", opt->out_dir, "write bode.png (gnuplot) and bode.csv here");
   sub->add_flag("--json", opt->json, "print one JSON document");
-  sub->callback([opt, &result] { result.code = run_bode(*opt); });
+  sub->callback([opt, &exit_code] { exit_code = run_bode(*opt); });
 }
 
-void register_analyze_modes(CLI::App& analyze, VerbResult& result) {
+void register_analyze_modes(CLI::App& analyze, int& exit_code) {
   auto opt = std::make_shared<ModesOptions>();
   CLI::App* sub = analyze.add_subcommand("modes", "Modal analysis of the loaded arm at its nominal configuration; exit 1 if the "
                                                   "configured regime disagrees with the damping ratio");
   add_arm_options(sub, opt->arm);
   sub->add_option("--regime", opt->arm.regime, "ud, cd or od (which dampers of the arm config)")->capture_default_str();
   sub->add_flag("--json", opt->json, "print one JSON document");
-  sub->callback([opt, &result] { result.code = run_modes(*opt); });
+  sub->callback([opt, &exit_code] { exit_code = run_modes(*opt); });
 }
 
-void register_analyze_advise(CLI::App& analyze, VerbResult& result) {
+void register_analyze_advise(CLI::App& analyze, int& exit_code) {
   auto opt = std::make_shared<AdviseOptions>();
   CLI::App* sub = analyze.add_subcommand("advise", "Joint damping that makes the loaded arm critically damped, and how far its modes "
                                                    "sit from the gait's harmonics");
@@ -308,16 +311,16 @@ void register_analyze_advise(CLI::App& analyze, VerbResult& result) {
   sub->add_option("--step-frequency", opt->step_frequency_hz, "gait step frequency, Hz");
   sub->add_option("--harmonics", opt->harmonics, "how many harmonics to compare")->capture_default_str();
   sub->add_flag("--json", opt->json, "print one JSON document");
-  sub->callback([opt, &result] { result.code = run_advise(*opt); });
+  sub->callback([opt, &exit_code] { exit_code = run_advise(*opt); });
 }
 
-CLI::App* register_analyze_verbs(CLI::App& app, VerbResult& result) {
+CLI::App* register_analyze_verbs(CLI::App& app, int& exit_code) {
   CLI::App* analyze = app.add_subcommand("analyze", "Stability analysis: zmp, bode, modes, advise");
   analyze->require_subcommand(1);
-  register_analyze_zmp(*analyze, result);
-  register_analyze_bode(*analyze, result);
-  register_analyze_modes(*analyze, result);
-  register_analyze_advise(*analyze, result);
+  register_analyze_zmp(*analyze, exit_code);
+  register_analyze_bode(*analyze, exit_code);
+  register_analyze_modes(*analyze, exit_code);
+  register_analyze_advise(*analyze, exit_code);
   return analyze;
 }
 

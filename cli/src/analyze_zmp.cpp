@@ -4,9 +4,11 @@
 #include <nlohmann/json.hpp>
 
 #include "analyze_verbs.hpp"
-#include "zimp/cli/json_fields.hpp"
+#include "zimp/common/json.hpp"
 #include "zimp/core/support_polygon.hpp"
 #include "zimp/core/zmp.hpp"
+#include "zimp/common/error.hpp"
+#include "zimp/common/files.hpp"
 
 namespace zimp::cli {
 namespace {
@@ -73,14 +75,14 @@ int run_zmp(const ZmpOptions& opt) {
 
 }  // namespace
 
-void register_analyze_zmp(CLI::App& analyze, VerbResult& result) {
+void register_analyze_zmp(CLI::App& analyze, int& exit_code) {
   auto opt = std::make_shared<ZmpOptions>();
   CLI::App* sub = analyze.add_subcommand("zmp", "ZMP and signed support-polygon margin of one state (JSON)");
   sub->add_option("--state", opt->state_path,
                   "JSON: mass, com, com_acc, feet (FR, FL, RR, RL), contact, optional f_ext and p_ext (world frame)")
       ->required();
   sub->add_flag("--json", opt->json, "print one JSON document");
-  sub->callback([opt, &result] { result.code = run_zmp(*opt); });
+  sub->callback([opt, &exit_code] { exit_code = run_zmp(*opt); });
 }
 
 }  // namespace zimp::cli

@@ -1,13 +1,14 @@
 // zimp VERB ...: the offline tool. A dispatcher only; each verb lives with the part that owns it.
+// cli/ is the top of the tree: it links every part's verbs and nothing links it.
 #include <CLI/CLI.hpp>
 #include <iostream>
 
 #include "zimp/cli/analyze.hpp"
-#include "zimp/cli/verb.hpp"
-#include "zimp/core/config.hpp"
+#include "zimp/common/build_id.hpp"
+#include "zimp/common/error.hpp"
 
-// Each part that owns verbs exposes `register_verbs(CLI::App&, VerbResult&)` (and, for
-// `analyze` sub-verbs, `register_analyze_verbs(CLI::App& analyze, VerbResult&)`) in
+// Each part that owns verbs exposes `register_verbs(CLI::App&, int& exit_code)` (and, for
+// `analyze` sub-verbs, `register_analyze_verbs(CLI::App& analyze, int& exit_code)`) in
 // zimp/<part>/verbs.hpp. Parts still being built are picked up as soon as their header exists.
 #if __has_include("zimp/recorder/verbs.hpp")
 #include "zimp/recorder/verbs.hpp"
@@ -31,29 +32,29 @@
 #endif
 
 int main(int argc, char** argv) {
-  using namespace zimp::cli;
+  using namespace zimp;
   CLI::App app{"zimp: record, replay, check and analyse Aliengo + passive-arm sessions"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", std::string(ZIMP_VERSION));
-  VerbResult result;
-  CLI::App* analyze = register_analyze_verbs(app, result);
+  app.set_version_flag("--version", std::string(project_version()));
+  int exit_code = kExitOk;  // what the verb that ran returns
+  CLI::App* analyze = cli::register_analyze_verbs(app, exit_code);
   (void)analyze;
 #ifdef ZIMP_HAS_RECORDER_VERBS
-  zimp::recorder::register_verbs(app, result);
+  recorder::register_verbs(app, exit_code);
 #endif
 #ifdef ZIMP_HAS_SIM_VERBS
-  zimp::sim::register_verbs(app, result);
-  zimp::sim::register_analyze_verbs(*analyze, result);
+  sim::register_verbs(app, exit_code);
+  sim::register_analyze_verbs(*analyze, exit_code);
 #endif
 #ifdef ZIMP_HAS_CHECKS_VERBS
-  zimp::checks::register_verbs(app, result);
-  zimp::checks::register_analyze_verbs(*analyze, result);
+  checks::register_verbs(app, exit_code);
+  checks::register_analyze_verbs(*analyze, exit_code);
 #endif
 #ifdef ZIMP_HAS_REPLAY_VERBS
-  zimp::replay::register_verbs(app, result);
+  replay::register_verbs(app, exit_code);
 #endif
 #ifdef ZIMP_HAS_DEPLOY_VERBS
-  zimp::deploy::register_verbs(app, result);
+  deploy::register_verbs(app, exit_code);
 #endif
 
   try {
@@ -73,15 +74,8 @@ int main(int argc, char** argv) {
       std::cerr << "zimp: " << e.what() << " (see --help)\n";
     }
     return kExitBadInput;
-  } catch (const InputError& e) {
-    std::cerr << "zimp: " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const zimp::ConfigError& e) {
-    std::cerr << "zimp: " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const std::exception& e) {
-    std::cerr << "zimp: internal error: " << e.what() << "\n";
-    return 3;
+  } catch (...) {
+    return report_error("zimp", std::current_exception());
   }
-  return result.code;
+  return exit_code;
 }

@@ -13,7 +13,8 @@
 
 #include "zimp/channels.hpp"
 #include "zimp/checked_subscription.hpp"
-#include "zimp/cli/verb.hpp"
+#include "zimp/common/error.hpp"
+#include "zimp/common/lcm_url.hpp"
 #include "zimp/controller/ipopt_solver.hpp"
 #include "zimp/controller/messages.hpp"
 #include "zimp/controller/node_config.hpp"
@@ -109,33 +110,27 @@ int main(int argc, char** argv) {
       "zimp-controller: crawl gaits and the nominal SRBD MPC with the ZMP constraint. Answers every ALIENGO_STATE "
       "with one ALIENGO_COMMAND; publishes ZIMP_PLAN at each MPC update, ZIMP_GAIT on contact changes and "
       "ZIMP_EVENT on safe-mode entry. See controller/README.md."};
-  std::string config_path, robot_path, gait_path, url;
+  std::string config_path, robot_path, gait_path, url = zimp::default_lcm_url();
   app.add_option("--config", config_path, "controller YAML (datasets/configs/controller.yaml)")->required();
   app.add_option("--robot", robot_path, "robot YAML, instead of the one the config names");
   app.add_option("--gait", gait_path, "gait YAML, instead of the one the config names");
-  app.add_option("--lcm-url", url, "LCM provider URL (default: LCM's own default)");
+  app.add_option("--lcm-url", url, "LCM provider URL")->capture_default_str();
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);  // --help
     std::cerr << "zimp-controller: " << e.what() << "\n";
-    return zimp::cli::kExitBadInput;
+    return zimp::kExitBadInput;
   }
-  try {
+  return zimp::run_reporting_errors("zimp-controller", [&] {
     zimp::controller::ControllerParams params = zimp::controller::load_controller_params(config_path, robot_path, gait_path);
     lcm::LCM lcm(url);
-    if (!lcm.good()) {
-      std::cerr << "zimp-controller: --lcm-url '" << url << "': cannot open LCM\n";
-      return zimp::cli::kExitBadInput;
-    }
+    if (!lcm.good()) throw zimp::InputError("--lcm-url '" + url + "': cannot open LCM");
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
     ControllerNode node(lcm, std::move(params));
     node.subscribe();
     while (g_stop == 0) lcm.handleTimeout(100);
-    return zimp::cli::kExitOk;
-  } catch (const zimp::cli::InputError& e) {
-    std::cerr << e.what() << "\n";
-    return zimp::cli::kExitBadInput;
-  }
+    return zimp::kExitOk;
+  });
 }

@@ -2,26 +2,21 @@
 
 #include <filesystem>
 
-#include "zimp/cli/configs.hpp"
-#include "zimp/cli/verb.hpp"
-#include "zimp/core/config.hpp"
+#include "zimp/common/config_files.hpp"
+#include "zimp/common/files.hpp"
 
 namespace zimp::controller {
 
 ControllerParams load_controller_params(const std::string& config_path, const std::string& robot_path,
                                         const std::string& gait_path) {
-  const std::string text = cli::read_text_file(config_path);
+  const std::string text = read_text_file(config_path);
   const std::filesystem::path dir = std::filesystem::path(config_path).parent_path();
-  try {
-    const ControllerConfigFiles files = parse_controller_config_files(text, config_path);
-    const std::string robot_file = robot_path.empty() ? (dir / files.robot_config).string() : robot_path;
-    const std::string gait_file = gait_path.empty() ? (dir / files.gait_config).string() : gait_path;
-    const RobotParams robot = cli::load_robot_config(robot_file);
-    const GaitParams gait = cli::load_gait_config(gait_file);
-    return parse_controller_config(text, config_path, robot, gait);
-  } catch (const ConfigError& e) {
-    throw cli::InputError(e.what());
-  }
+  const ControllerConfigFiles files = parse_controller_config_files(text, config_path);
+  const std::string robot_file = robot_path.empty() ? (dir / files.robot_config).string() : robot_path;
+  const std::string gait_file = gait_path.empty() ? (dir / files.gait_config).string() : gait_path;
+  const RobotParams robot = load_robot_config(robot_file);
+  const GaitParams gait = load_gait_config(gait_file);
+  return parse_controller_config(text, config_path, robot, gait);
 }
 
 }  // namespace zimp::controller

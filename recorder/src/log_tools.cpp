@@ -6,7 +6,7 @@
 #include <sstream>
 
 #include "zimp/recorder/log_writer.hpp"
-#include "zimp/recorder/sha256.hpp"
+#include "zimp/common/sha256.hpp"
 #include "zimp/recorder/zimp_message.hpp"
 
 namespace zimp::recorder {

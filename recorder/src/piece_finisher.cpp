@@ -6,7 +6,7 @@
 
 #include "zimp/recorder/byte_stream.hpp"
 #include "zimp/recorder/log_tools.hpp"
-#include "zimp/recorder/sha256.hpp"
+#include "zimp/common/sha256.hpp"
 
 namespace zimp::recorder {
 

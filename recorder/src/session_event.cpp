@@ -1,29 +1,17 @@
 #include "session_event.hpp"
 
-#include <cerrno>
-#include <cstring>
-#include <fstream>
-#include <sstream>
 
-#include "zimp/recorder/sha256.hpp"
-
-#ifndef ZIMP_VERSION
-#define ZIMP_VERSION "unknown"
-#endif
-#ifndef ZIMP_GIT_COMMIT
-#define ZIMP_GIT_COMMIT "unknown"
-#endif
+#include "zimp/common/build_id.hpp"
+#include "zimp/common/config_files.hpp"
+#include "zimp/common/sha256.hpp"
 
 namespace zimp::recorder {
 
 std::vector<ConfigText> read_configs(const std::vector<std::string>& paths) {
   std::vector<ConfigText> out;
   for (const std::string& path : paths) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw RecorderError(path + ": cannot read config (" + std::strerror(errno) + ")");
-    std::ostringstream text;
-    text << in.rdbuf();
-    out.push_back({path, text.str(), sha256_hex(text.str())});
+    const ConfigFile f = read_config_file(path);
+    out.push_back({f.name, f.text, sha256_hex(f.text)});
   }
   return out;
 }
@@ -36,7 +24,7 @@ std::int8_t parse_source(const std::string& name) {
   throw RecorderError("source: '" + name + "' is not one of sim, hardware, replay, unknown");
 }
 
-BuildInfo recorder_build() { return {"zimp record", ZIMP_VERSION, ZIMP_GIT_COMMIT}; }
+BuildInfo recorder_build() { return {"zimp record", project_version(), git_commit()}; }
 
 session_t make_session_event(const RecorderOptions& opt, const std::string& session_id,
                              const std::vector<ConfigText>& configs, int piece, std::int64_t utime) {

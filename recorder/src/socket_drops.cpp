@@ -5,13 +5,15 @@
 #include <set>
 #include <sstream>
 
+#include "zimp/common/lcm_url.hpp"
+
 namespace zimp::recorder {
 
 std::optional<int> udpm_port(const std::string& url) {
   if (url.rfind("udpm://", 0) != 0) return std::nullopt;
   const std::string rest = url.substr(7, url.find('?') == std::string::npos ? std::string::npos : url.find('?') - 7);
   const auto colon = rest.rfind(':');
-  if (colon == std::string::npos) return 7667;  // LCM's default port
+  if (colon == std::string::npos) return kLcmDefaultPort;
   try {
     return std::stoi(rest.substr(colon + 1));
   } catch (const std::exception&) {

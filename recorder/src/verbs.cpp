@@ -6,12 +6,12 @@
 
 namespace zimp::recorder {
 
-void register_verbs(CLI::App& app, zimp::cli::VerbResult& result) {
-  register_record_verb(app, result);
+void register_verbs(CLI::App& app, int& exit_code) {
+  register_record_verb(app, exit_code);
   CLI::App* log = app.add_subcommand("log", "inspect, cut, filter, merge, verify, repair and export LCM logs");
   log->require_subcommand(1);
-  register_log_verbs(*log, result);
-  register_export_verb(*log, result);
+  register_log_verbs(*log, exit_code);
+  register_export_verb(*log, exit_code);
 }
 
 }  // namespace zimp::recorder

@@ -8,6 +8,7 @@
 #include "zimp/lcm_schema.hpp"
 #include "zimp/recorder/log_reader.hpp"
 #include "zimp/recorder/zimp_message.hpp"
+#include "zimp/common/error.hpp"
 
 namespace zimp::recorder {
 namespace {
@@ -25,11 +26,11 @@ std::string csv_cell(const std::string& v) {
 }
 
 int run_export(const ExportOptions& opt) {
-  if (!opt.csv) throw zimp::cli::InputError("export: --csv is the one format (say --csv)");
+  if (!opt.csv) throw zimp::InputError("export: --csv is the one format (say --csv)");
   std::ofstream file;
   if (!opt.out.empty()) {
     file.open(opt.out, std::ios::trunc);
-    if (!file) throw zimp::cli::InputError(opt.out + ": cannot write");
+    if (!file) throw zimp::InputError(opt.out + ": cannot write");
   }
   std::ostream& os = opt.out.empty() ? std::cout : file;
   LogReader reader(opt.path);
@@ -40,7 +41,7 @@ int run_export(const ExportOptions& opt) {
   while (const LogEvent* ev = reader.next()) {
     if (ev->channel != opt.channel) continue;
     const auto stamp = zimp_stamp(ev->data, ev->size);
-    if (!stamp) throw zimp::cli::InputError(opt.path + ": " + opt.channel + ": not a zimp type, cannot decode");
+    if (!stamp) throw zimp::InputError(opt.path + ": " + opt.channel + ": not a zimp type, cannot decode");
     std::vector<std::pair<std::string, std::string>> fields;
     try {
       fields = zimp_schemas().decode(stamp->type_name, ev->data, ev->size);
@@ -70,25 +71,25 @@ int run_export(const ExportOptions& opt) {
     ++rows;
   }
   os.flush();
-  if (rows == 0 && undecodable == 0) throw zimp::cli::InputError(opt.path + ": " + opt.channel + ": no messages on this channel");
+  if (rows == 0 && undecodable == 0) throw zimp::InputError(opt.path + ": " + opt.channel + ": no messages on this channel");
   std::cerr << "zimp log export: " << rows << " rows of " << opt.channel;
   if (left_out) std::cerr << ", " << left_out << " values outside the first message's columns left out";
   if (undecodable) std::cerr << ", " << undecodable << " messages that do not decode skipped";
   if (reader.damaged_bytes()) std::cerr << ", " << reader.damaged_bytes() << " damaged bytes skipped";
   std::cerr << "\n";
-  return zimp::cli::kExitOk;
+  return zimp::kExitOk;
 }
 
 }  // namespace
 
-void register_export_verb(CLI::App& log, zimp::cli::VerbResult& result) {
+void register_export_verb(CLI::App& log, int& exit_code) {
   auto opt = std::make_shared<ExportOptions>();
   CLI::App* sub = log.add_subcommand("export", "one channel's decoded fields as CSV (for plotting elsewhere)");
   sub->add_option("LOG", opt->path, "LCM log")->required();
   sub->add_flag("--csv", opt->csv, "CSV: timestamp_us, then one column per field (q[0], inputs[0].seq, ...)");
   sub->add_option("--channel", opt->channel, "channel to export")->required();
   sub->add_option("--out,-o", opt->out, "CSV file (default: stdout)");
-  sub->callback([opt, &result] { result.code = run_guarded([&] { return run_export(*opt); }); });
+  sub->callback([opt, &exit_code] { exit_code = run_export(*opt); });
 }
 
 }  // namespace zimp::recorder

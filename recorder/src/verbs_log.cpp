@@ -9,20 +9,14 @@
 
 #include "verbs_internal.hpp"
 #include "zimp/recorder/log_tools.hpp"
+#include "zimp/common/error.hpp"
+#include "zimp/common/json.hpp"
 
 namespace zimp::recorder {
 
-using zimp::cli::InputError;
-using zimp::cli::kExitCheckFailed;
-using zimp::cli::kExitOk;
-
-int run_guarded(const std::function<int()>& body) {
-  try {
-    return body();
-  } catch (const LogError& e) {
-    throw InputError(e.what());
-  }
-}
+using zimp::InputError;
+using zimp::kExitFailed;
+using zimp::kExitOk;
 
 namespace {
 
@@ -48,7 +42,7 @@ struct InfoOptions {
 int run_info(const InfoOptions& opt) {
   const LogSummary s = summarize_log(opt.path);
   if (opt.json) {
-    zimp::cli::print_json(summary_json(opt.path, s));
+    zimp::print_json(summary_json(opt.path, s));
     return kExitOk;
   }
   const std::string duration =
@@ -91,7 +85,7 @@ int run_repair(const RepairOptions& opt) {
   if (opt.json) {
     nlohmann::json j = copy_json(r, opt.out);
     j["recovered_events"] = r.events_out;
-    zimp::cli::print_json(j);
+    zimp::print_json(j);
   } else {
     std::cout << "recovered " << r.events_out << " events from " << opt.in << " into " << opt.out << "\n";
     print_damage_line("skipped ", r.damaged_bytes, r.damaged_range_count, r.damaged_ranges);
@@ -107,14 +101,14 @@ struct VerifyOptions {
 int run_verify(const VerifyOptions& opt) {
   const VerifyResult v = verify_log(opt.path, opt.manifest.empty() ? manifest_path_for(opt.path) : opt.manifest);
   if (opt.json) {
-    zimp::cli::print_json(v.report);
+    zimp::print_json(v.report);
   } else {
     std::cout << opt.path << ": " << (v.ok ? "ok" : "FAILED") << " (" << v.report["events"].get<std::uint64_t>()
               << " events, sha256 " << v.report["sha256"].get<std::string>() << ")\n";
     for (const auto& p : v.problems) std::cout << "  problem: " << p << "\n";
     for (const auto& w : v.warnings) std::cout << "  warning: " << w << "\n";
   }
-  return v.ok ? kExitOk : kExitCheckFailed;
+  return v.ok ? kExitOk : kExitFailed;
 }
 
 struct CutOptions {
@@ -141,7 +135,7 @@ int run_cut(const CutOptions& opt) {
     return u >= lo && u < hi;
   });
   if (opt.json) {
-    zimp::cli::print_json(copy_json(r, opt.out));
+    zimp::print_json(copy_json(r, opt.out));
   } else {
     std::cout << "kept " << r.events_out << " of " << r.events_in << " events in " << opt.out << "\n";
     print_damage_line("skipped ", r.damaged_bytes, r.damaged_range_count, r.damaged_ranges);
@@ -172,7 +166,7 @@ int run_filter(const FilterOptions& opt) {
     return it->second;
   });
   if (opt.json) {
-    zimp::cli::print_json(copy_json(r, opt.out));
+    zimp::print_json(copy_json(r, opt.out));
   } else {
     std::cout << "kept " << r.events_out << " of " << r.events_in << " events in " << opt.out << "\n";
     print_damage_line("skipped ", r.damaged_bytes, r.damaged_range_count, r.damaged_ranges);
@@ -190,7 +184,7 @@ int run_merge(const MergeOptions& opt) {
   for (const auto& in : opt.inputs) check_distinct(in, opt.out);
   const CopyResult r = merge_logs(opt.inputs, opt.out);
   if (opt.json) {
-    zimp::cli::print_json(copy_json(r, opt.out));
+    zimp::print_json(copy_json(r, opt.out));
   } else {
     std::cout << "merged " << r.events_out << " events from " << opt.inputs.size() << " logs into " << opt.out << "\n";
     print_damage_line("skipped ", r.damaged_bytes, r.damaged_range_count, r.damaged_ranges);
@@ -199,19 +193,19 @@ int run_merge(const MergeOptions& opt) {
 }
 
 template <typename Options, typename Run>
-void bind(CLI::App* sub, std::shared_ptr<Options> opt, zimp::cli::VerbResult& result, Run run) {
-  sub->callback([opt, &result, run] { result.code = run_guarded([&] { return run(*opt); }); });
+void bind(CLI::App* sub, std::shared_ptr<Options> opt, int& exit_code, Run run) {
+  sub->callback([opt, &exit_code, run] { exit_code = run(*opt); });
 }
 
 }  // namespace
 
-void register_log_verbs(CLI::App& log, zimp::cli::VerbResult& result) {
+void register_log_verbs(CLI::App& log, int& exit_code) {
   {
     auto opt = std::make_shared<InfoOptions>();
     CLI::App* sub = log.add_subcommand("info", "per-channel counts, rates, gaps, duration and damage of a log");
     sub->add_option("LOG", opt->path, "LCM log (.zst read transparently)")->required();
     sub->add_flag("--json", opt->json, "print one JSON document");
-    bind(sub, opt, result, run_info);
+    bind(sub, opt, exit_code, run_info);
   }
   {
     auto opt = std::make_shared<RepairOptions>();
@@ -219,7 +213,7 @@ void register_log_verbs(CLI::App& log, zimp::cli::VerbResult& result) {
     sub->add_option("IN", opt->in, "damaged LCM log")->required();
     sub->add_option("OUT", opt->out, "repaired log (compressed when it ends in .zst)")->required();
     sub->add_flag("--json", opt->json, "print one JSON document");
-    bind(sub, opt, result, run_repair);
+    bind(sub, opt, exit_code, run_repair);
   }
   {
     auto opt = std::make_shared<VerifyOptions>();
@@ -227,7 +221,7 @@ void register_log_verbs(CLI::App& log, zimp::cli::VerbResult& result) {
     sub->add_option("LOG", opt->path, "LCM log")->required();
     sub->add_option("--manifest", opt->manifest, "manifest JSON (default LOG.json)");
     sub->add_flag("--json", opt->json, "print one JSON document");
-    bind(sub, opt, result, run_verify);
+    bind(sub, opt, exit_code, run_verify);
   }
   {
     auto opt = std::make_shared<CutOptions>();
@@ -239,7 +233,7 @@ void register_log_verbs(CLI::App& log, zimp::cli::VerbResult& result) {
     sub->add_option("--from-s", opt->from_s, "start, seconds after the first message's utime");
     sub->add_option("--to-s", opt->to_s, "end, seconds after the first message's utime");
     sub->add_flag("--json", opt->json, "print one JSON document");
-    bind(sub, opt, result, run_cut);
+    bind(sub, opt, exit_code, run_cut);
   }
   {
     auto opt = std::make_shared<FilterOptions>();
@@ -249,7 +243,7 @@ void register_log_verbs(CLI::App& log, zimp::cli::VerbResult& result) {
     sub->add_option("--channels", opt->channels, "ECMAScript regex matched against the whole channel name")->required();
     sub->add_flag("--invert", opt->invert, "keep the channels that do NOT match");
     sub->add_flag("--json", opt->json, "print one JSON document");
-    bind(sub, opt, result, run_filter);
+    bind(sub, opt, exit_code, run_filter);
   }
   {
     auto opt = std::make_shared<MergeOptions>();
@@ -257,7 +251,7 @@ void register_log_verbs(CLI::App& log, zimp::cli::VerbResult& result) {
     sub->add_option("IN", opt->inputs, "LCM logs")->required();
     sub->add_option("--out,-o", opt->out, "output log")->required();
     sub->add_flag("--json", opt->json, "print one JSON document");
-    bind(sub, opt, result, run_merge);
+    bind(sub, opt, exit_code, run_merge);
   }
 }
 

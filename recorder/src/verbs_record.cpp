@@ -6,6 +6,8 @@
 
 #include "verbs_internal.hpp"
 #include "zimp/recorder/recorder.hpp"
+#include "zimp/common/error.hpp"
+#include "zimp/common/json.hpp"
 
 namespace zimp::recorder {
 namespace {
@@ -43,13 +45,8 @@ class BlockedStopSignals {
 
 int run_record(RecordOptions opt) {
   const BlockedStopSignals signals;
-  std::unique_ptr<Recorder> rec;
-  try {
-    rec = std::make_unique<Recorder>(opt.rec);
-    rec->start();
-  } catch (const RecorderError& e) {
-    throw zimp::cli::InputError(e.what());
-  }
+  auto rec = std::make_unique<Recorder>(opt.rec);  // a bad option: RecorderError, exit 2
+  rec->start();
   for (const std::string& w : rec->warnings()) std::cerr << "zimp record: warning: " << w << "\n";
   std::cerr << "zimp record: session " << rec->session_id() << " on " << rec->lcm_url() << " -> " << opt.rec.output
             << " (Ctrl-C to stop)\n";
@@ -80,7 +77,7 @@ int run_record(RecordOptions opt) {
   manifest["stopped_by"] = stopped_by;
   const RecorderStatus s = rec->status();
   if (opt.json) {
-    zimp::cli::print_json(manifest);
+    zimp::print_json(manifest);
   } else {
     std::cout << "recorded " << s.events << " events (" << s.bytes << " bytes) in " << s.pieces << " piece(s), "
               << s.drops << " dropped, " << s.gaps << " missing by seq; stopped by " << stopped_by << "\n";
@@ -88,14 +85,14 @@ int run_record(RecordOptions opt) {
   }
   if (!s.error.empty()) {
     std::cerr << "zimp record: stopped: " << s.error << " (kept " << s.events << " events)\n";
-    return zimp::cli::kExitCheckFailed;
+    return zimp::kExitFailed;
   }
-  return zimp::cli::kExitOk;
+  return zimp::kExitOk;
 }
 
 }  // namespace
 
-void register_record_verb(CLI::App& app, zimp::cli::VerbResult& result) {
+void register_record_verb(CLI::App& app, int& exit_code) {
   auto opt = std::make_shared<RecordOptions>();
   RecorderOptions& r = opt->rec;
   CLI::App* sub = app.add_subcommand("record", "record an LCM bus into a session log with a manifest (Ctrl-C to stop)");
@@ -122,7 +119,7 @@ void register_record_verb(CLI::App& app, zimp::cli::VerbResult& result) {
   sub->add_option("--status-interval", opt->status_interval_s, "seconds between status lines on stderr (0: none)")
       ->capture_default_str();
   sub->add_flag("--json", opt->json, "print the session manifest as one JSON document");
-  sub->callback([opt, &result] { result.code = run_guarded([&] { return run_record(*opt); }); });
+  sub->callback([opt, &exit_code] { exit_code = run_record(*opt); });
 }
 
 }  // namespace zimp::recorder

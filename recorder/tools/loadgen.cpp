@@ -11,6 +11,7 @@
 #include <set>
 #include <thread>
 
+#include "zimp/common/lcm_url.hpp"
 #include "zimp/channels.hpp"
 #include "zimp/recorder/log_format.hpp"
 
@@ -46,7 +47,7 @@ std::vector<Channel> all_channels() {
 
 int main(int argc, char** argv) {
   CLI::App app{"zimp_lcm_loadgen: publish zimp messages at a fixed combined rate"};
-  std::string url = "udpm://239.255.76.67:7667?ttl=0";
+  std::string url = zimp::default_lcm_url();
   double rate = 20000;
   double duration = 1;
   std::size_t n_channels = 10;

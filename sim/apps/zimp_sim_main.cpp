@@ -11,7 +11,8 @@
 #include <thread>
 
 #include "zimp/checked_subscription.hpp"
-#include "zimp/cli/verb.hpp"
+#include "zimp/common/error.hpp"
+#include "zimp/common/lcm_url.hpp"
 #include "zimp/core/config.hpp"
 #include "zimp/sim/sim_node.hpp"
 
@@ -41,7 +42,7 @@ class Shell {
       // Every state is answered, the last one too, so the log ends the same way every run.
       if (!wait_for_answer(timeout_s)) {
         finish();
-        return g_stop != 0 ? cli::kExitOk : cli::kExitCheckFailed;
+        return g_stop != 0 ? kExitOk : kExitFailed;
       }
       if (sim_node_done(node_, state_)) break;
       sim_node_advance(node_, state_);
@@ -138,7 +139,7 @@ class Shell {
     e.value = static_cast<double>(state_.commands_rejected);
     e.n_inputs = 0;
     lcm_.publish(channel::kEvent, &e);
-    return cli::kExitOk;
+    return kExitOk;
   }
 
   lcm::LCM& lcm_;
@@ -149,6 +150,15 @@ class Shell {
   long late_ticks_ = 0;  // realtime only
 };
 
+// The plant of a scenario; a model MuJoCo refuses is the scenario's fault (bad input).
+SimNode make_node(const Scenario& scenario, const std::string& config_path) {
+  try {
+    return SimNode(scenario);
+  } catch (const std::runtime_error& e) {
+    throw InputError(config_path + ": " + e.what());
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -156,11 +166,11 @@ int main(int argc, char** argv) {
       "zimp-sim: the MuJoCo plant of the Aliengo with the passive arm, for one scenario. Publishes ALIENGO_STATE, "
       "ARM_STATE and SIM_TRUTH at 500 Hz (sim time in utime), ZIMP_TERRAIN once, ZIMP_EVENT at disturbance edges, "
       "falls and rejected commands; applies ALIENGO_COMMAND as the Unitree low level does. See sim/README.md."};
-  std::string config_path, url, timing, mjcf_path;
+  std::string config_path, url = default_lcm_url(), timing, mjcf_path;
   double lockstep_timeout = 10.0;
   double duration = -1.0;
   app.add_option("--config", config_path, "scenario YAML (datasets/configs/scenarios/)")->required();
-  app.add_option("--lcm-url", url, "LCM provider URL (default: LCM's own default)");
+  app.add_option("--lcm-url", url, "LCM provider URL")->capture_default_str();
   app.add_option("--timing", timing, "lockstep or realtime, instead of the scenario's");
   app.add_option("--duration", duration, "seconds of sim time, instead of the scenario's");
   app.add_option("--lockstep-timeout", lockstep_timeout, "wall seconds to wait for a command in lockstep")
@@ -171,36 +181,27 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);  // --help
     std::cerr << "zimp-sim: " << e.what() << "\n";
-    return cli::kExitBadInput;
+    return kExitBadInput;
   }
-  try {
+  return run_reporting_errors("zimp-sim", [&] {
     Scenario scenario = load_scenario(config_path);
     if (!timing.empty()) {
-      if (timing != "lockstep" && timing != "realtime") throw cli::InputError("--timing: expected lockstep or realtime");
+      if (timing != "lockstep" && timing != "realtime") throw InputError("--timing: expected lockstep or realtime");
       scenario.timing = timing == "lockstep" ? TimingMode::Lockstep : TimingMode::Realtime;
     }
     if (duration > 0) scenario.duration = duration;
-    const SimNode node(scenario);
+    const SimNode node = make_node(scenario, config_path);
     if (!mjcf_path.empty()) {
       std::ofstream out(mjcf_path);
       out << node.plant.mjcf();
-      if (!out.flush()) throw cli::InputError("--write-mjcf '" + mjcf_path + "': cannot write");
-      return cli::kExitOk;
+      if (!out.flush()) throw InputError("--write-mjcf '" + mjcf_path + "': cannot write");
+      return kExitOk;
     }
     lcm::LCM lcm(url);
-    if (!lcm.good()) throw cli::InputError("--lcm-url '" + url + "': cannot open LCM");
+    if (!lcm.good()) throw InputError("--lcm-url '" + url + "': cannot open LCM");
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
     Shell shell(lcm, node);
     return scenario.timing == TimingMode::Lockstep ? shell.run_lockstep(lockstep_timeout) : shell.run_realtime();
-  } catch (const ConfigError& e) {
-    std::cerr << "zimp-sim: " << e.what() << "\n";
-    return cli::kExitBadInput;
-  } catch (const cli::InputError& e) {
-    std::cerr << "zimp-sim: " << e.what() << "\n";
-    return cli::kExitBadInput;
-  } catch (const std::exception& e) {
-    std::cerr << "zimp-sim: " << config_path << ": " << e.what() << "\n";
-    return cli::kExitBadInput;
-  }
+  });
 }

@@ -1,11 +1,10 @@
 #include "zimp/sim/scenario.hpp"
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 
 #include "zimp/core/arm_modes.hpp"
+#include "zimp/common/error.hpp"
 #include "zimp/core/config.hpp"
 
 namespace zimp::sim {
@@ -21,11 +20,11 @@ std::string resolve(const std::string& base_dir, const std::string& name) {
 // The text of a file the scenario names; a missing one is the scenario field's error.
 ConfigFile read_named(const ConfigReader& r, const std::string& key, const std::string& base_dir) {
   const std::string path = resolve(base_dir, r.text(key));
-  std::ifstream in(path);
-  if (!in) r.fail(key, "cannot read '" + path + "'");
-  std::stringstream s;
-  s << in.rdbuf();
-  return {path, s.str()};
+  try {
+    return read_config_file(path);
+  } catch (const InputError&) {
+    r.fail(key, "cannot read '" + path + "'");
+  }
 }
 
 Vec3 direction(const ConfigReader& r) {
@@ -173,11 +172,8 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source,
 }
 
 Scenario load_scenario(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ConfigError(path, "(file)", "cannot read");
-  std::stringstream s;
-  s << in.rdbuf();
-  return parse_scenario(s.str(), path, fs::path(path).parent_path().string());
+  const ConfigFile file = read_config_file(path);
+  return parse_scenario(file.text, file.name, fs::path(path).parent_path().string());
 }
 
 }  // namespace zimp::sim

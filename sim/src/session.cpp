@@ -18,10 +18,10 @@
 #include <thread>
 
 #include "zimp/channels.hpp"
-#include "zimp/cli/lcm_url.hpp"
+#include "zimp/common/lcm_url.hpp"
 #include "zimp/recorder/log_reader.hpp"
 #include "zimp/recorder/recorder.hpp"
-#include "zimp/recorder/sha256.hpp"
+#include "zimp/common/sha256.hpp"
 #include "zimp/sim/scenario.hpp"
 #include "zimp/sim/sim_node.hpp"
 
@@ -159,8 +159,8 @@ SessionResult run_session(const SessionOptions& o) {
   }
 
   // The port stays ours until the session returns: parallel sessions never hear each other.
-  std::optional<cli::LcmPortReservation> port;
-  if (o.lcm_url.empty()) port.emplace(cli::LcmPortReservation::reserve());
+  std::optional<LcmPortReservation> port;
+  if (o.lcm_url.empty()) port.emplace(LcmPortReservation::reserve());
   recorder::RecorderOptions ro;
   ro.lcm_url = port ? port->url() : o.lcm_url;
   ro.output = r.log_path;
@@ -169,7 +169,7 @@ SessionResult run_session(const SessionOptions& o) {
   ro.source = "sim";
   ro.robot = sc.robot.name;
   // Names the scenario and the output folder, so a rerun into the same folder has the same id.
-  ro.session_id = sc.name + "-" + recorder::sha256_hex(sc.file.text).substr(0, 12) + "-" +
+  ro.session_id = sc.name + "-" + sha256_hex(sc.file.text).substr(0, 12) + "-" +
                   fs::path(o.out_dir).lexically_normal().filename().string();
 
   std::vector<Process> procs(2);

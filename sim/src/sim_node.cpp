@@ -3,7 +3,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "zimp/recorder/sha256.hpp"
+#include "zimp/common/sha256.hpp"
 
 namespace zimp::sim {
 namespace {
@@ -75,7 +75,7 @@ SimOutputs sim_node_observe(const SimNode& node, SimNodeState& s) {
     t.resolution = kTerrainResolution;
     t.octree = terrain_octree_bytes(p.height_map(), kTerrainResolution, kFlatTerrainHalfSize);
     t.n_bytes = static_cast<std::int32_t>(t.octree.size());
-    t.sha256 = recorder::sha256_hex(std::string_view(reinterpret_cast<const char*>(t.octree.data()), t.octree.size()));
+    t.sha256 = sha256_hex(std::string_view(reinterpret_cast<const char*>(t.octree.data()), t.octree.size()));
     out.terrain.push_back(std::move(t));
     s.terrain_sent = true;
   }

@@ -6,6 +6,8 @@
 #include "zimp/core/config.hpp"
 #include "zimp/sim/session.hpp"
 #include "zimp/sim/verbs.hpp"
+#include "zimp/common/error.hpp"
+#include "zimp/common/json.hpp"
 
 namespace zimp::sim {
 namespace {
@@ -20,13 +22,13 @@ int run_session_verb(const SessionVerbOptions& opt) {
   try {
     r = run_session(opt.session);
   } catch (const ConfigError& e) {
-    throw cli::InputError(e.what());
+    throw InputError(e.what());
   } catch (const std::exception& e) {
     std::cerr << "zimp session: " << e.what() << "\n";
-    return cli::kExitCheckFailed;
+    return kExitFailed;
   }
   if (opt.json) {
-    cli::print_json({{"log", r.log_path},
+    print_json({{"log", r.log_path},
                      {"manifest", r.manifest_path},
                      {"fell", r.fell},
                      {"sim_time_s", r.sim_time_s},
@@ -43,12 +45,12 @@ int run_session_verb(const SessionVerbOptions& opt) {
               << ", mean forward speed " << r.mean_forward_speed_mps << " m/s\n  log " << r.log_path << "\n  manifest "
               << r.manifest_path << "\n";
   }
-  return cli::kExitOk;
+  return kExitOk;
 }
 
 }  // namespace
 
-void register_verbs(CLI::App& app, cli::VerbResult& result) {
+void register_verbs(CLI::App& app, int& exit_code) {
   auto opt = std::make_shared<SessionVerbOptions>();
   CLI::App* sub = app.add_subcommand(
       "session", "Run one scenario: recorder, zimp-controller and zimp-sim on a private LCM URL; one log and its manifest");
@@ -56,7 +58,7 @@ void register_verbs(CLI::App& app, cli::VerbResult& result) {
   sub->add_option("--out", opt->session.out_dir, "folder for session.lcmlog, manifest.json, terrain.bt")->required();
   sub->add_option("--lcm-url", opt->session.lcm_url, "LCM URL (default: a private udpm URL for this session)");
   sub->add_flag("--json", opt->json, "print one JSON document");
-  sub->callback([opt, &result] { result.code = run_session_verb(*opt); });
+  sub->callback([opt, &exit_code] { exit_code = run_session_verb(*opt); });
 }
 
 }  // namespace zimp::sim

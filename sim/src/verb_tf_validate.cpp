@@ -4,11 +4,14 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
-#include "zimp/cli/configs.hpp"
-#include "zimp/cli/figures.hpp"
+#include "zimp/common/config_files.hpp"
+#include "zimp/common/figures.hpp"
 #include "zimp/core/config.hpp"
 #include "zimp/sim/tf_validation.hpp"
 #include "zimp/sim/verbs.hpp"
+#include "zimp/common/error.hpp"
+#include "zimp/common/files.hpp"
+#include "zimp/common/json.hpp"
 
 namespace zimp::sim {
 namespace {
@@ -28,22 +31,17 @@ struct TfOptions {
 };
 
 int run_tf_validate(const TfOptions& opt) {
-  using cli::InputError;
   if (std::isnan(opt.payload_kg)) throw InputError("--payload: missing");
   if (!std::isfinite(opt.payload_kg) || opt.payload_kg < 0) throw InputError("--payload: must be a finite mass >= 0 kg");
   if (!(opt.amplitude > 0) || !std::isfinite(opt.amplitude)) throw InputError("--amplitude: must be > 0 N");
   if (!(opt.sweep_seconds >= 5.0)) throw InputError("--sweep-seconds: must be at least 5 s");
   TfValidationOptions o;
-  try {
-    o.regime = parse_regime(opt.regime, "command line", "--regime");
-  } catch (const ConfigError& e) {
-    throw InputError(e.what());
-  }
+  o.regime = parse_regime(opt.regime, "command line", "--regime");
   o.payload_kg = opt.payload_kg;
   o.amplitude = opt.amplitude;
   o.sweep_seconds = opt.sweep_seconds;
-  const RobotParams robot = cli::load_robot_config(opt.robot_path);
-  const ArmParams arm = cli::load_arm_config(opt.arm_path);
+  const RobotParams robot = load_robot_config(opt.robot_path);
+  const ArmParams arm = load_arm_config(opt.arm_path);
   TfValidation v;
   try {
     v = validate_transfer_function(robot, arm, o);
@@ -53,13 +51,13 @@ int run_tf_validate(const TfOptions& opt) {
     throw InputError(opt.arm_path + ": " + e.what());
   }
 
-  cli::make_directories(opt.out_dir);
+  make_directories(opt.out_dir);
   std::vector<double> sim_db, model_db;
   for (std::size_t i = 0; i < v.frequency_hz.size(); ++i) {
     sim_db.push_back(20.0 * std::log10(v.sim_magnitude[i]));
     model_db.push_back(20.0 * std::log10(v.model_magnitude[i]));
   }
-  cli::LinePlot plot;
+  LinePlot plot;
   plot.title = "ZMP per end-effector force, fixed base, chirp 1-100 Hz, " + opt.regime + " arm, " +
                std::to_string(opt.payload_kg).substr(0, 4) + " kg";
   plot.x_label = "frequency (Hz)";
@@ -67,7 +65,7 @@ int run_tf_validate(const TfOptions& opt) {
   plot.log_x = true;
   plot.series = {{"simulated (MuJoCo contact ZMP)", v.frequency_hz, sim_db}, {"G(s), core reduced model", v.frequency_hz, model_db}};
   const std::string stem = opt.out_dir + "/tf_validate";
-  cli::write_line_plot(plot, stem);
+  write_line_plot(plot, stem);
 
   nlohmann::json bands = nlohmann::json::array();
   for (const TfBand& b : v.bands) {
@@ -88,7 +86,7 @@ int run_tf_validate(const TfOptions& opt) {
       {"figure", stem + ".png"},
       {"csv", stem + ".csv"}};
   if (opt.json) {
-    cli::print_json(out);
+    print_json(out);
   } else {
     std::cout << "tf-validate " << opt.regime << " arm, " << opt.payload_kg << " kg: match " << v.match_percent
               << " % (paper about " << kPaperMatchPercent << " %), mean magnitude agreement " << v.agreement_percent
@@ -99,17 +97,17 @@ int run_tf_validate(const TfOptions& opt) {
     }
     std::cout << "wrote " << stem << ".png and " << stem << ".csv\n";
   }
-  return v.match_percent >= opt.min_match ? cli::kExitOk : cli::kExitCheckFailed;
+  return v.match_percent >= opt.min_match ? kExitOk : kExitFailed;
 }
 
 }  // namespace
 
-void register_analyze_verbs(CLI::App& analyze, cli::VerbResult& result) {
+void register_analyze_verbs(CLI::App& analyze, int& exit_code) {
   auto opt = std::make_shared<TfOptions>();
   CLI::App* sub = analyze.add_subcommand(
       "tf-validate", "Paper Fig. 5a: G(s) against the simulator (fixed base, chirp at the end-effector)");
-  opt->robot_path = cli::default_config_dir() + "/aliengo.yaml";
-  opt->arm_path = cli::default_config_dir() + "/arm.yaml";
+  opt->robot_path = default_config_dir() + "/aliengo.yaml";
+  opt->arm_path = default_config_dir() + "/arm.yaml";
   sub->add_option("--payload", opt->payload_kg, "payload mass at the end-effector, kg")->required();
   sub->add_option("--regime", opt->regime, "arm regime: ud, cd or od")->required();
   sub->add_option("--robot", opt->robot_path, "robot config (YAML)")->capture_default_str();
@@ -119,7 +117,7 @@ void register_analyze_verbs(CLI::App& analyze, cli::VerbResult& result) {
   sub->add_option("--sweep-seconds", opt->sweep_seconds, "duration of the 1-100 Hz sweep, s")->capture_default_str();
   sub->add_option("--min-match", opt->min_match, "exit 1 when match_percent is below this");
   sub->add_flag("--json", opt->json, "print one JSON document");
-  sub->callback([opt, &result] { result.code = run_tf_validate(*opt); });
+  sub->callback([opt, &exit_code] { exit_code = run_tf_validate(*opt); });
 }
 
 }  // namespace zimp::sim

@@ -2,4 +2,3 @@
 zimp_add_test(cli_analyze_test SOURCES analyze_cli_test.cpp LIBS nlohmann_json::nlohmann_json LABELS cli)
 target_compile_definitions(cli_analyze_test PRIVATE ZIMP_BINARY="$<TARGET_FILE:zimp>")
 add_dependencies(cli_analyze_test zimp)
-zimp_add_test(cli_lcm_url_test SOURCES lcm_url_test.cpp LIBS zimp_cli_support LABELS cli)

@@ -5,7 +5,7 @@ zimp_add_test(controller_test
 target_include_directories(controller_test SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 
 # The zimp-controller binary: --help, bad input, and one LCM round trip.
-zimp_add_test(controller_node_test SOURCES node_test.cpp LIBS zimp_lcmtypes zimp_cli_support LABELS controller)
+zimp_add_test(controller_node_test SOURCES node_test.cpp LIBS zimp_lcmtypes zimp_common LABELS controller)
 target_compile_definitions(controller_node_test PRIVATE ZIMP_CONTROLLER="$<TARGET_FILE:zimp-controller>")
 target_include_directories(controller_node_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 add_dependencies(controller_node_test zimp-controller)

@@ -2,7 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "controller_fixtures.hpp"
-#include "zimp/cli/verb.hpp"
+#include "zimp/common/error.hpp"
 #include "zimp/core/config.hpp"
 
 namespace zimp::controller {
@@ -56,7 +56,7 @@ TEST(ControllerConfig, BadFieldIsNamed) {
 }
 
 TEST(ControllerConfig, MissingReferencedFileIsAnInputError) {
-  EXPECT_THROW(load_controller_params(test::stock_config("controller.yaml"), "/nonexistent/robot.yaml"), cli::InputError);
+  EXPECT_THROW(load_controller_params(test::stock_config("controller.yaml"), "/nonexistent/robot.yaml"), InputError);
 }
 
 }  // namespace

@@ -9,7 +9,7 @@
 #include <thread>
 
 #include "cli/run_command.hpp"
-#include "zimp/cli/lcm_url.hpp"
+#include "zimp/common/lcm_url.hpp"
 #include "zimp/channels.hpp"
 
 namespace {
@@ -48,10 +48,9 @@ struct Collector {
   void on_event(const lcm::ReceiveBuffer*, const std::string&, const zimp::event_t* e) { events.push_back(*e); }
 };
 
-
 // zimp-controller on a port of the test's own, with a listener for its commands and events.
 struct RunningController {
-  zimp::cli::LcmPortReservation port = zimp::cli::LcmPortReservation::reserve();
+  zimp::LcmPortReservation port = zimp::LcmPortReservation::reserve();
   lcm::LCM lcm{port.url()};
   Collector col;
   pid_t pid = -1;

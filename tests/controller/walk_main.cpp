@@ -7,7 +7,7 @@
 
 #include "closed_loop.hpp"
 #include "controller_fixtures.hpp"
-#include "zimp/cli/verb.hpp"
+
 #include "zimp/core/config.hpp"
 
 int main(int argc, char** argv) {

@@ -13,7 +13,7 @@
 #include "../../recorder/src/socket_drops.hpp"
 #include "../cli/run_command.hpp"
 #include "log_fixtures.hpp"
-#include "zimp/cli/lcm_url.hpp"
+#include "zimp/common/lcm_url.hpp"
 #include "process.hpp"
 #include "zimp/recorder/log_tools.hpp"
 #include "zimp/recorder/recorder.hpp"
@@ -55,7 +55,7 @@ void expect_counts_match(const nlohmann::json& sent, const nlohmann::json& info)
 
 TEST(Recorder, TwentyThousandPerSecondForThreeSecondsLosesNothing) {
   const std::string dir = scratch_dir("rec_load");
-  const auto port = cli::LcmPortReservation::reserve();  // tests (and engineers) never hear each other
+  const auto port = LcmPortReservation::reserve();  // tests (and engineers) never hear each other
   const std::string url = port.url();
   Process rec = start_record(dir, url, dir + "/run.lcmlog");
   const auto sent = run_loadgen(url, 20000, 3);
@@ -78,7 +78,7 @@ TEST(Recorder, TwentyThousandPerSecondForThreeSecondsLosesNothing) {
 TEST(Recorder, ManifestReportsExactlyTheSkippedSequenceNumbers) {
   const std::string dir = scratch_dir("rec_gaps");
   recorder::RecorderOptions opt;
-  const auto port = cli::LcmPortReservation::reserve();
+  const auto port = LcmPortReservation::reserve();
   opt.lcm_url = port.url();
   opt.output = dir + "/gaps.lcmlog";
   recorder::Recorder rec(opt);
@@ -110,7 +110,7 @@ TEST(Recorder, ManifestReportsExactlyTheSkippedSequenceNumbers) {
 TEST(Recorder, SessionEventOpensTheLogWithConfigsAndNote) {
   const std::string dir = scratch_dir("rec_session");
   write_file(dir + "/arm.yaml", "arm:\n  mass: 1.5\n");
-  const auto port = cli::LcmPortReservation::reserve();  // tests (and engineers) never hear each other
+  const auto port = LcmPortReservation::reserve();  // tests (and engineers) never hear each other
   const std::string url = port.url();
   Process rec = start_record(dir, url, dir + "/s.lcmlog", {"--config", dir + "/arm.yaml", "--note", "first walk", "--source", "sim"});
   kill(rec.pid, SIGTERM);
@@ -135,7 +135,7 @@ TEST(Recorder, SessionEventOpensTheLogWithConfigsAndNote) {
 
 TEST(Recorder, SigkillThenRepairRecoversEveryCompleteEventAndLcmLogplayerReadsIt) {
   const std::string dir = scratch_dir("rec_kill");
-  const auto port = cli::LcmPortReservation::reserve();  // tests (and engineers) never hear each other
+  const auto port = LcmPortReservation::reserve();  // tests (and engineers) never hear each other
   const std::string url = port.url();
   Process rec = start_record(dir, url, dir + "/k.lcmlog");
   Process gen = spawn({kLoadgen, "--lcm-url", url, "--rate", "20000", "--duration", "3"}, dir + "/gen.out", dir + "/gen.err");
@@ -170,7 +170,7 @@ TEST(Recorder, SigkillThenRepairRecoversEveryCompleteEventAndLcmLogplayerReadsIt
 
 TEST(Recorder, SplitsBySizeIntoCompressedPiecesEachAValidLog) {
   const std::string dir = scratch_dir("rec_split");
-  const auto port = cli::LcmPortReservation::reserve();  // tests (and engineers) never hear each other
+  const auto port = LcmPortReservation::reserve();  // tests (and engineers) never hear each other
   const std::string url = port.url();
   Process rec = start_record(dir, url, dir + "/p.lcmlog", {"--split-size", "1MB", "--compress"});
   const auto sent = run_loadgen(url, 5000, 2);
@@ -201,7 +201,7 @@ TEST(Recorder, SplitsBySizeIntoCompressedPiecesEachAValidLog) {
 
 TEST(Recorder, RecordsOnlyTheSelectedChannels) {
   const std::string dir = scratch_dir("rec_select");
-  const auto port = cli::LcmPortReservation::reserve();  // tests (and engineers) never hear each other
+  const auto port = LcmPortReservation::reserve();  // tests (and engineers) never hear each other
   const std::string url = port.url();
   Process a = start_record(dir, url, dir + "/only.lcmlog", {"--channels", "ARM_.*|ZIMP_WRENCH"});
   Process b = spawn({kZimp, "record", "--lcm-url", url, "-o", dir + "/rest.lcmlog", "--channels", "ARM_.*|ZIMP_WRENCH", "--invert"},
@@ -224,7 +224,7 @@ TEST(Recorder, RecordsOnlyTheSelectedChannels) {
 
 TEST(Recorder, DiskQuotaStopsCleanlyAndKeepsAValidLog) {
   const std::string dir = scratch_dir("rec_quota");
-  const auto port = cli::LcmPortReservation::reserve();  // tests (and engineers) never hear each other
+  const auto port = LcmPortReservation::reserve();  // tests (and engineers) never hear each other
   const std::string url = port.url();
   Process rec = start_record(dir, url, dir + "/q.lcmlog", {"--disk-quota", "200KB"});
   run_loadgen(url, 5000, 1);

@@ -4,6 +4,6 @@ zimp_add_test(sim_plant_test SOURCES plant_test.cpp tf_validation_test.cpp LIBS 
 zimp_add_test(sim_scenario_test SOURCES scenario_test.cpp LIBS zimp_sim ${OCTOMAP_LIBRARIES} LABELS sim)
 target_include_directories(sim_scenario_test SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 zimp_add_test(sim_node_test SOURCES sim_node_test.cpp LIBS zimp_sim LABELS sim)
-zimp_add_test(sim_session_test SOURCES session_test.cpp LIBS zimp_recorder zimp_cli_support nlohmann_json::nlohmann_json LABELS sim)
+zimp_add_test(sim_session_test SOURCES session_test.cpp LIBS zimp_log zimp_common nlohmann_json::nlohmann_json LABELS sim)
 target_compile_definitions(sim_session_test PRIVATE ZIMP_BINARY="$<TARGET_FILE:zimp>" ZIMP_SIM_BINARY="$<TARGET_FILE:zimp-sim>")
 add_dependencies(sim_session_test zimp zimp-sim zimp-controller)

@@ -11,7 +11,7 @@
 
 #include "../cli/run_command.hpp"
 #include "zimp/channels.hpp"
-#include "zimp/cli/lcm_url.hpp"
+#include "zimp/common/lcm_url.hpp"
 #include "zimp/event_t.hpp"
 #include "zimp/recorder/log_reader.hpp"
 
@@ -152,7 +152,7 @@ TEST(SimCli, NodeRefusesDamagedCommandPacketsAndRunsOn) {
   std::ofstream(dir + "/s.yaml") << "scenario:\n  name: damaged\n  robot: " << kConfigs << "/aliengo.yaml\n  arm: " << kConfigs
                                  << "/arm.yaml\n  controller: " << kConfigs
                                  << "/controller.yaml\n  payload: 2.5\n  regime: cd\n  duration: 1.0\n  timing: realtime\n";
-  const auto port = cli::LcmPortReservation::reserve();
+  const auto port = LcmPortReservation::reserve();
   const std::string url = port.url();
   lcm::LCM lcm(url);
   ASSERT_TRUE(lcm.good());

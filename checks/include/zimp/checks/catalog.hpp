@@ -23,11 +23,11 @@ struct CatalogUpdate {
   std::string db_path;
 };
 
-// Throws cli::InputError for an unreadable folder or database.
+// Throws InputError for an unreadable folder or database.
 CatalogUpdate update_catalog(const CatalogOptions& options);
 
 // Runs one SQL statement on the catalog and returns its rows as JSON objects (columns in order).
-// Throws cli::InputError naming the database and SQLite's message for bad SQL.
+// Throws InputError naming the database and SQLite's message for bad SQL.
 nlohmann::ordered_json query_catalog(const std::string& db_path, const std::string& sql);
 
 }  // namespace zimp::checks

@@ -43,7 +43,7 @@ struct LogCheckResult {
   Thresholds thresholds;  // the ones the verdict used
 };
 
-// Throws cli::InputError naming the file (unreadable, not a log, no ALIENGO_STATE) or the
+// Throws InputError naming the file (unreadable, not a log, no ALIENGO_STATE) or the
 // scenario's field (bad threshold).
 LogCheckResult check_log(const LogCheckOptions& options);
 

@@ -23,7 +23,7 @@ struct RawReadStats {
 };
 
 // Calls `on_event` for each intact event; return false from it to stop early. Throws
-// cli::InputError when the file cannot be read or holds no intact LCM event at all.
+// InputError when the file cannot be read or holds no intact LCM event at all.
 RawReadStats for_each_log_event(const std::string& path, const std::function<bool(const RawEvent&)>& on_event);
 
 }  // namespace zimp::checks

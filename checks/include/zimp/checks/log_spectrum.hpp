@@ -34,7 +34,7 @@ struct LogSpectrum {
   AxisSpectrum x, y;  // world x (sagittal when walking along x) and y (lateral)
 };
 
-// Throws cli::InputError naming the file or what is missing (states, a step frequency).
+// Throws InputError naming the file or what is missing (states, a step frequency).
 LogSpectrum log_spectrum(const LogSpectrumOptions& options);
 
 }  // namespace zimp::checks

@@ -11,7 +11,7 @@
 namespace zimp::checks {
 
 // Writes DIR/index.html with its figures and data beside it; returns the page's path.
-// Needs the result's series (LogCheckOptions::record_series). Throws cli::InputError if gnuplot fails.
+// Needs the result's series (LogCheckOptions::record_series). Throws InputError if gnuplot fails.
 std::string write_report(const LogCheckResult& result, const std::string& log_path, const std::string& dir);
 
 }  // namespace zimp::checks

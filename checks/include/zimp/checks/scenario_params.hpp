@@ -7,14 +7,10 @@
 #include <vector>
 
 #include "zimp/checks/thresholds.hpp"
+#include "zimp/common/config_files.hpp"
 #include "zimp/core/params.hpp"
 
 namespace zimp::checks {
-
-struct ConfigText {
-  std::string name;
-  std::string text;
-};
 
 struct SessionParams {
   RobotParams robot;
@@ -28,7 +24,7 @@ struct SessionParams {
 // the session's scenario (or holding a `checks:` section). A robot config is one with a top-level
 // `robot:` mapping, an arm config one with `arm.mount`. The payload is the scenario's
 // `payload_kg`, `payload` (number) or `payload.mass_kg`, else 0.
-SessionParams resolve_session_params(const std::vector<ConfigText>& session_configs, const std::string& scenario_name,
+SessionParams resolve_session_params(const std::vector<ConfigFile>& session_configs, const std::string& scenario_name,
                                      const std::optional<std::string>& scenario_path, const std::string& config_dir);
 
 // The payload named in a scenario's YAML text (0 when it names none).

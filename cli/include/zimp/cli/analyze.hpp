@@ -1,12 +1,14 @@
 #pragma once
 // `zimp analyze zmp|bode|modes|advise`: the stability maths of core/ as commands.
 
-#include "zimp/cli/verb.hpp"
+namespace CLI {
+class App;
+}
 
 namespace zimp::cli {
 
 // Adds the `analyze` verb group with its sub-verbs to `app`. Other folders add more
 // (`fft` in controller/, `tf-validate` in sim/) through the returned group.
-CLI::App* register_analyze_verbs(CLI::App& app, VerbResult& result);
+CLI::App* register_analyze_verbs(CLI::App& app, int& exit_code);
 
 }  // namespace zimp::cli

@@ -9,12 +9,15 @@
 #include <stdexcept>
 #include <string>
 
+#include "zimp/common/error.hpp"
+
 namespace zimp::recorder {
 
-// A log file cannot be opened, read or written. what() is one line naming the file.
-class LogError : public std::runtime_error {
+// A log file cannot be opened, read or written. what() is one line naming the file; bad input
+// for the exit codes (common/error.hpp).
+class LogError : public InputError {
  public:
-  using std::runtime_error::runtime_error;
+  using InputError::InputError;
 };
 
 // Writing failed because the disk (or the quota) is full: recording stops cleanly on it.

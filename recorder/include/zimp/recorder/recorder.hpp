@@ -3,7 +3,7 @@
 // starts and stops it around a simulated session):
 //
 //   zimp::recorder::RecorderOptions opt;
-//   opt.lcm_url = "udpm://239.255.76.67:7667?ttl=0";
+//   opt.lcm_url = zimp::lcm_url_for_port(7667);
 //   opt.output = "out/run.lcmlog";
 //   zimp::recorder::Recorder rec(opt);   // validates; throws RecorderError naming the field
 //   rec.start();                          // subscribes, writes the ZIMP_SESSION event
@@ -22,11 +22,15 @@
 #include <string>
 #include <vector>
 
+#include "zimp/common/error.hpp"
+#include "zimp/common/lcm_url.hpp"
+
 namespace zimp::recorder {
 
-class RecorderError : public std::runtime_error {
+// A bad option (bad input for the exit codes), or the bus or the output could not be opened.
+class RecorderError : public InputError {
  public:
-  using std::runtime_error::runtime_error;
+  using InputError::InputError;
 };
 
 // A binary taking part in the session, as the ZIMP_SESSION event lists it.
@@ -37,7 +41,7 @@ struct BuildInfo {
 };
 
 struct RecorderOptions {
-  std::string lcm_url = "udpm://239.255.76.67:7667?ttl=0";
+  std::string lcm_url = default_lcm_url();
   std::string channel_regex = ".*";  // ECMAScript, matched against the whole channel name
   bool invert = false;               // record the channels that do NOT match
   // Log path. With splitting the pieces are STEM-000.EXT, STEM-001.EXT, ... (EXT from output).

@@ -1,10 +1,12 @@
 #pragma once
 // `zimp record` and `zimp log info|cut|filter|merge|verify|repair|export`.
 
-#include "zimp/cli/verb.hpp"
+namespace CLI {
+class App;
+}
 
 namespace zimp::recorder {
 
-void register_verbs(CLI::App& app, zimp::cli::VerbResult& result);
+void register_verbs(CLI::App& app, int& exit_code);
 
 }  // namespace zimp::recorder

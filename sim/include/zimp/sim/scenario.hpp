@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "zimp/common/config_files.hpp"
 #include "zimp/core/params.hpp"
 #include "zimp/sim/disturbance.hpp"
 #include "zimp/sim/model.hpp"
@@ -24,12 +25,6 @@ struct NoiseSpec {
   double gyro = 0.0;            // rad/s
   double accelerometer = 0.0;   // m/s^2
   bool any() const { return joint_position > 0 || joint_velocity > 0 || gyro > 0 || accelerometer > 0; }
-};
-
-// A config file as the scenario named it, with its text (the session records both).
-struct ConfigFile {
-  std::string name;  // path as resolved
-  std::string text;
 };
 
 struct Scenario {
@@ -55,7 +50,7 @@ struct Scenario {
 };
 
 // Reads FILE and the config files it names (relative paths are relative to FILE's folder).
-// Throws ConfigError naming the file and field.
+// Throws InputError (the file cannot be read) or ConfigError naming the file and field.
 Scenario load_scenario(const std::string& path);
 // The same from text (for tests); `source` names it in errors, `base_dir` resolves paths.
 Scenario parse_scenario(const std::string& yaml_text, const std::string& source, const std::string& base_dir);

@@ -1,5 +1,5 @@
 #pragma once
-// A multicast LCM URL of this process's own. On Linux every socket bound to a UDP port receives
+// LCM URLs: the one default, and a multicast URL of this process's own. On Linux every socket bound to a UDP port receives
 // the multicast traffic of every group joined on that port, so only the port separates two
 // sessions (or tests) running at once on one machine. A port is held by an flock on
 // $TMPDIR/zimp-lcm-ports/PORT.lock for the life of the reservation; the kernel drops the lock
@@ -7,7 +7,17 @@
 
 #include <string>
 
-namespace zimp::cli {
+namespace zimp {
+
+inline constexpr const char* kLcmMulticastGroup = "239.255.76.67";
+inline constexpr int kLcmDefaultPort = 7667;
+
+// udpm://239.255.76.67:PORT?ttl=0 (ttl 0: the traffic never leaves this machine).
+std::string lcm_url_for_port(int port);
+// What every binary's --lcm-url defaults to: $LCM_DEFAULT_URL when set, else LCM's own default,
+// lcm_url_for_port(7667) (the choice LCM makes for an empty URL).
+std::string default_lcm_url();
+
 
 class LcmPortReservation {
  public:
@@ -30,4 +40,4 @@ class LcmPortReservation {
   std::string url_;
 };
 
-}  // namespace zimp::cli
+}  // namespace zimp

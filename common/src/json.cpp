@@ -1,10 +1,11 @@
-#include "zimp/cli/json_fields.hpp"
+#include "zimp/common/json.hpp"
 
 #include <cmath>
+#include <iostream>
 
-#include "zimp/cli/verb.hpp"
+#include "zimp/common/error.hpp"
 
-namespace zimp::cli {
+namespace zimp {
 namespace {
 
 double finite_number(const nlohmann::json& v, const std::string& field, const JsonFields& f) {
@@ -15,6 +16,19 @@ double finite_number(const nlohmann::json& v, const std::string& field, const Js
 }
 
 }  // namespace
+
+nlohmann::json parse_json(const std::string& text, const std::string& source) {
+  try {
+    return nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw InputError(source + ": malformed JSON at byte " + std::to_string(e.byte));
+  } catch (const nlohmann::json::exception& e) {  // e.g. a number too large for a double
+    std::string what = e.what();
+    throw InputError(source + ": malformed JSON: " + what.substr(what.find(']') + 2));
+  }
+}
+
+void print_json(const nlohmann::json& doc) { std::cout << doc.dump(2) << std::endl; }
 
 JsonFields::JsonFields(const nlohmann::json& doc, std::string source) : doc_(doc), source_(std::move(source)) {
   if (!doc_.is_object()) throw InputError(source_ + ": expected a JSON object");
@@ -71,4 +85,4 @@ std::vector<bool> JsonFields::flags(const std::string& key, std::size_t count) c
   return out;
 }
 
-}  // namespace zimp::cli
+}  // namespace zimp

@@ -1,11 +1,12 @@
 #pragma once
-// SHA-256 (OpenSSL) for the manifest's file hashes and the session event's config hashes.
+// SHA-256 (OpenSSL) for the log manifests' file hashes, the session event's config hashes and the
+// terrain octree's.
 
 #include <memory>
 #include <string>
 #include <string_view>
 
-namespace zimp::recorder {
+namespace zimp {
 
 class Sha256 {
  public:
@@ -22,7 +23,7 @@ class Sha256 {
 };
 
 std::string sha256_hex(std::string_view text);
-// Hash of a file's bytes as stored (streamed, constant memory). Throws LogError naming PATH.
+// Hash of a file's bytes as stored (streamed, constant memory). Throws InputError naming PATH.
 std::string sha256_file(const std::string& path);
 
-}  // namespace zimp::recorder
+}  // namespace zimp

@@ -12,9 +12,9 @@
 #include <set>
 #include <vector>
 
-#include "zimp/cli/lcm_url.hpp"
+#include "zimp/common/lcm_url.hpp"
 
-namespace zimp::cli {
+namespace zimp {
 namespace {
 
 bool port_is_held(int port) {
@@ -61,4 +61,4 @@ TEST(LcmPortReservation, AChildProcessDoesNotInheritTheLock) {
 }
 
 }  // namespace
-}  // namespace zimp::cli
+}  // namespace zimp

@@ -1,4 +1,4 @@
-#include "zimp/cli/lcm_url.hpp"
+#include "zimp/common/lcm_url.hpp"
 
 #include <fcntl.h>
 #include <sys/file.h>
@@ -10,7 +10,7 @@
 #include <stdexcept>
 #include <utility>
 
-namespace zimp::cli {
+namespace zimp {
 namespace {
 
 constexpr int kFirstPort = 20000;
@@ -22,6 +22,13 @@ std::string lock_folder() {
 }
 
 }  // namespace
+
+std::string lcm_url_for_port(int port) { return "udpm://" + std::string(kLcmMulticastGroup) + ":" + std::to_string(port) + "?ttl=0"; }
+
+std::string default_lcm_url() {
+  if (const char* env = std::getenv("LCM_DEFAULT_URL"); env != nullptr && *env != '\0') return env;
+  return lcm_url_for_port(kLcmDefaultPort);
+}
 
 LcmPortReservation LcmPortReservation::reserve() {
   const std::string folder = lock_folder();
@@ -41,7 +48,7 @@ LcmPortReservation LcmPortReservation::reserve() {
 }
 
 LcmPortReservation::LcmPortReservation(int fd, int port)
-    : fd_(fd), port_(port), url_("udpm://239.255.76.67:" + std::to_string(port) + "?ttl=0") {}
+    : fd_(fd), port_(port), url_(lcm_url_for_port(port)) {}
 
 LcmPortReservation::LcmPortReservation(LcmPortReservation&& other) noexcept
     : fd_(std::exchange(other.fd_, -1)), port_(other.port_), url_(std::move(other.url_)) {}
@@ -60,4 +67,4 @@ LcmPortReservation::~LcmPortReservation() {
   if (fd_ >= 0) ::close(fd_);  // releases the flock
 }
 
-}  // namespace zimp::cli
+}  // namespace zimp

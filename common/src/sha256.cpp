@@ -1,4 +1,4 @@
-#include "zimp/recorder/sha256.hpp"
+#include "zimp/common/sha256.hpp"
 
 #include <openssl/evp.h>
 
@@ -7,9 +7,9 @@
 #include <cstring>
 #include <vector>
 
-#include "zimp/recorder/byte_stream.hpp"
+#include "zimp/common/error.hpp"
 
-namespace zimp::recorder {
+namespace zimp {
 
 struct Sha256::Impl {
   EVP_MD_CTX* ctx = EVP_MD_CTX_new();
@@ -42,15 +42,15 @@ std::string sha256_hex(std::string_view text) {
 
 std::string sha256_file(const std::string& path) {
   std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (!f) throw LogError(path + ": cannot open (" + std::strerror(errno) + ")");
+  if (!f) throw InputError(path + ": cannot open (" + std::strerror(errno) + ")");
   Sha256 h;
   std::vector<char> buf(1 << 20);
   std::size_t got = 0;
   while ((got = std::fread(buf.data(), 1, buf.size(), f)) > 0) h.update(buf.data(), got);
   const bool failed = std::ferror(f) != 0;
   std::fclose(f);
-  if (failed) throw LogError(path + ": read failed");
+  if (failed) throw InputError(path + ": read failed");
   return h.hex();
 }
 
-}  // namespace zimp::recorder
+}  // namespace zimp

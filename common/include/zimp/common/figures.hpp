@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-namespace zimp::cli {
+namespace zimp {
 
 struct Series {
   std::string title;
@@ -27,7 +27,12 @@ struct LinePlot {
 // Throws InputError when gnuplot is missing or fails.
 void write_line_plot(const LinePlot& plot, const std::string& out_stem);
 
+// The one gnuplot runner: runs SCRIPT (a .gp file that writes `figure`), its stderr in
+// SCRIPT.log, removed when it succeeds. InputError "FIGURE: gnuplot failed or is missing (see
+// SCRIPT.log; ...)" otherwise.
+void run_gnuplot(const std::string& script_path, const std::string& figure);
+
 // CSV of columns with a header row.
 std::string to_csv(const std::vector<std::string>& header, const std::vector<std::vector<double>>& columns);
 
-}  // namespace zimp::cli
+}  // namespace zimp

@@ -1,12 +1,13 @@
-#include "zimp/cli/figures.hpp"
+#include "zimp/common/figures.hpp"
 
 #include <cstdio>
-#include <cstdlib>
 #include <sstream>
 
-#include "zimp/cli/verb.hpp"
+#include "zimp/common/error.hpp"
+#include "zimp/common/files.hpp"
+#include "zimp/common/process.hpp"
 
-namespace zimp::cli {
+namespace zimp {
 
 std::string to_csv(const std::vector<std::string>& header, const std::vector<std::vector<double>>& columns) {
   std::ostringstream out;
@@ -53,11 +54,21 @@ void write_line_plot(const LinePlot& plot, const std::string& out_stem) {
   }
   gp << "\n";
   write_text_file(out_stem + ".gp", gp.str());
-  const std::string cmd = "gnuplot '" + out_stem + ".gp' 2>'" + out_stem + ".gnuplot.log'";
-  if (std::system(cmd.c_str()) != 0) {
-    throw InputError(out_stem + ".png: gnuplot failed or is missing (see " + out_stem + ".gnuplot.log; scripts/bootstrap installs it)");
-  }
-  std::remove((out_stem + ".gnuplot.log").c_str());
+  run_gnuplot(out_stem + ".gp", out_stem + ".png");
 }
 
-}  // namespace zimp::cli
+void run_gnuplot(const std::string& script_path, const std::string& figure) {
+  const std::string log = script_path + ".log";
+  std::optional<ExitStatus> status;
+  try {
+    Process gnuplot = Process::start({"gnuplot", {"gnuplot", script_path}, "/dev/null", log});
+    status = gnuplot.wait();
+  } catch (const InputError&) {  // not installed
+  }
+  if (!status || !status->ok()) {
+    throw InputError(figure + ": gnuplot failed or is missing (see " + log + "; scripts/bootstrap installs it)");
+  }
+  std::remove(log.c_str());
+}
+
+}  // namespace zimp

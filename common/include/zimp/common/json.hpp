@@ -1,5 +1,6 @@
 #pragma once
-// Typed reads from a JSON document that name the file and the field in every error.
+// JSON in and out: parsing that names the source, the --json contract's one document on stdout,
+// and typed reads that name the file and the field in every error.
 
 #include <nlohmann/json.hpp>
 #include <string>
@@ -7,7 +8,13 @@
 
 #include "zimp/core/types.hpp"
 
-namespace zimp::cli {
+namespace zimp {
+
+// Parses JSON text; InputError "SOURCE: malformed JSON at byte N" otherwise.
+nlohmann::json parse_json(const std::string& text, const std::string& source);
+
+// Prints a JSON document on stdout (the --json contract: one document, nothing else on stdout).
+void print_json(const nlohmann::json& doc);
 
 class JsonFields {
  public:
@@ -29,4 +36,4 @@ class JsonFields {
   std::string source_;
 };
 
-}  // namespace zimp::cli
+}  // namespace zimp

@@ -1,4 +1,4 @@
-#include "zimp/cli/verb.hpp"
+#include "zimp/common/files.hpp"
 
 #include <unistd.h>
 
@@ -6,11 +6,11 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <iostream>
-#include <nlohmann/json.hpp>
 #include <sstream>
 
-namespace zimp::cli {
+#include "zimp/common/error.hpp"
+
+namespace zimp {
 
 std::string read_text_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -18,17 +18,6 @@ std::string read_text_file(const std::string& path) {
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
-}
-
-nlohmann::json parse_json(const std::string& text, const std::string& source) {
-  try {
-    return nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw InputError(source + ": malformed JSON at byte " + std::to_string(e.byte));
-  } catch (const nlohmann::json::exception& e) {  // e.g. a number too large for a double
-    std::string what = e.what();
-    throw InputError(source + ": malformed JSON: " + what.substr(what.find(']') + 2));
-  }
 }
 
 void make_directories(const std::string& path) {
@@ -62,6 +51,4 @@ std::string default_config_dir() {
   return "datasets/configs";
 }
 
-void print_json(const nlohmann::json& doc) { std::cout << doc.dump(2) << std::endl; }
-
-}  // namespace zimp::cli
+}  // namespace zimp

@@ -1,0 +1,28 @@
+#pragma once
+// Reading config files: the one way a part opens a YAML file. The file is read here and its text
+// parsed by core's key-checked ConfigReader (core/ never opens a file), so every error names the
+// file and the field, and an unknown key is an error naming the nearest known one.
+
+#include <string>
+
+#include "zimp/core/config.hpp"
+#include "zimp/core/params.hpp"
+
+namespace zimp {
+
+// A config file as named, with its text (sessions record both).
+struct ConfigFile {
+  std::string name;
+  std::string text;
+};
+
+// InputError "PATH: cannot read (reason)" when the file cannot be read.
+ConfigFile read_config_file(const std::string& path);
+// The file's top-level mapping, for a part's own parser. ConfigError on bad YAML.
+ConfigReader open_config(const ConfigFile& file);
+
+RobotParams load_robot_config(const std::string& path);
+ArmParams load_arm_config(const std::string& path);
+GaitParams load_gait_config(const std::string& path);
+
+}  // namespace zimp
