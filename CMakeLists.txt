@@ -19,6 +19,7 @@ endif()
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(ZimpDefaults)
 include(ZimpDependencies)
+include(ZimpLinkRules)
 
 enable_testing()
 
@@ -33,3 +34,6 @@ foreach(part controller sim recorder replay checks deploy)
 endforeach()
 add_subdirectory(cli)
 add_subdirectory(tests)
+
+# The layout's link rules: a folder links only what DESIGN.md's table lets it (a configure error otherwise).
+zimp_check_link_rules(ROOT "${PROJECT_SOURCE_DIR}")

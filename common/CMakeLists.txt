@@ -11,7 +11,8 @@ add_library(zimp_common
   src/json.cpp
   src/lcm_url.cpp
   src/process.cpp
-  src/sha256.cpp)
+  src/sha256.cpp
+  src/stop_signals.cpp)
 target_include_directories(zimp_common PUBLIC include)
 target_link_libraries(zimp_common PUBLIC zimp_core nlohmann_json::nlohmann_json PRIVATE OpenSSL::Crypto)
 zimp_defaults(zimp_common)

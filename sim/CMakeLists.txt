@@ -1,5 +1,6 @@
 # The MuJoCo plant (model from the configs, stepping, terrain, disturbances, scenarios), the
-# zimp-sim node and the `zimp session` / `zimp analyze tf-validate` verbs.
+# zimp-sim node and the `zimp analyze tf-validate` verb. No recorder, no harness: `zimp session`
+# (replay/) runs zimp-sim as a process.
 add_library(zimp_sim
   src/model.cpp
   src/plant.cpp
@@ -19,20 +20,9 @@ target_link_libraries(sim_benchmark PRIVATE zimp_sim benchmark::benchmark)
 target_compile_definitions(sim_benchmark PRIVATE ZIMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 zimp_defaults(sim_benchmark)
 
-add_library(zimp_sim_verbs src/verb_tf_validate.cpp src/verb_session.cpp src/session.cpp)
-target_link_libraries(zimp_sim_verbs PUBLIC zimp_sim zimp_recorder CLI11::CLI11 PkgConfig::LCM)
-# Where `zimp session` finds the node binaries in the build tree (ZIMP_SIM_BIN /
-# ZIMP_CONTROLLER_BIN override, PATH otherwise) and what it writes into ZIMP_SESSION.builds.
-execute_process(COMMAND git rev-parse HEAD WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}"
-  OUTPUT_VARIABLE ZIMP_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT ZIMP_GIT_COMMIT)
-  set(ZIMP_GIT_COMMIT unknown)
-endif()
-target_compile_definitions(zimp_sim_verbs PRIVATE ZIMP_SIM_BINARY="$<TARGET_FILE:zimp-sim>"
-  ZIMP_GIT_COMMIT="${ZIMP_GIT_COMMIT}" ZIMP_PROJECT_VERSION="${PROJECT_VERSION}")
-if(TARGET zimp-controller)
-  target_compile_definitions(zimp_sim_verbs PRIVATE ZIMP_CONTROLLER_BINARY="$<TARGET_FILE:zimp-controller>")
-endif()
+# `zimp analyze tf-validate`: the plant's transfer-function experiment as a verb.
+add_library(zimp_sim_verbs src/verb_tf_validate.cpp)
+target_link_libraries(zimp_sim_verbs PUBLIC zimp_sim CLI11::CLI11)
 zimp_defaults(zimp_sim_verbs)
 
 add_executable(zimp-sim apps/zimp_sim_main.cpp)

@@ -25,6 +25,7 @@ zimp_add_test(core_test
   LIBS zimp_core LABELS core)
 
 add_subdirectory(common)
+add_subdirectory(cmake)
 
 foreach(part recorder sim controller checks replay deploy)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt")

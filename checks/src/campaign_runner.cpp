@@ -8,7 +8,6 @@
 #include <iostream>
 #include <mutex>
 #include <sstream>
-#include <sys/wait.h>
 #include <thread>
 #include <unistd.h>
 
@@ -17,6 +16,7 @@
 #include "zimp/common/error.hpp"
 #include "zimp/common/files.hpp"
 #include "zimp/common/json.hpp"
+#include "zimp/common/process.hpp"
 
 namespace zimp::checks {
 namespace {
@@ -50,20 +50,31 @@ std::string find_log(const std::string& dir, const std::string& session_stdout) 
   return found.empty() ? "" : found.front();
 }
 
-// A session killed with its campaign (kill -9 of zimp, a node lost by Slurm) may run on as an
-// orphan. Each session runs under flock(1) on OUT/runs/ID.lock, which it and its children hold
-// until the last of them exits, so a resumed campaign waits here for such an orphan before it
-// clears the run's folder that the orphan would otherwise still write into.
-void wait_for_earlier_session(const std::string& lock_path, const std::string& id) {
-  const int fd = ::open(lock_path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-  if (fd < 0) return;  // no lock possible (read-only folder): the write below fails with a clear error
-  if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
-    std::cerr << "zimp campaign: " << id << ": waiting for its earlier session (still running after an interruption)\n";
-    while (::flock(fd, LOCK_EX) != 0 && errno == EINTR) {
+// A run's lock, OUT/runs/ID.lock, held from before its folder is cleared until its session and
+// every child of it have ended: the session inherits the descriptor (so its children do too),
+// and a resumed campaign waits here for a session still running after an interruption (one
+// started by a shell command that forks, say; sessions themselves die with their campaign)
+// before it clears the folder the earlier one would still write into.
+class RunLock {
+ public:
+  RunLock(const std::string& path, const std::string& id) : fd_(::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644)) {
+    if (fd_ < 0) return;  // no lock possible (read-only folder): the writes that follow fail with a clear error
+    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+      std::cerr << "zimp campaign: " << id << ": waiting for its earlier session (still running after an interruption)\n";
+      while (::flock(fd_, LOCK_EX) != 0 && errno == EINTR) {
+      }
     }
   }
-  ::close(fd);  // releases it: the session about to start takes it through flock(1)
-}
+  ~RunLock() {
+    if (fd_ >= 0) ::close(fd_);
+  }
+  RunLock(const RunLock&) = delete;
+  RunLock& operator=(const RunLock&) = delete;
+  int fd() const { return fd_; }
+
+ private:
+  int fd_ = -1;
+};
 
 std::vector<double> read_margins(const std::string& path) {
   std::vector<double> m;
@@ -121,13 +132,12 @@ RunOutcome run_campaign_session(const CampaignFile& campaign, const CampaignRun&
   // --recheck: the kept session's log is checked again; nothing is run.
   std::string out, log;
   int code = 0;
-  if (o.recheck && fs::exists(dir + "/session.json")) {
-    out = read_text_file(dir + "/session.json");
+  if (o.recheck && fs::exists(dir + "/session.out")) {
+    out = read_text_file(dir + "/session.out");
     log = find_log(dir, out);
   }
   if (log.empty()) {
-    const std::string lock = o.out_dir + "/runs/" + run.id + ".lock";
-    wait_for_earlier_session(lock, run.id);
+    const RunLock lock(o.out_dir + "/runs/" + run.id + ".lock", run.id);
     fs::remove_all(dir);
     fs::create_directories(dir);
     write_text_file(dir + "/scenario.yaml", run.scenario_yaml);
@@ -136,10 +146,10 @@ RunOutcome run_campaign_session(const CampaignFile& campaign, const CampaignRun&
     cmd = replace_all(cmd, "{scenario}", shell_quote(dir + "/scenario.yaml"));
     cmd = replace_all(cmd, "{out}", shell_quote(dir));
     write_text_file(dir + "/command.sh", cmd + "\n");
-    const std::string redirected = cmd + " >" + shell_quote(dir + "/session.json") + " 2>" + shell_quote(dir + "/session.err");
-    const int status = std::system(("flock " + shell_quote(lock) + " -c " + shell_quote(redirected)).c_str());
-    code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    out = fs::exists(dir + "/session.json") ? read_text_file(dir + "/session.json") : "";
+    ProcessSpec spec{"session " + run.id, {"/bin/sh", "-c", cmd}, dir + "/session.out", dir + "/session.err"};
+    if (lock.fd() >= 0) spec.inherited_fds.push_back(lock.fd());
+    code = Process::start(spec).wait().shell_code();
+    out = fs::exists(dir + "/session.out") ? read_text_file(dir + "/session.out") : "";
     log = find_log(dir, out);
   }
   if (log.empty()) {

@@ -43,7 +43,6 @@ int main(int argc, char** argv) {
   recorder::register_verbs(app, exit_code);
 #endif
 #ifdef ZIMP_HAS_SIM_VERBS
-  sim::register_verbs(app, exit_code);
   sim::register_analyze_verbs(*analyze, exit_code);
 #endif
 #ifdef ZIMP_HAS_CHECKS_VERBS

@@ -31,7 +31,8 @@ bool is_executable_file(const std::string& path) {
 
 // The child's side between fork and exec: only async-signal-safe calls. Reports a failure to
 // the parent through `report` (errno), then exits 127.
-[[noreturn]] void exec_child(const char* path, char* const* argv, const char* out, const char* err, pid_t parent, int report) {
+[[noreturn]] void exec_child(const char* path, char* const* argv, const char* out, const char* err, const std::vector<int>& keep,
+                             pid_t parent, int report) {
   ::prctl(PR_SET_PDEATHSIG, SIGKILL);
   if (::getppid() != parent) ::_exit(127);  // the parent died before prctl took effect
   // Signals as a fresh program expects them: nothing blocked, SIGINT and SIGTERM default.
@@ -57,6 +58,9 @@ bool is_executable_file(const std::string& path) {
     if (err_fd < 0 || ::dup2(err_fd, STDERR_FILENO) < 0) fail();
   } else if (::dup2(STDOUT_FILENO, STDERR_FILENO) < 0) {
     fail();
+  }
+  for (const int fd : keep) {
+    if (::fcntl(fd, F_SETFD, 0) != 0) fail();  // no close-on-exec
   }
   ::execve(path, argv, environ);
   fail();
@@ -115,7 +119,7 @@ Process Process::start(const ProcessSpec& spec) {
     ::close(report[1]);
     throw InputError(spec.name + ": cannot start '" + spec.argv[0] + "' (fork: " + std::strerror(e) + ")");
   }
-  if (pid == 0) exec_child(path->c_str(), argv.data(), out.c_str(), err, parent, report[1]);
+  if (pid == 0) exec_child(path->c_str(), argv.data(), out.c_str(), err, spec.inherited_fds, parent, report[1]);
   ::close(report[1]);
   // The pipe closes on exec (nothing to read) or carries the errno of what failed before it.
   int child_errno = 0;

@@ -1,13 +1,13 @@
 // zimp record: LCM bus to session log, until SIGINT/SIGTERM, --duration, or a full disk.
 #include <CLI/CLI.hpp>
 #include <csignal>
-#include <ctime>
 #include <iostream>
 
 #include "verbs_internal.hpp"
 #include "zimp/recorder/recorder.hpp"
 #include "zimp/common/error.hpp"
 #include "zimp/common/json.hpp"
+#include "zimp/common/stop_signals.hpp"
 
 namespace zimp::recorder {
 namespace {
@@ -20,31 +20,8 @@ struct RecordOptions {
   bool json = false;
 };
 
-// Blocks SIGINT and SIGTERM in this thread and every thread started after it, so that they are
-// only ever taken synchronously by sigtimedwait below: no I/O in a signal handler.
-class BlockedStopSignals {
- public:
-  BlockedStopSignals() {
-    sigemptyset(&set_);
-    sigaddset(&set_, SIGINT);
-    sigaddset(&set_, SIGTERM);
-    pthread_sigmask(SIG_BLOCK, &set_, &old_);
-  }
-  ~BlockedStopSignals() { pthread_sigmask(SIG_SETMASK, &old_, nullptr); }
-  // The signal that arrived within `seconds`, or 0.
-  int wait(double seconds) const {
-    timespec ts{static_cast<time_t>(seconds), static_cast<long>((seconds - static_cast<double>(static_cast<time_t>(seconds))) * 1e9)};
-    const int sig = sigtimedwait(&set_, nullptr, &ts);
-    return sig > 0 ? sig : 0;
-  }
-
- private:
-  sigset_t set_{};
-  sigset_t old_{};
-};
-
 int run_record(RecordOptions opt) {
-  const BlockedStopSignals signals;
+  const StopSignals signals;  // before the recorder's threads start: they inherit the mask
   auto rec = std::make_unique<Recorder>(opt.rec);  // a bad option: RecorderError, exit 2
   rec->start();
   for (const std::string& w : rec->warnings()) std::cerr << "zimp record: warning: " << w << "\n";

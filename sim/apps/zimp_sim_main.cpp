@@ -12,7 +12,9 @@
 
 #include "zimp/checked_subscription.hpp"
 #include "zimp/common/error.hpp"
+#include "zimp/common/json.hpp"
 #include "zimp/common/lcm_url.hpp"
+#include "zimp/common/sha256.hpp"
 #include "zimp/core/config.hpp"
 #include "zimp/sim/sim_node.hpp"
 
@@ -176,6 +178,10 @@ int main(int argc, char** argv) {
   app.add_option("--lockstep-timeout", lockstep_timeout, "wall seconds to wait for a command in lockstep")
       ->capture_default_str();
   app.add_option("--write-mjcf", mjcf_path, "write the generated MuJoCo model (MJCF) to this file and exit");
+  bool describe = false;
+  app.add_flag("--describe", describe,
+               "check the scenario (and build its plant), print what a session runs as one JSON document and exit: "
+               "name, robot, duration_s, timing, the controller, robot and gait configs, every config file, sha256");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -191,6 +197,18 @@ int main(int argc, char** argv) {
     }
     if (duration > 0) scenario.duration = duration;
     const SimNode node = make_node(scenario, config_path);
+    if (describe) {
+      print_json({{"name", scenario.name},
+                  {"robot", scenario.robot.name},
+                  {"duration_s", scenario.duration},
+                  {"timing", to_string(scenario.timing)},
+                  {"controller_config", scenario.controller_config},
+                  {"robot_config", scenario.robot_file.name},
+                  {"gait_config", scenario.gait_config},
+                  {"config_files", scenario.config_paths()},
+                  {"sha256", sha256_hex(scenario.file.text)}});
+      return kExitOk;
+    }
     if (!mjcf_path.empty()) {
       std::ofstream out(mjcf_path);
       out << node.plant.mjcf();

@@ -112,6 +112,12 @@ PlantConfig Scenario::plant_config() const {
   return c;
 }
 
+std::vector<std::string> Scenario::config_paths() const {
+  std::vector<std::string> paths = {file.name, robot_file.name, arm_file.name};
+  for (const ConfigFile& f : other_files) paths.push_back(f.name);
+  return paths;
+}
+
 Scenario parse_scenario(const std::string& yaml_text, const std::string& source, const std::string& base_dir) {
   Scenario sc;
   sc.file = {source, yaml_text};

@@ -159,13 +159,6 @@ std::vector<std::uint8_t> terrain_octree_bytes(const HeightMap& map, double reso
   return std::vector<std::uint8_t>(bytes.begin(), bytes.end());
 }
 
-void write_terrain_octree(const HeightMap& map, double resolution, double flat_half_size, const std::string& path) {
-  octomap::OcTree tree = make_tree(map, resolution, flat_half_size);
-  std::ofstream out(path, std::ios::binary);
-  write_bt(tree, out);
-  if (!out.flush()) throw std::runtime_error(path + ": cannot write the terrain octree");
-}
-
 std::string describe(const TerrainSpec& s) {
   std::ostringstream d;
   d << "sim:" << to_string(s.kind);

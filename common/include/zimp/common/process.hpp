@@ -23,6 +23,7 @@ struct ProcessSpec {
   std::vector<std::string> argv;  // argv[0] without a '/' is looked up on PATH
   std::string stdout_path;        // empty: /dev/null
   std::string stderr_path;        // empty: the same file as stdout
+  std::vector<int> inherited_fds = {};  // open descriptors the child keeps (a lock it must hold too)
 };
 
 struct ExitStatus {

@@ -47,6 +47,8 @@ struct Scenario {
   NoiseSpec noise;
 
   PlantConfig plant_config() const;  // the plant this scenario runs
+  // Every file it names: itself, robot, arm, then controller, gait and terrain files.
+  std::vector<std::string> config_paths() const;
 };
 
 // Reads FILE and the config files it names (relative paths are relative to FILE's folder).

@@ -46,8 +46,6 @@ HeightMap make_height_map(const TerrainSpec& spec);
 // and the voxels below it down to the map's lowest point, at `resolution`. Flat ground is a slab
 // at z = 0 of the same extent.
 std::vector<std::uint8_t> terrain_octree_bytes(const HeightMap& map, double resolution, double flat_half_size);
-// Writes the same tree as a .bt file; throws std::runtime_error when it cannot.
-void write_terrain_octree(const HeightMap& map, double resolution, double flat_half_size, const std::string& path);
 
 std::string describe(const TerrainSpec& spec);  // "sim:flat", "sim:rough seed=3 amplitude=0.03 ..."
 

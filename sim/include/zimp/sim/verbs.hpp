@@ -1,5 +1,5 @@
 #pragma once
-// The sim part's `zimp` verbs: `zimp session` and `zimp analyze tf-validate`.
+// The sim part's `zimp` verb: `zimp analyze tf-validate`.
 
 namespace CLI {
 class App;
@@ -7,7 +7,6 @@ class App;
 
 namespace zimp::sim {
 
-void register_verbs(CLI::App& app, int& exit_code);             // session
-void register_analyze_verbs(CLI::App& analyze, int& exit_code);  // tf-validate
+void register_analyze_verbs(CLI::App& analyze, int& exit_code);
 
 }  // namespace zimp::sim

@@ -1,0 +1,217 @@
+#include "zimp/replay/session.hpp"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <cmath>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <optional>
+
+#include "zimp/channels.hpp"
+#include "zimp/common/build_id.hpp"
+#include "zimp/common/error.hpp"
+#include "zimp/common/files.hpp"
+#include "zimp/common/json.hpp"
+#include "zimp/core/types.hpp"
+#include "zimp/recorder/log_reader.hpp"
+#include "zimp/safe_decode.hpp"
+
+namespace zimp::replay {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr double kStartupPause = 0.5;  // s for the controller to subscribe before the sim starts
+constexpr double kDrainPause = 0.3;    // s for the recorder to receive the sim's last messages
+constexpr const char* kSimNodeName = "zimp-sim";  // the source of the sim's ZIMP_EVENTs
+
+#ifdef ZIMP_SIM_BINARY
+constexpr const char* kBuiltSim = ZIMP_SIM_BINARY;
+#else
+constexpr const char* kBuiltSim = nullptr;
+#endif
+#ifdef ZIMP_CONTROLLER_BINARY
+constexpr const char* kBuiltController = ZIMP_CONTROLLER_BINARY;
+#else
+constexpr const char* kBuiltController = nullptr;
+#endif
+
+std::string binary_path(const char* env, const char* built, const char* name) {
+  if (const char* e = std::getenv(env); e != nullptr && *e != '\0') return e;
+  if (built != nullptr && fs::exists(built)) return built;
+  return name;  // from PATH
+}
+
+// What zimp-sim says of the scenario (its --describe document): the sim owns the scenario format.
+struct ScenarioFacts {
+  std::string name, robot, timing, controller_config, robot_config, gait_config, sha256;
+  double duration_s = 0.0;
+  std::vector<std::string> config_files;
+};
+
+ScenarioFacts describe_scenario(const std::string& sim, const std::string& scenario) {
+  static std::atomic<int> counter{0};
+  const std::string stem = (fs::temp_directory_path() / ("zimp-describe-" + std::to_string(::getpid()) + "-" +
+                                                          std::to_string(counter++)))
+                               .string();
+  Process p = Process::start({"sim", {sim, "--config", scenario, "--describe"}, stem + ".json", stem + ".err"});
+  const ExitStatus status = p.wait();
+  const std::string out = read_text_file(stem + ".json");
+  std::string line = p.last_stderr_lines(1);
+  fs::remove(stem + ".json");
+  fs::remove(stem + ".err");
+  if (!status.ok()) {
+    const std::string prefix = std::string(kSimNodeName) + ": ";
+    if (line.rfind(prefix, 0) == 0) line = line.substr(prefix.size());
+    if (status.code == kExitBadInput) throw InputError(line);
+    throw InputError("sim: --describe " + status.describe() + (line.empty() ? "" : ": " + line));
+  }
+  const nlohmann::json j = parse_json(out, sim + " --describe");
+  ScenarioFacts f;
+  try {
+    f.name = j.at("name").get<std::string>();
+    f.robot = j.at("robot").get<std::string>();
+    f.timing = j.at("timing").get<std::string>();
+    f.controller_config = j.at("controller_config").get<std::string>();
+    f.robot_config = j.at("robot_config").get<std::string>();
+    f.gait_config = j.at("gait_config").get<std::string>();
+    f.sha256 = j.at("sha256").get<std::string>();
+    f.duration_s = j.at("duration_s").get<double>();
+    f.config_files = j.at("config_files").get<std::vector<std::string>>();
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(sim + " --describe: " + e.what());
+  }
+  return f;
+}
+
+// What the log says about the run: the end, falls, the base's way along its start heading; and
+// the terrain the sim published, as OUT/terrain.bt for the checks.
+void summarize(const std::string& log, const std::string& terrain_path, SessionResult& r) {
+  recorder::LogReader reader(log);
+  std::optional<aliengo_state_t> first, last;
+  bool terrain_written = false;
+  while (const recorder::LogEvent* ev = reader.next()) {
+    if (ev->channel == channel::kAliengoState) {
+      aliengo_state_t s;
+      if (!safe_decode(ev->data, ev->size, s)) continue;
+      if (!first) first = s;
+      last = s;
+    } else if (ev->channel == channel::kEvent) {
+      event_t e;
+      if (!safe_decode(ev->data, ev->size, e) || e.source != kSimNodeName) continue;
+      if (e.kind == "fall") r.fell = true;
+      if (e.kind == "sim_end") r.commands_rejected = std::lround(e.value);
+    } else if (ev->channel == channel::kTerrain && !terrain_written) {
+      terrain_t t;
+      if (!safe_decode(ev->data, ev->size, t)) continue;
+      write_text_file(terrain_path, std::string(t.octree.begin(), t.octree.end()));
+      terrain_written = true;
+    }
+  }
+  if (!first) return;
+  r.sim_time_s = static_cast<double>(last->utime) * 1e-6;
+  const double span = static_cast<double>(last->utime - first->utime) * 1e-6;
+  const Quat q0(first->base_orientation[0], first->base_orientation[1], first->base_orientation[2], first->base_orientation[3]);
+  Vec3 heading = q0 * Vec3::UnitX();
+  heading.z() = 0.0;
+  const Vec3 way(last->base_position[0] - first->base_position[0], last->base_position[1] - first->base_position[1], 0.0);
+  r.mean_forward_speed_mps = span > 0 && heading.norm() > 0 ? way.dot(heading.normalized()) / span : 0.0;
+}
+
+nlohmann::json processes_json(const std::vector<NodeRecord>& nodes) {
+  nlohmann::json processes = nlohmann::json::array();
+  for (const NodeRecord& n : nodes) {
+    nlohmann::json p = {{"name", n.name}, {"argv", n.argv}, {"pid", n.pid}, {"stdout", n.stdout_path}, {"stderr", n.stderr_path}};
+    if (n.status) {
+      p["exit_code"] = n.status->shell_code();
+      p["exit"] = n.status->describe();
+    }
+    processes.push_back(p);
+  }
+  return processes;
+}
+
+}  // namespace
+
+std::string sim_binary() { return binary_path("ZIMP_SIM_BIN", kBuiltSim, "zimp-sim"); }
+std::string controller_binary() { return binary_path("ZIMP_CONTROLLER_BIN", kBuiltController, "zimp-controller"); }
+
+SessionResult run_session(const SessionOptions& o) {
+  const std::string sim = sim_binary(), controller = controller_binary();
+  const ScenarioFacts sc = describe_scenario(sim, o.scenario_path);
+  make_directories(o.out_dir);
+  SessionResult r;
+  r.log_path = (fs::path(o.out_dir) / "session.lcmlog").string();
+  r.manifest_path = r.log_path + ".json";  // the recorder's manifest
+  r.recorder = "recorder::Recorder (in-process)";
+  r.controller = "zimp-controller";
+  const std::string terrain_path = (fs::path(o.out_dir) / "terrain.bt").string();
+  const std::string record_path = (fs::path(o.out_dir) / "session.json").string();
+
+  HarnessOptions h;
+  h.out_dir = o.out_dir;
+  h.lcm_url = o.lcm_url;
+  h.stall_timeout_s = o.stall_timeout_s;
+  h.drain_s = kDrainPause;
+  // Lockstep runs as fast as the machine allows; realtime takes the scenario's duration.
+  h.time_limit_s = 60.0 + 50.0 * sc.duration_s;
+  recorder::RecorderOptions& ro = h.recorder;
+  ro.output = r.log_path;
+  ro.config_paths = sc.config_files;
+  ro.scenario = sc.name;
+  ro.source = "sim";
+  ro.robot = sc.robot;
+  // Names the scenario and the output folder, so a rerun into the same folder has the same id.
+  ro.session_id = sc.name + "-" + sc.sha256.substr(0, 12) + "-" + fs::path(o.out_dir).lexically_normal().filename().string();
+  NodeSpec ctl{"controller", {controller, "--config", sc.controller_config, "--robot", sc.robot_config},
+               channel::kAliengoCommand, false, kStartupPause};
+  if (!sc.gait_config.empty()) {
+    ctl.argv.push_back("--gait");
+    ctl.argv.push_back(sc.gait_config);
+  }
+  const NodeSpec sim_node{"sim", {sim, "--config", o.scenario_path}, channel::kAliengoState, true, 0.0};
+  h.nodes = {ctl, sim_node};
+  for (const NodeSpec& n : h.nodes) ro.builds.push_back({n.argv[0], project_version(), git_commit()});
+
+  nlohmann::json run = {{"session_id", ro.session_id},
+                        {"scenario", o.scenario_path},
+                        {"log", r.log_path},
+                        {"manifest", r.manifest_path},
+                        {"terrain_octree", terrain_path},
+                        {"timing", sc.timing},
+                        {"recorder", r.recorder},
+                        {"controller", r.controller},
+                        {"observer", "none (zimp-observer has not landed)"}};
+  // A record while it runs, so that even a session killed with -9 names its processes.
+  h.on_started = [&](const std::vector<NodeRecord>& nodes) {
+    nlohmann::json running = run;
+    running["status"] = "running";
+    running["processes"] = processes_json(nodes);
+    write_text_file(record_path, running.dump(2) + "\n");
+  };
+
+  const HarnessResult hr = run_harness(h);
+  r.lcm_url = hr.lcm_url;
+  r.wall_time_s = hr.wall_time_s;
+  r.failure = hr.failure;
+  r.recorder_drops = static_cast<long>(hr.recorder.drops);
+  r.recorder_gaps = static_cast<long>(hr.recorder.gaps);
+  summarize(r.log_path, terrain_path, r);
+
+  run["status"] = r.failure.empty() ? "finished" : "failed";
+  if (!r.failure.empty()) run["failure"] = r.failure;
+  run["lcm_url"] = r.lcm_url;
+  run["recorder_drops"] = r.recorder_drops;
+  run["recorder_gaps"] = r.recorder_gaps;
+  run["fell"] = r.fell;
+  run["sim_time_s"] = r.sim_time_s;
+  run["wall_time_s"] = r.wall_time_s;
+  run["mean_forward_speed_mps"] = r.mean_forward_speed_mps;
+  run["commands_rejected"] = r.commands_rejected;
+  run["processes"] = processes_json(hr.nodes);
+  write_text_file(record_path, run.dump(2) + "\n");
+  return r;
+}
+
+}  // namespace zimp::replay

@@ -1,0 +1,64 @@
+// zimp session --scenario FILE --out DIR [--lcm-url URL] [--stall-timeout S] [--json]
+#include <CLI/CLI.hpp>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "zimp/common/error.hpp"
+#include "zimp/common/json.hpp"
+#include "zimp/replay/session.hpp"
+#include "zimp/replay/verbs.hpp"
+
+namespace zimp::replay {
+namespace {
+
+struct SessionVerbOptions {
+  SessionOptions session;
+  bool json = false;
+};
+
+int run_session_verb(const SessionVerbOptions& opt) {
+  const SessionResult r = run_session(opt.session);
+  if (opt.json) {
+    nlohmann::json doc = {{"log", r.log_path},
+                          {"manifest", r.manifest_path},
+                          {"fell", r.fell},
+                          {"sim_time_s", r.sim_time_s},
+                          {"wall_time_s", r.wall_time_s},
+                          {"mean_forward_speed_mps", r.mean_forward_speed_mps},
+                          {"lcm_url", r.lcm_url},
+                          {"controller", r.controller},
+                          {"recorder", r.recorder},
+                          {"commands_rejected", r.commands_rejected},
+                          {"recorder_drops", r.recorder_drops},
+                          {"recorder_gaps", r.recorder_gaps}};
+    if (!r.failure.empty()) doc["failure"] = r.failure;
+    print_json(doc);
+  } else {
+    std::cout << "session: " << r.sim_time_s << " s of sim in " << r.wall_time_s << " s" << (r.fell ? ", FELL" : "")
+              << ", mean forward speed " << r.mean_forward_speed_mps << " m/s\n  log " << r.log_path << "\n  manifest "
+              << r.manifest_path << "\n";
+  }
+  if (!r.failure.empty()) {
+    std::cerr << "zimp session: failed: " << r.failure << "\n  the log up to then: " << r.log_path << "\n";
+    return kExitFailed;
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+void register_verbs(CLI::App& app, int& exit_code) {
+  auto opt = std::make_shared<SessionVerbOptions>();
+  CLI::App* sub = app.add_subcommand(
+      "session", "Run one scenario: zimp-controller and zimp-sim on a private LCM URL with the recorder; one log and its manifest");
+  sub->add_option("--scenario", opt->session.scenario_path, "scenario YAML (datasets/configs/scenarios/)")->required();
+  sub->add_option("--out", opt->session.out_dir, "folder for session.lcmlog, its manifest, session.json, terrain.bt")->required();
+  sub->add_option("--lcm-url", opt->session.lcm_url, "LCM URL (default: a private udpm URL for this session)");
+  sub->add_option("--stall-timeout", opt->session.stall_timeout_s, "wall seconds a node may stay silent before it counts as hung")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  sub->add_flag("--json", opt->json, "print one JSON document");
+  sub->callback([opt, &exit_code] { exit_code = run_session_verb(*opt); });
+}
+
+}  // namespace zimp::replay
