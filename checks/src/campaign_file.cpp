@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <functional>
 
+#include "zimp/checks/thresholds.hpp"
 #include "zimp/common/error.hpp"
 #include "zimp/common/files.hpp"
 #include "zimp/core/config.hpp"
@@ -43,23 +44,40 @@ void absolutise_paths(YAML::Node n, const fs::path& dir) {
   }
 }
 
-// Sets `dotted.key` in `root` to `value`, creating mappings on the way.
-void set_path(YAML::Node root, const std::string& dotted, const YAML::Node& value, const std::string& source,
-              const std::string& field) {
+std::vector<std::string> split_dotted(const std::string& dotted) {
   std::vector<std::string> parts;
   std::size_t start = 0;
   for (std::size_t dot; (dot = dotted.find('.', start)) != std::string::npos; start = dot + 1) parts.push_back(dotted.substr(start, dot - start));
   parts.push_back(dotted.substr(start));
-  YAML::Node node = root;
-  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
-    if (parts[i].empty()) throw ConfigError(source, field, "empty part in key '" + dotted + "'");
-    YAML::Node next = node[parts[i]];
-    if (next.IsDefined() && !next.IsMap() && !next.IsNull()) {
-      throw ConfigError(source, field, "'" + parts[i] + "' in '" + dotted + "' is not a mapping in the base scenario");
+  return parts;
+}
+
+// A set: or axis key must name a key of the base scenario: a campaign varies what its base says,
+// so a misspelt key is an error here, not a new key the session would ignore (or reject).
+void check_names_base(const YAML::Node& base, const std::string& dotted, const std::string& base_path,
+                      const ConfigReader& at, const std::string& field) {
+  YAML::Node node = base;
+  std::string so_far;
+  for (const std::string& part : split_dotted(dotted)) {
+    std::vector<std::string> here;
+    if (node.IsMap()) {
+      for (const auto& kv : node) here.push_back(kv.first.as<std::string>());
     }
-    if (!next.IsDefined() || next.IsNull()) node[parts[i]] = YAML::Node(YAML::NodeType::Map);
-    node.reset(node[parts[i]]);
+    if (std::find(here.begin(), here.end(), part) == here.end()) {
+      const std::string near = nearest_name(part, here);
+      at.fail(field, "'" + dotted + "' names nothing in the base scenario " + base_path +
+                         (near.empty() ? "" : ", did you mean " + so_far + near + "?"));
+    }
+    so_far += part + ".";
+    node.reset(node[part]);
   }
+}
+
+// Sets `dotted.key` (a key of the base scenario: check_names_base) in `root` to `value`.
+void set_path(YAML::Node root, const std::string& dotted, const YAML::Node& value) {
+  const std::vector<std::string> parts = split_dotted(dotted);
+  YAML::Node node = root;
+  for (std::size_t i = 0; i + 1 < parts.size(); ++i) node.reset(node[parts[i]]);
   node[parts.back()] = YAML::Clone(value);
 }
 
@@ -84,26 +102,39 @@ CampaignFile parse_campaign(const std::string& yaml_text, const std::string& sou
   } catch (const InputError& e) {
     c.fail("base_scenario", e.what());
   }
+  YAML::Node base_doc;
+  try {
+    base_doc = YAML::Load(f.base_text);
+  } catch (const YAML::Exception& e) {
+    c.fail("base_scenario", f.base_scenario + ": malformed YAML at line " + std::to_string(e.mark.line + 1));
+  }
   const YAML::Node doc = YAML::Load(yaml_text)["campaign"];
-  if (doc["set"]) {
+  if (c.has("set")) {
     if (!doc["set"].IsMap()) c.fail("set", "must be a mapping of dotted keys to values");
+    const ConfigReader set = c.child("set");
     for (auto it = doc["set"].begin(); it != doc["set"].end(); ++it) {
+      const std::string key = it->first.as<std::string>();
+      set.allow(key);
+      check_names_base(base_doc, key, f.base_scenario, set, key);
       YAML::Node v = YAML::Clone(it->second);
       absolutise_paths(v, base_dir);
-      f.set.push_back({it->first.as<std::string>(), flow(v)});
+      f.set.push_back({key, flow(v)});
     }
   }
   const YAML::Node ax = doc["axes"];
-  if (!ax || !ax.IsSequence() || ax.size() == 0) c.fail("axes", "needs a non-empty list of axes");
+  if (!c.has("axes") || !ax.IsSequence() || ax.size() == 0) c.fail("axes", "needs a non-empty list of axes");
+  const std::vector<ConfigReader> axis_readers = c.child("axes").items();
   for (std::size_t i = 0; i < ax.size(); ++i) {
     const std::string field = "axes[" + std::to_string(i) + "]";
     const YAML::Node a = ax[i];
-    if (!a.IsMap() || !a["name"] || !a["key"] || !a["values"] || !a["values"].IsSequence() || a["values"].size() == 0) {
+    const ConfigReader& ar = axis_readers[i];
+    if (!a.IsMap() || !ar.has("name") || !ar.has("key") || !ar.has("values") || !a["values"].IsSequence() || a["values"].size() == 0) {
       c.fail(field, "needs name, key and a non-empty list of values");
     }
     CampaignAxis axis;
-    axis.name = a["name"].as<std::string>();
-    axis.key = a["key"].as<std::string>();
+    axis.name = ar.text("name");
+    axis.key = ar.text("key");
+    check_names_base(base_doc, axis.key, f.base_scenario, ar, "key");
     for (const auto& existing : f.axes) {
       if (existing.name == axis.name) c.fail(field + ".name", "'" + axis.name + "' is used twice");
     }
@@ -113,7 +144,7 @@ CampaignFile parse_campaign(const std::string& yaml_text, const std::string& sou
       axis.values.push_back(flow(v));
       axis.labels.push_back(v.IsScalar() && looks_like_path(v.Scalar()) ? fs::path(v.Scalar()).stem().string() : flow(v));
     }
-    if (a["labels"]) {
+    if (ar.has("labels")) {
       if (!a["labels"].IsSequence() || a["labels"].size() != axis.values.size()) {
         c.fail(field + ".labels", "needs one label per value (" + std::to_string(axis.values.size()) + ")");
       }
@@ -129,7 +160,7 @@ CampaignFile parse_campaign(const std::string& yaml_text, const std::string& sou
   auto axis_named = [&f](const std::string& n) {
     return std::any_of(f.axes.begin(), f.axes.end(), [&n](const CampaignAxis& a) { return a.name == n; });
   };
-  if (doc["group_by"]) {
+  if (c.has("group_by")) {
     for (std::size_t i = 0; i < doc["group_by"].size(); ++i) {
       const std::string n = doc["group_by"][i].as<std::string>();
       if (!axis_named(n)) c.fail("group_by[" + std::to_string(i) + "]", "no axis named '" + n + "'");
@@ -140,11 +171,11 @@ CampaignFile parse_campaign(const std::string& yaml_text, const std::string& sou
       if (a.name != "seed") f.group_by.push_back(a.name);
     }
   }
-  if (doc["violin"]) {
+  if (c.has("violin")) {
     const ConfigReader v = c.child("violin");
     f.violin_x = v.text("x");
     if (!axis_named(f.violin_x)) v.fail("x", "no axis named '" + f.violin_x + "'");
-    if (doc["violin"]["panels"]) {
+    if (v.has("panels")) {
       for (std::size_t i = 0; i < doc["violin"]["panels"].size(); ++i) {
         const std::string n = doc["violin"]["panels"][i].as<std::string>();
         if (!axis_named(n)) v.fail("panels[" + std::to_string(i) + "]", "no axis named '" + n + "'");
@@ -160,6 +191,7 @@ CampaignFile parse_campaign(const std::string& yaml_text, const std::string& sou
     }
   }
   f.session_command = c.text_or("session_command", "{zimp} session --scenario {scenario} --out {out} --json");
+  root.reject_unknown_keys();
   return f;
 }
 
@@ -175,7 +207,7 @@ std::vector<CampaignRun> expand_campaign(const CampaignFile& f) {
     throw ConfigError(f.base_scenario, "(document)", std::string("malformed YAML: ") + e.what());
   }
   absolutise_paths(base, fs::path(f.base_scenario).parent_path());
-  for (const auto& [key, value] : f.set) set_path(base, key, YAML::Load(value), f.path, "campaign.set." + key);
+  for (const auto& [key, value] : f.set) set_path(base, key, YAML::Load(value));
 
   std::vector<CampaignRun> runs;
   std::vector<std::size_t> index(f.axes.size(), 0);
@@ -184,7 +216,7 @@ std::vector<CampaignRun> expand_campaign(const CampaignFile& f) {
     CampaignRun run;
     for (std::size_t a = 0; a < f.axes.size(); ++a) {
       const CampaignAxis& axis = f.axes[a];
-      set_path(doc, axis.key, YAML::Load(axis.values[index[a]]), f.path, "campaign.axes[" + std::to_string(a) + "].key");
+      set_path(doc, axis.key, YAML::Load(axis.values[index[a]]));
       run.labels.push_back(axis.labels[index[a]]);
       if (a) run.id.push_back('_');
       run.id.append(sanitise(axis.name)).append("-").append(sanitise(axis.labels[index[a]]));
@@ -192,6 +224,7 @@ std::vector<CampaignRun> expand_campaign(const CampaignFile& f) {
     YAML::Emitter e;
     e << doc;
     run.scenario_yaml = std::string(e.c_str()) + "\n";
+    parse_thresholds(run.scenario_yaml, f.path + " (run " + run.id + ")");  // a bad `checks:` before any session runs
     runs.push_back(std::move(run));
     // Odometer over the axes, last axis fastest.
     std::size_t a = f.axes.size();

@@ -51,11 +51,10 @@ Thresholds parse_thresholds(const std::string& scenario_yaml, const std::string&
       {"min_base_height_m", real(t.min_base_height_m)},
       {"max_tilt_deg", non_neg(t.max_tilt_deg)},
   };
-  for (const std::string& key : c.keys()) {
-    const auto it = fields.find(key);
-    if (it == fields.end()) c.fail(key, "unknown threshold (see checks/README.md for the list)");
-    it->second(c, key);
+  for (const auto& [key, read] : fields) {
+    if (c.has(key)) read(c, key);
   }
+  c.reject_unknown_keys();  // "checks.max_tilt: unknown key, did you mean max_tilt_deg?"
   return t;
 }
 

@@ -41,7 +41,10 @@ ControllerConfigFiles parse_controller_config_files(const std::string& yaml_text
 
 ControllerParams parse_controller_config(const std::string& yaml_text, const std::string& source, const RobotParams& robot,
                                          const GaitParams& gait) {
-  const ConfigReader r = ConfigReader(yaml_text, source).child("controller");
+  const ConfigReader doc(yaml_text, source);
+  const ConfigReader r = doc.child("controller");
+  r.allow("robot_config");  // the files, read by parse_controller_config_files
+  r.allow("gait_config");
   ControllerParams p;
   p.robot = robot;
   p.gait = gait;
@@ -112,6 +115,7 @@ ControllerParams parse_controller_config(const std::string& yaml_text, const std
   p.wrench_source = parse_wrench_source(r, "wrench_source");
   p.arm_and_payload_mass = r.non_negative("arm_and_payload_mass");
   p.arm_mount = r.vec3("arm_mount");
+  doc.reject_unknown_keys();
   return p;
 }
 

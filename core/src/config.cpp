@@ -41,7 +41,8 @@ GaitType parse_gait_type(const std::string& name, const std::string& source, con
 }
 
 RobotParams parse_robot_config(const std::string& yaml_text, const std::string& source) {
-  const ConfigReader r = ConfigReader(yaml_text, source).child("robot");
+  const ConfigReader doc(yaml_text, source);
+  const ConfigReader r = doc.child("robot");
   RobotParams p;
   p.name = r.text("name");
   p.trunk = parse_link(r.child("trunk"));
@@ -69,11 +70,13 @@ RobotParams parse_robot_config(const std::string& yaml_text, const std::string& 
   const ConfigReader standing = r.child("standing");
   p.standing_height = standing.positive("height");
   p.standing_joints = standing.vec3("joints");
+  doc.reject_unknown_keys();
   return p;
 }
 
 ArmParams parse_arm_config(const std::string& yaml_text, const std::string& source) {
-  const ConfigReader r = ConfigReader(yaml_text, source).child("arm");
+  const ConfigReader doc(yaml_text, source);
+  const ConfigReader r = doc.child("arm");
   ArmParams a;
   a.mount = r.vec3("mount");
   a.link1_length = r.positive("link1_length");
@@ -98,17 +101,20 @@ ArmParams parse_arm_config(const std::string& yaml_text, const std::string& sour
     a.spring_sets.push_back(set);
   }
   if (a.spring_sets.empty()) r.fail("spring_sets", "needs at least one spring set");
+  doc.reject_unknown_keys();
   return a;
 }
 
 GaitParams parse_gait_config(const std::string& yaml_text, const std::string& source) {
-  const ConfigReader r = ConfigReader(yaml_text, source).child("gait");
+  const ConfigReader doc(yaml_text, source);
+  const ConfigReader r = doc.child("gait");
   GaitParams g;
   g.type = parse_gait_type(r.text("type"), source, r.path("type"));
   g.step_frequency_hz = r.positive("step_frequency_hz");
   g.duty_factor = r.positive("duty_factor");
   if (g.duty_factor >= 1.0) r.fail("duty_factor", "must be below 1");
   g.swing_apex_m = r.positive("swing_apex_m");
+  doc.reject_unknown_keys();
   return g;
 }
 

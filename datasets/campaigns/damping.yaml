@@ -3,7 +3,7 @@
 #   zimp campaign datasets/campaigns/damping.yaml [--jobs N]
 campaign:
   name: damping
-  base_scenario: ../configs/scenarios/stand_2p5kg_cd.yaml
+  base_scenario: ../configs/scenarios/walk_2kg_cd.yaml
   set:
     scenario.name: damping
     scenario.controller: ../configs/controller.yaml

@@ -3,9 +3,10 @@
 #   zimp campaign datasets/campaigns/gaits.yaml
 campaign:
   name: gaits
-  base_scenario: ../configs/scenarios/stand_2p5kg_cd.yaml
+  base_scenario: ../configs/scenarios/walk_2kg_cd.yaml
   set:
     scenario.name: gaits
+    scenario.payload: 2.5
     scenario.controller: ../configs/controller.yaml
     scenario.forward_speed: 0.1
     scenario.duration: 30.0

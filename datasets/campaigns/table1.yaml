@@ -5,7 +5,7 @@
 #   zimp campaign datasets/campaigns/table1.yaml [--jobs N]
 campaign:
   name: table1
-  base_scenario: ../configs/scenarios/stand_2p5kg_cd.yaml
+  base_scenario: ../configs/scenarios/walk_2kg_cd.yaml
   set:
     scenario.name: table1
     scenario.payload: 2.0

@@ -3,7 +3,7 @@
 #   zimp campaign datasets/campaigns/table1_demo.yaml
 campaign:
   name: table1_demo
-  base_scenario: ../configs/scenarios/stand_2p5kg_cd.yaml
+  base_scenario: ../configs/scenarios/walk_2kg_cd.yaml
   set:
     scenario.name: table1_demo
     scenario.payload: 2.0

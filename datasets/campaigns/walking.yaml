@@ -4,7 +4,7 @@
 #   zimp campaign datasets/campaigns/walking.yaml [--jobs N]     (4 sessions, ~10 min on 2 cores)
 campaign:
   name: walking
-  base_scenario: ../configs/scenarios/stand_2p5kg_cd.yaml
+  base_scenario: ../configs/scenarios/walk_2kg_cd.yaml
   set:
     scenario.name: walking
     scenario.controller: ../configs/controller.yaml

@@ -121,7 +121,10 @@ std::vector<std::string> Scenario::config_paths() const {
 Scenario parse_scenario(const std::string& yaml_text, const std::string& source, const std::string& base_dir) {
   Scenario sc;
   sc.file = {source, yaml_text};
-  const ConfigReader s = ConfigReader(yaml_text, source).child("scenario");
+  const ConfigReader doc(yaml_text, source);
+  doc.allow("checks");  // the checks' thresholds (checks/), beside `scenario:` or inside it
+  const ConfigReader s = doc.child("scenario");
+  s.allow("checks");
   sc.name = s.text("name");
   sc.robot_file = read_named(s, "robot", base_dir);
   sc.arm_file = read_named(s, "arm", base_dir);
@@ -174,6 +177,7 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source,
       if (n.number_or(k, 0.0) < 0) n.fail(k, "must be >= 0");
     }
   }
+  doc.reject_unknown_keys();
   return sc;
 }
 

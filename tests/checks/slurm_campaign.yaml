@@ -2,7 +2,7 @@
 # arm, 3 s) run by both backends; lockstep sessions are deterministic, so the aggregates match.
 campaign:
   name: slurm_localhost
-  base_scenario: ../../datasets/configs/scenarios/stand_2p5kg_cd.yaml
+  base_scenario: ../../datasets/configs/scenarios/walk_2kg_cd.yaml
   set:
     scenario.name: slurm_localhost
     scenario.payload: 2.0

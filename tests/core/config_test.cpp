@@ -69,5 +69,33 @@ TEST(Config, UnknownGaitAndDutyFactorOutOfRange) {
             "g.yaml: gait.duty_factor: must be below 1");
 }
 
+// A key no parser asks about is an error naming the file, the key and the nearest known key;
+// a misspelt required key is that error rather than "missing".
+TEST(Config, UnknownKeysAreNamedWithTheNearestKnownOne) {
+  const std::string gait = "gait: {type: stand, step_frequency_hz: 1, duty_factor: 0.5, swing_apex_m: 0.1";
+  EXPECT_EQ(error_of([&] { parse_gait_config(gait + ", swing_apex: 0.1}", "g.yaml"); }),
+            "g.yaml: gait.swing_apex: unknown key, did you mean swing_apex_m?");
+  EXPECT_EQ(error_of([&] { parse_gait_config(gait + ", colour: red}", "g.yaml"); }),
+            "g.yaml: gait.colour: unknown key (known here: duty_factor, step_frequency_hz, swing_apex_m, type)");
+  EXPECT_EQ(error_of([&] { parse_gait_config(gait + "}\nextra: 1\n", "g.yaml"); }), "g.yaml: extra: unknown key (known here: gait)");
+  EXPECT_EQ(error_of([] { parse_gait_config("gait: {type: stand, step_frequency_hz: 1, dutyfactor: 0.5, swing_apex_m: 0.1}", "g.yaml"); }),
+            "g.yaml: gait.dutyfactor: unknown key, did you mean duty_factor?");
+  // Nested mappings and list items of the robot and the arm.
+  std::string robot = test::read_file(test::stock_config_path("aliengo.yaml"));
+  robot.replace(robot.find("    height: 0.35"), 14, "    heigth: 0.35");
+  EXPECT_EQ(error_of([&] { parse_robot_config(robot, "aliengo.yaml"); }),
+            "aliengo.yaml: robot.standing.heigth: unknown key, did you mean height?");
+  std::string arm = test::read_file(test::stock_config_path("arm.yaml"));
+  arm.replace(arm.find("stiffness: [5.0, 15.0, 5.0]"), 9, "stifness");
+  EXPECT_EQ(error_of([&] { parse_arm_config(arm, "arm.yaml"); }),
+            "arm.yaml: arm.spring_sets[0].stifness: unknown key, did you mean stiffness?");
+}
+
+TEST(Config, NearestNameIsOnlyANearMiss) {
+  EXPECT_EQ(nearest_name("regim", {"regime", "robot", "payload"}), "regime");
+  EXPECT_EQ(nearest_name("Payload", {"regime", "payload"}), "payload");
+  EXPECT_EQ(nearest_name("colour", {"regime", "payload"}), "");
+}
+
 }  // namespace
 }  // namespace zimp

@@ -36,7 +36,12 @@ GaitType parse_gait_type(const std::string& name, const std::string& source, con
 const char* to_string(GaitType g);
 
 // Reads typed, validated values from a YAML tree, naming the field path in every error.
-// Other folders' parsers (scenarios, controller gains) use it too.
+// Other folders' parsers (scenarios, controller gains, thresholds, campaigns) use it too.
+//
+// Every key a parser asks about (any accessor, has() included) is known; reject_unknown_keys()
+// then fails on the first key of the mappings read that nobody asked about, with the nearest
+// known one: "s.yaml: scenario.regim: unknown key, did you mean regime?". A parser calls it
+// when it has read its file (or its section), so a misspelt key never silently keeps a default.
 class ConfigReader {
  public:
   ConfigReader(const std::string& yaml_text, std::string source);  // throws ConfigError on bad YAML
@@ -45,7 +50,7 @@ class ConfigReader {
   ConfigReader child(const std::string& key) const;  // required mapping entry
   bool has(const std::string& key) const;
   std::vector<ConfigReader> items() const;  // a required sequence
-  std::vector<std::string> keys() const;    // a mapping's keys in order
+  std::vector<std::string> keys() const;    // a mapping's keys in order (they stay unknown until asked about)
 
   double number(const std::string& key) const;  // finite
   double positive(const std::string& key) const;
@@ -59,15 +64,30 @@ class ConfigReader {
   Vec3 non_negative_vec3(const std::string& key) const;
   std::vector<double> numbers(const std::string& key) const;
 
+  // Marks a key known without reading it: a section another part reads (checks' `checks:` in a
+  // scenario), or one read by other means.
+  void allow(const std::string& key) const;
+  // ConfigError for the first key, in this mapping or the mappings read below it, that no
+  // accessor asked about.
+  void reject_unknown_keys() const;
+
   [[noreturn]] void fail(const std::string& key, const std::string& problem) const;
   const std::string& source() const { return source_; }
   std::string path(const std::string& key) const;
 
  private:
-  ConfigReader(std::shared_ptr<YAML::Node> node, std::string source, std::string path);
+  struct Known;  // per document: the mappings read and the keys asked of each
+  ConfigReader(std::shared_ptr<YAML::Node> node, std::string source, std::string path, std::shared_ptr<Known> known);
+  void mark(const std::string& key) const;
+  [[noreturn]] void fail_missing(const std::string& key) const;
   std::shared_ptr<YAML::Node> node_;
   std::string source_;
   std::string path_;
+  std::shared_ptr<Known> known_;
 };
+
+// The name in `candidates` nearest to `name` (edit distance), when it is near enough to be a
+// misspelling of it; empty otherwise.
+std::string nearest_name(const std::string& name, const std::vector<std::string>& candidates);
 
 }  // namespace zimp
