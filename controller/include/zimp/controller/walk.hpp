@@ -31,7 +31,6 @@ struct WalkState {
   Vec3 velocity_command = Vec3::Zero();  // the ramped value the MPC tracks
   Vec3 reference_position = Vec3::Zero();  // world, integrates the command (CoM xy, yaw in z)
   std::array<SwingLeg, kNumLegs> legs{};
-  std::array<Vec3, kNumLegs> stance_feet{};  // where each foot is (last touchdown), world
   Contacts contacts{true, true, true, true};  // of the previous tick
   double last_time = 0.0;                     // s, of the previous walking tick
   int64_t ticks_since_solve = 0;
