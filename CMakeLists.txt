@@ -19,11 +19,13 @@ endif()
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(ZimpDefaults)
 include(ZimpDependencies)
+include(ZimpLinkRules)
 
 enable_testing()
 
 add_subdirectory(lcmtypes)
 add_subdirectory(core)
+add_subdirectory(common)
 # Folders that later issues fill; each is added as soon as it has a CMakeLists.txt.
 foreach(part controller sim recorder replay checks deploy)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt")
@@ -32,3 +34,6 @@ foreach(part controller sim recorder replay checks deploy)
 endforeach()
 add_subdirectory(cli)
 add_subdirectory(tests)
+
+# The layout's link rules: a folder links only what DESIGN.md's table lets it (a configure error otherwise).
+zimp_check_link_rules(ROOT "${PROJECT_SOURCE_DIR}")

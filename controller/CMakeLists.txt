@@ -5,6 +5,7 @@ add_library(zimp_controller
   src/controller_params.cpp
   src/gait.cpp
   src/ipopt_solver.cpp
+  src/leg_command.cpp
   src/messages.cpp
   src/mpc_problem.cpp
   src/plan_message.cpp
@@ -18,7 +19,11 @@ add_library(zimp_controller
   src/structured_solver.cpp
   src/swing.cpp
   src/terrain_map.cpp
-  src/walk_control.cpp)
+  src/walk_control.cpp
+  src/walk_footholds.cpp
+  src/walk_horizon.cpp
+  src/walk_legs.cpp
+  src/walk_sway.cpp)
 target_include_directories(zimp_controller PUBLIC include)
 target_link_libraries(zimp_controller PUBLIC zimp_core zimp_lcmtypes PRIVATE PkgConfig::IPOPT ${OCTOMAP_LIBRARIES})
 target_include_directories(zimp_controller SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
@@ -26,7 +31,7 @@ zimp_defaults(zimp_controller)
 
 # Reading config files (the shell's side; step() does no I/O).
 add_library(zimp_controller_config src/node_config.cpp)
-target_link_libraries(zimp_controller_config PUBLIC zimp_controller zimp_cli_support)
+target_link_libraries(zimp_controller_config PUBLIC zimp_controller zimp_common)
 zimp_defaults(zimp_controller_config)
 
 add_executable(zimp-controller node/main.cpp)

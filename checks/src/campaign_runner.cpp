@@ -8,13 +8,15 @@
 #include <iostream>
 #include <mutex>
 #include <sstream>
-#include <sys/wait.h>
 #include <thread>
 #include <unistd.h>
 
 #include "zimp/checks/campaign.hpp"
 #include "zimp/checks/log_check.hpp"
-#include "zimp/cli/verb.hpp"
+#include "zimp/common/error.hpp"
+#include "zimp/common/files.hpp"
+#include "zimp/common/json.hpp"
+#include "zimp/common/process.hpp"
 
 namespace zimp::checks {
 namespace {
@@ -48,20 +50,31 @@ std::string find_log(const std::string& dir, const std::string& session_stdout) 
   return found.empty() ? "" : found.front();
 }
 
-// A session killed with its campaign (kill -9 of zimp, a node lost by Slurm) may run on as an
-// orphan. Each session runs under flock(1) on OUT/runs/ID.lock, which it and its children hold
-// until the last of them exits, so a resumed campaign waits here for such an orphan before it
-// clears the run's folder that the orphan would otherwise still write into.
-void wait_for_earlier_session(const std::string& lock_path, const std::string& id) {
-  const int fd = ::open(lock_path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-  if (fd < 0) return;  // no lock possible (read-only folder): the write below fails with a clear error
-  if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
-    std::cerr << "zimp campaign: " << id << ": waiting for its earlier session (still running after an interruption)\n";
-    while (::flock(fd, LOCK_EX) != 0 && errno == EINTR) {
+// A run's lock, OUT/runs/ID.lock, held from before its folder is cleared until its session and
+// every child of it have ended: the session inherits the descriptor (so its children do too),
+// and a resumed campaign waits here for a session still running after an interruption (one
+// started by a shell command that forks, say; sessions themselves die with their campaign)
+// before it clears the folder the earlier one would still write into.
+class RunLock {
+ public:
+  RunLock(const std::string& path, const std::string& id) : fd_(::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644)) {
+    if (fd_ < 0) return;  // no lock possible (read-only folder): the writes that follow fail with a clear error
+    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+      std::cerr << "zimp campaign: " << id << ": waiting for its earlier session (still running after an interruption)\n";
+      while (::flock(fd_, LOCK_EX) != 0 && errno == EINTR) {
+      }
     }
   }
-  ::close(fd);  // releases it: the session about to start takes it through flock(1)
-}
+  ~RunLock() {
+    if (fd_ >= 0) ::close(fd_);
+  }
+  RunLock(const RunLock&) = delete;
+  RunLock& operator=(const RunLock&) = delete;
+  int fd() const { return fd_; }
+
+ private:
+  int fd_ = -1;
+};
 
 std::vector<double> read_margins(const std::string& path) {
   std::vector<double> m;
@@ -85,7 +98,7 @@ RunOutcome load_run_outcome(const CampaignRun& run, const std::string& out_dir) 
   const std::string dir = out_dir + "/runs/" + run.id;
   if (fs::exists(dir + "/verdict.json")) {
     try {
-      r.verdict = nlohmann::json::parse(cli::read_text_file(dir + "/verdict.json"));
+      r.verdict = nlohmann::json::parse(read_text_file(dir + "/verdict.json"));
       r.margins = read_margins(dir + "/margins.csv");
       r.checked = r.reused = true;
       return r;
@@ -96,7 +109,7 @@ RunOutcome load_run_outcome(const CampaignRun& run, const std::string& out_dir) 
   }
   if (fs::exists(dir + "/failed.json")) {
     try {
-      r.error = nlohmann::json::parse(cli::read_text_file(dir + "/failed.json")).value("error", "failed");
+      r.error = nlohmann::json::parse(read_text_file(dir + "/failed.json")).value("error", "failed");
     } catch (const std::exception&) {
       r.error = "failed (unreadable failed.json)";
     }
@@ -119,29 +132,28 @@ RunOutcome run_campaign_session(const CampaignFile& campaign, const CampaignRun&
   // --recheck: the kept session's log is checked again; nothing is run.
   std::string out, log;
   int code = 0;
-  if (o.recheck && fs::exists(dir + "/session.json")) {
-    out = cli::read_text_file(dir + "/session.json");
+  if (o.recheck && fs::exists(dir + "/session.out")) {
+    out = read_text_file(dir + "/session.out");
     log = find_log(dir, out);
   }
   if (log.empty()) {
-    const std::string lock = o.out_dir + "/runs/" + run.id + ".lock";
-    wait_for_earlier_session(lock, run.id);
+    const RunLock lock(o.out_dir + "/runs/" + run.id + ".lock", run.id);
     fs::remove_all(dir);
     fs::create_directories(dir);
-    cli::write_text_file(dir + "/scenario.yaml", run.scenario_yaml);
+    write_text_file(dir + "/scenario.yaml", run.scenario_yaml);
     std::string cmd = o.session_command.empty() ? campaign.session_command : o.session_command;
     cmd = replace_all(cmd, "{zimp}", shell_quote(o.zimp_path));
     cmd = replace_all(cmd, "{scenario}", shell_quote(dir + "/scenario.yaml"));
     cmd = replace_all(cmd, "{out}", shell_quote(dir));
-    cli::write_text_file(dir + "/command.sh", cmd + "\n");
-    const std::string redirected = cmd + " >" + shell_quote(dir + "/session.json") + " 2>" + shell_quote(dir + "/session.err");
-    const int status = std::system(("flock " + shell_quote(lock) + " -c " + shell_quote(redirected)).c_str());
-    code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    out = fs::exists(dir + "/session.json") ? cli::read_text_file(dir + "/session.json") : "";
+    write_text_file(dir + "/command.sh", cmd + "\n");
+    ProcessSpec spec{"session " + run.id, {"/bin/sh", "-c", cmd}, dir + "/session.out", dir + "/session.err"};
+    if (lock.fd() >= 0) spec.inherited_fds.push_back(lock.fd());
+    code = Process::start(spec).wait().shell_code();
+    out = fs::exists(dir + "/session.out") ? read_text_file(dir + "/session.out") : "";
     log = find_log(dir, out);
   }
   if (log.empty()) {
-    std::string err = fs::exists(dir + "/session.err") ? cli::read_text_file(dir + "/session.err") : "";
+    std::string err = fs::exists(dir + "/session.err") ? read_text_file(dir + "/session.err") : "";
     if (err.size() > 300) err = err.substr(err.size() - 300);
     r.error = "session exited " + std::to_string(code) + " without a log" + (err.empty() ? "" : ": " + err);
   } else {
@@ -149,7 +161,7 @@ RunOutcome run_campaign_session(const CampaignFile& campaign, const CampaignRun&
       LogCheckOptions lo;
       lo.log_path = log;
       lo.scenario_path = dir + "/scenario.yaml";
-      lo.config_dir = cli::default_config_dir();
+      lo.config_dir = default_config_dir();
       lo.record_series = true;
       const LogCheckResult c = check_log(lo);
       r.verdict = to_json(c.verdict);
@@ -168,34 +180,34 @@ RunOutcome run_campaign_session(const CampaignFile& campaign, const CampaignRun&
           r.margins.push_back(t.margin);
         }
       }
-      cli::write_text_file(dir + "/margins.csv", m.str());
-      cli::write_text_file(verdict_path, r.verdict.dump(2) + "\n");  // last: marks the run done
+      write_text_file(dir + "/margins.csv", m.str());
+      write_text_file(verdict_path, r.verdict.dump(2) + "\n");  // last: marks the run done
       r.checked = true;
     } catch (const std::exception& e) {
       r.error = std::string("check failed: ") + e.what();
     }
   }
-  if (!r.error.empty()) cli::write_text_file(dir + "/failed.json", nlohmann::json{{"error", r.error}, {"exit_code", code}}.dump(2) + "\n");
+  if (!r.error.empty()) write_text_file(dir + "/failed.json", nlohmann::json{{"error", r.error}, {"exit_code", code}}.dump(2) + "\n");
   return r;
 }
 
 void write_campaign_record(const std::string& out_dir, const std::string& campaign_path, const std::string& session_command) {
-  cli::make_directories(out_dir);
-  cli::write_text_file(out_dir + "/campaign.yaml", cli::read_text_file(campaign_path));
+  make_directories(out_dir);
+  write_text_file(out_dir + "/campaign.yaml", read_text_file(campaign_path));
   const nlohmann::json record = {{"file", fs::absolute(campaign_path).lexically_normal().string()}, {"session_command", session_command}};
-  cli::write_text_file(out_dir + "/campaign.json", record.dump(2) + "\n");
+  write_text_file(out_dir + "/campaign.json", record.dump(2) + "\n");
 }
 
 CampaignRecord read_campaign_record(const std::string& out_dir) {
   if (!fs::exists(out_dir + "/campaign.json") || !fs::exists(out_dir + "/campaign.yaml")) {
-    throw cli::InputError(out_dir + ": not a campaign folder (no campaign.json and campaign.yaml; run `zimp campaign FILE --out " +
+    throw InputError(out_dir + ": not a campaign folder (no campaign.json and campaign.yaml; run `zimp campaign FILE --out " +
                           out_dir + "` first)");
   }
-  const nlohmann::json record = cli::parse_json(cli::read_text_file(out_dir + "/campaign.json"), out_dir + "/campaign.json");
-  if (!record.contains("file") || !record["file"].is_string()) throw cli::InputError(out_dir + "/campaign.json: file: expected a path");
+  const nlohmann::json record = parse_json(read_text_file(out_dir + "/campaign.json"), out_dir + "/campaign.json");
+  if (!record.contains("file") || !record["file"].is_string()) throw InputError(out_dir + "/campaign.json: file: expected a path");
   const std::string file = record["file"].get<std::string>();
   CampaignRecord r;
-  r.campaign = parse_campaign(cli::read_text_file(out_dir + "/campaign.yaml"), file, fs::path(file).parent_path().string());
+  r.campaign = parse_campaign(read_text_file(out_dir + "/campaign.yaml"), file, fs::path(file).parent_path().string());
   r.session_command = record.value("session_command", "");
   return r;
 }

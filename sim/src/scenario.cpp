@@ -1,11 +1,10 @@
 #include "zimp/sim/scenario.hpp"
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 
 #include "zimp/core/arm_modes.hpp"
+#include "zimp/common/error.hpp"
 #include "zimp/core/config.hpp"
 
 namespace zimp::sim {
@@ -21,11 +20,11 @@ std::string resolve(const std::string& base_dir, const std::string& name) {
 // The text of a file the scenario names; a missing one is the scenario field's error.
 ConfigFile read_named(const ConfigReader& r, const std::string& key, const std::string& base_dir) {
   const std::string path = resolve(base_dir, r.text(key));
-  std::ifstream in(path);
-  if (!in) r.fail(key, "cannot read '" + path + "'");
-  std::stringstream s;
-  s << in.rdbuf();
-  return {path, s.str()};
+  try {
+    return read_config_file(path);
+  } catch (const InputError&) {
+    r.fail(key, "cannot read '" + path + "'");
+  }
 }
 
 Vec3 direction(const ConfigReader& r) {
@@ -113,10 +112,19 @@ PlantConfig Scenario::plant_config() const {
   return c;
 }
 
+std::vector<std::string> Scenario::config_paths() const {
+  std::vector<std::string> paths = {file.name, robot_file.name, arm_file.name};
+  for (const ConfigFile& f : other_files) paths.push_back(f.name);
+  return paths;
+}
+
 Scenario parse_scenario(const std::string& yaml_text, const std::string& source, const std::string& base_dir) {
   Scenario sc;
   sc.file = {source, yaml_text};
-  const ConfigReader s = ConfigReader(yaml_text, source).child("scenario");
+  const ConfigReader doc(yaml_text, source);
+  doc.allow("checks");  // the checks' thresholds (checks/), beside `scenario:` or inside it
+  const ConfigReader s = doc.child("scenario");
+  s.allow("checks");
   sc.name = s.text("name");
   sc.robot_file = read_named(s, "robot", base_dir);
   sc.arm_file = read_named(s, "arm", base_dir);
@@ -169,15 +177,13 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source,
       if (n.number_or(k, 0.0) < 0) n.fail(k, "must be >= 0");
     }
   }
+  doc.reject_unknown_keys();
   return sc;
 }
 
 Scenario load_scenario(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ConfigError(path, "(file)", "cannot read");
-  std::stringstream s;
-  s << in.rdbuf();
-  return parse_scenario(s.str(), path, fs::path(path).parent_path().string());
+  const ConfigFile file = read_config_file(path);
+  return parse_scenario(file.text, file.name, fs::path(path).parent_path().string());
 }
 
 }  // namespace zimp::sim

@@ -36,7 +36,7 @@ TEST(IpoptSolver, InvalidProblemIsAFailureNotACrash) {
 }
 
 TEST(IpoptSolver, StandingSrbdCarriesTheWeightEvenlyWithoutSlack) {
-  MpcParams m;
+  MpcParams m = test::reference_mpc_params();
   m.com_offset = Vec3::Zero();
   const Feet feet{Vec3(0.24, -0.134, 0), Vec3(0.24, 0.134, 0), Vec3(-0.24, -0.134, 0), Vec3(-0.24, 0.134, 0)};
   SrbdStage st;

@@ -68,7 +68,7 @@ TEST(StructuredSolverMemory, TheCounterSeesAnAllocation) {
 
 TEST(StructuredSolverMemory, NoHeapAllocationInsideASolveOnceSized) {
   const StructuredMpcSolver solver;
-  solver.reserve(MpcParams{}.horizon);
+  solver.reserve(test::reference_mpc_params().horizon);
   // Three problems of the same dimensions with other contacts, rows and references.
   const MpcProblem first = mpc_fixtures::standing_srbd({true, true, true, true}, Vec3::Zero());
   const MpcProblem second = mpc_fixtures::standing_srbd({false, true, true, true}, Vec3(0, 3.0, 0));
@@ -76,7 +76,7 @@ TEST(StructuredSolverMemory, NoHeapAllocationInsideASolveOnceSized) {
   SolveResult out;
   solver.solve_into(first, {}, out);  // sizes the result
   ASSERT_EQ(out.status, SolveStatus::Ok) << out.message;
-  const WarmStart warm = shift_solution(out.solution, 0.02, MpcParams{}.dt);
+  const WarmStart warm = shift_solution(out.solution, 0.02, test::reference_mpc_params().dt);
   long counted = 0;
   for (const MpcProblem* p : {&first, &second, &third}) {
     counted += allocations_during([&] { solver.solve_into(*p, warm, out); });

@@ -72,7 +72,7 @@ TEST(StructuredSolver, StandingSrbdMatchesIpopt) {
   ASSERT_EQ(s.status, SolveStatus::Ok) << s.message;
   ASSERT_EQ(i.status, SolveStatus::Ok) << i.message;
   EXPECT_TRUE(agree(p, s, i));
-  for (int f = 0; f < 4; ++f) EXPECT_NEAR(s.solution.u[0][3 * f + 2], MpcParams{}.mass * kGravity / 4, 0.5);
+  for (int f = 0; f < 4; ++f) EXPECT_NEAR(s.solution.u[0][3 * f + 2], test::reference_mpc_params().mass * kGravity / 4, 0.5);
 }
 
 TEST(StructuredSolver, SwingFootStaysAtZeroAndFrictionRowsHold) {
@@ -86,7 +86,7 @@ TEST(StructuredSolver, SwingFootStaysAtZeroAndFrictionRowsHold) {
   ASSERT_EQ(i.status, SolveStatus::Ok) << i.message;
   EXPECT_TRUE(agree(p, s, i));
   for (const auto& u : s.solution.u) EXPECT_EQ(u.head<3>(), Eigen::Vector3d::Zero().eval());
-  const double mu = friction_pyramid_coefficient(MpcParams{});
+  const double mu = friction_pyramid_coefficient(test::reference_mpc_params());
   double tightest = 1e9;
   for (const auto& u : s.solution.u) {
     for (int f = 1; f < 4; ++f) {
@@ -99,7 +99,7 @@ TEST(StructuredSolver, SwingFootStaysAtZeroAndFrictionRowsHold) {
 TEST(StructuredSolver, SoftZmpRowThatCannotHoldIsAbsorbedBySlack) {
   // Two feet down on one side: the ZMP rows with a 0.3 m margin cannot hold, the slack carries
   // the difference, and the answer is Ipopt's.
-  MpcParams m;
+  MpcParams m = test::reference_mpc_params();
   m.zmp_margin = 0.3;
   const MpcProblem p = standing_srbd({true, false, false, true}, Vec3::Zero(), m);
   const SolveResult s = StructuredMpcSolver().solve(p, {});
@@ -138,7 +138,7 @@ TEST(StructuredSolver, HardRowThatCannotHoldIsInfeasible) {
 
 TEST(StructuredSolver, BadlyScaledProblemConverges) {
   // Weights from 1e-5 to 1e5, as the stock config has (forces 1e-5, slack 1e5, height 1e3).
-  MpcParams m;
+  MpcParams m = test::reference_mpc_params();
   m.w_force = 1e-5;
   m.slack_quadratic = 1e5;
   m.w_pos = Vec3(1e-5, 1e5, 1e3);
@@ -167,7 +167,7 @@ TEST(StructuredSolver, SameProblemAndWarmStartGiveTheSameBits) {
   const MpcProblem p = standing_srbd({true, true, false, true}, Vec3(0.03, 0, 0));
   const StructuredMpcSolver fresh;
   const SolveResult first = fresh.solve(p, {});
-  const WarmStart warm = shift_solution(first.solution, 0.02, MpcParams{}.dt);
+  const WarmStart warm = shift_solution(first.solution, 0.02, test::reference_mpc_params().dt);
   const SolveResult a = fresh.solve(p, warm);
   // A solver that has solved other problems (more rows, other contacts) before: same bits.
   const StructuredMpcSolver used;

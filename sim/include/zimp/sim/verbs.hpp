@@ -1,7 +1,5 @@
 #pragma once
-// The sim part's `zimp` verbs: `zimp session` and `zimp analyze tf-validate`.
-
-#include "zimp/cli/verb.hpp"
+// The sim part's `zimp` verb: `zimp analyze tf-validate`.
 
 namespace CLI {
 class App;
@@ -9,7 +7,6 @@ class App;
 
 namespace zimp::sim {
 
-void register_verbs(CLI::App& app, zimp::cli::VerbResult& result);             // session
-void register_analyze_verbs(CLI::App& analyze, zimp::cli::VerbResult& result);  // tf-validate
+void register_analyze_verbs(CLI::App& analyze, int& exit_code);
 
 }  // namespace zimp::sim
