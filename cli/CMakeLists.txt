@@ -6,8 +6,15 @@ target_include_directories(zimp_analyze PUBLIC include)
 target_link_libraries(zimp_analyze PUBLIC zimp_common CLI11::CLI11)
 zimp_defaults(zimp_analyze)
 
+# `zimp analyze solvers`: the controller's step over a log's recorded inputs, both MPC solvers.
+add_library(zimp_analyze_solvers src/analyze_solvers.cpp)
+target_include_directories(zimp_analyze_solvers PUBLIC include)
+target_link_libraries(zimp_analyze_solvers PUBLIC zimp_common CLI11::CLI11 PRIVATE zimp_controller_config zimp_log
+  zimp_lcm_schema yaml-cpp::yaml-cpp)
+zimp_defaults(zimp_analyze_solvers)
+
 add_executable(zimp src/main.cpp)
-target_link_libraries(zimp PRIVATE zimp_analyze)
+target_link_libraries(zimp PRIVATE zimp_analyze zimp_analyze_solvers)
 # Verb libraries of the other parts (each defines zimp/<part>/verbs.hpp; see src/main.cpp).
 foreach(part recorder sim checks replay deploy)
   if(TARGET zimp_${part}_verbs)

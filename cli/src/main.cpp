@@ -38,7 +38,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string(project_version()));
   int exit_code = kExitOk;  // what the verb that ran returns
   CLI::App* analyze = cli::register_analyze_verbs(app, exit_code);
-  (void)analyze;
+  cli::register_analyze_solvers(*analyze, exit_code);
 #ifdef ZIMP_HAS_RECORDER_VERBS
   recorder::register_verbs(app, exit_code);
 #endif

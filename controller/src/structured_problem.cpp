@@ -246,7 +246,10 @@ void initial_point(const MpcProblem& prob, const WarmStart* warm, Workspace& w) 
           ineq.lam[i] = 0.0;
           continue;
         }
-        ineq.t[i] = std::max(value_of(i), slack_floor);
+        // A violated inequality starts with its slack at the violation's size, not at the
+        // floor: with a multiplier of initial_gap / floor it would dominate the first steps
+        // (duty-0.7 problems: 10.6 iterations on average, 9.8 this way).
+        ineq.t[i] = std::max(std::abs(value_of(i)), slack_floor);
         ineq.lam[i] = initial_gap / ineq.t[i];
       }
     };

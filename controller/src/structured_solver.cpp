@@ -16,6 +16,7 @@ namespace structured {
 namespace {
 
 constexpr double kFractionToBoundary = 0.995;
+constexpr int kStallIterations = 3;  // without a better iterate: stop at the best acceptable one
 
 // The largest step in (0, 1] that keeps every t and lam of the block positive.
 template <typename Ineq>
@@ -113,9 +114,10 @@ bool iterate_is_finite(const Workspace& w) {
   return true;
 }
 
-bool converged(const Residuals& r, const Workspace& w, double tolerance) {
-  const double scaled = tolerance * (1.0 + w.data_scale);
-  return r.stationarity <= scaled && r.dynamics <= scaled && r.inequality <= scaled && r.largest_product <= scaled;
+// The largest residual or complementarity product, relative to the data's scale: converged when
+// it is below the tolerance.
+double scaled_error(const Residuals& r, const Workspace& w) {
+  return std::max({r.stationarity, r.dynamics, r.inequality, r.largest_product}) / (1.0 + w.data_scale);
 }
 
 // The iterate as the problem's trajectory: fixed inputs at their value, the slack apart.
@@ -147,7 +149,7 @@ void fail(SolveResult& out, SolveStatus status, const char* why) {
   out.message.assign(why);
 }
 
-// Keeps the iterate's primal part as the last one that met the acceptable tolerance.
+// Keeps the iterate's primal part: the best one that met the acceptable tolerance.
 void keep_acceptable(Workspace& w) {
   for (int k = 0; k < w.horizon; ++k) {
     Stage& g = w.stages[static_cast<std::size_t>(k)];
@@ -168,6 +170,10 @@ void restore_acceptable(Workspace& w) {
 // One predictor-corrector step from the current iterate (its residuals `res`), or false when
 // the Newton system cannot be factored.
 bool predictor_corrector_step(Workspace& w, const Residuals& res, int it, const StructuredOptions& options) {
+  // The centring target never goes far below the tolerance: a gap that collapses faster than the
+  // residuals leaves the Newton systems too ill-conditioned to finish them (measured on the
+  // duty-0.7 problems: stationarity rose from 1e-12 to 1e+1 while the gap fell to 1e-33).
+  const double target_floor = 0.1 * options.tolerance * (1.0 + w.data_scale);
   if (!factor_newton(w)) return false;
   // Predictor: the affine-scaling direction, and how far it would cut the gap.
   set_complementarity_rhs(w, 0.0, 0.0);
@@ -180,7 +186,7 @@ bool predictor_corrector_step(Workspace& w, const Residuals& res, int it, const 
   // Mehrotra's second-order term only when the affine step got somewhere: after a blocked one
   // (alpha_aff < 0.1) it is a poor model and its correction made the iteration cycle between
   // the friction bounds of a foot whose force is all but free (weight 1e-5).
-  set_complementarity_rhs(w, centering * res.gap, alpha_aff < 0.1 ? 0.0 : 1.0);
+  set_complementarity_rhs(w, std::max(centering * res.gap, target_floor), alpha_aff < 0.1 ? 0.0 : 1.0);
   solve_newton(w);
   const double alpha = std::min(1.0, kFractionToBoundary * step_to_boundary(w, false));
   if (options.print_level > 0) {
@@ -206,17 +212,26 @@ void run(const MpcProblem& prob, const WarmStart& warm, const StructuredOptions&
   initial_point(prob, options.use_warm_start ? &warm : nullptr, w);
   w.have_acceptable = false;
   out.status = SolveStatus::MaxIterations;
+  double best_error = std::numeric_limits<double>::infinity();
+  int since_best = 0;
   for (int it = 0;; ++it) {
     const Residuals res = compute_residuals(w);
     if (!std::isfinite(res.stationarity + res.dynamics + res.inequality + res.gap)) {
       fail(out, SolveStatus::Failed, "non-finite iterate");
       break;
     }
-    if (converged(res, w, options.tolerance)) {
+    const double error = scaled_error(res, w);
+    if (error <= options.tolerance) {
       out.status = SolveStatus::Ok;
       break;
     }
-    if (converged(res, w, options.acceptable_tolerance)) keep_acceptable(w);
+    if (error < best_error) {
+      best_error = error;
+      since_best = 0;
+      if (error <= options.acceptable_tolerance) keep_acceptable(w);
+    } else if (++since_best >= kStallIterations && w.have_acceptable) {
+      break;  // rounding stops the last digits: the best acceptable iterate is the answer
+    }
     if (const char* why = primal_infeasibility(w)) {
       fail(out, SolveStatus::Infeasible, why);
       break;
@@ -232,7 +247,7 @@ void run(const MpcProblem& prob, const WarmStart& warm, const StructuredOptions&
     }
     out.iterations = it + 1;
   }
-  // Rounding can stop the last digits of a hard problem: the last iterate that met the
+  // Rounding can stop the last digits of a hard problem: the best iterate that met the
   // acceptable tolerance is then the answer (Ipopt's "solved to acceptable level").
   if ((out.status == SolveStatus::MaxIterations || out.status == SolveStatus::Failed) && w.have_acceptable) {
     restore_acceptable(w);
