@@ -8,6 +8,7 @@ add_library(zimp_controller
   src/leg_command.cpp
   src/messages.cpp
   src/mpc_problem.cpp
+  src/node.cpp
   src/plan_message.cpp
   src/safety.cpp
   src/srbd_mpc.cpp

@@ -1,11 +1,10 @@
-// zimp-controller: the LCM shell around controller::step (controller/README.md). It keeps the
-// latest message of each input channel, calls step() once per ALIENGO_STATE, times the MPC solve
-// (the only clock read, recorded in ZIMP_PLAN.solve_time_s), and publishes what step returns.
+// zimp-controller: the LCM shell around the controller node (controller/node.hpp: the latest
+// message of each input channel, one step() per ALIENGO_STATE, the solve timed), publishing what
+// it returns (controller/README.md).
 
 #include <lcm/lcm-cpp.hpp>
 
 #include <CLI/CLI.hpp>
-#include <chrono>
 #include <csignal>
 #include <iostream>
 #include <memory>
@@ -15,87 +14,52 @@
 #include "zimp/checked_subscription.hpp"
 #include "zimp/common/error.hpp"
 #include "zimp/common/lcm_url.hpp"
-#include "zimp/controller/messages.hpp"
 #include "zimp/controller/node_config.hpp"
-#include "zimp/controller/solvers.hpp"
-#include "zimp/controller/step.hpp"
+#include "zimp/controller/node.hpp"
 
 namespace {
 
 volatile std::sig_atomic_t g_stop = 0;
 void on_signal(int) { g_stop = 1; }
 
-class ControllerNode {
+// The LCM side of the node: every channel through CheckedSubscription (a damaged packet is
+// refused with an event, never decoded by LCM's resize-first code, which would end the process),
+// each message handed to the node, its outputs published in order.
+class LcmShell {
  public:
-  ControllerNode(lcm::LCM& lcm, zimp::controller::ControllerParams params)
-      : lcm_(lcm), params_(std::move(params)), solver_(zimp::controller::make_mpc_solver(params_.mpc)) {}
+  LcmShell(lcm::LCM& lcm, zimp::controller::ControllerParams params) : lcm_(lcm), node_(std::move(params)) {}
 
-  // Every channel through CheckedSubscription: a damaged packet is refused with an event, never
-  // decoded by LCM's resize-first code (which would end the process).
   void subscribe() {
-    using zimp::CheckedSubscription;
     namespace ch = zimp::channel;
-    auto refused = [this](const std::string& channel, std::size_t size) { on_refused(channel, size); };
-    state_sub_ = std::make_unique<CheckedSubscription<zimp::aliengo_state_t>>(
-        lcm_, ch::kAliengoState, [this](const lcm::ReceiveBuffer&, const zimp::aliengo_state_t& m) { on_state(m); }, refused);
-    arm_sub_ = keep_latest(ch::kArmState, arm_, refused);
-    wrench_sub_ = keep_latest(ch::kWrench, wrench_, refused);
-    truth_sub_ = keep_latest(ch::kSimTruth, truth_, refused);
-    teleop_sub_ = keep_latest(ch::kTeleop, teleop_, refused);
-    terrain_sub_ = keep_latest(ch::kTerrain, terrain_, refused);
+    state_sub_ = subscribe<zimp::aliengo_state_t>(ch::kAliengoState, [this](const zimp::aliengo_state_t& m) { on_state(m); });
+    arm_sub_ = subscribe<zimp::arm_state_t>(ch::kArmState, [this](const zimp::arm_state_t& m) { node_.on_arm(m); });
+    wrench_sub_ = subscribe<zimp::wrench_t>(ch::kWrench, [this](const zimp::wrench_t& m) { node_.on_wrench(m); });
+    truth_sub_ = subscribe<zimp::sim_truth_t>(ch::kSimTruth, [this](const zimp::sim_truth_t& m) { node_.on_truth(m); });
+    teleop_sub_ = subscribe<zimp::teleop_t>(ch::kTeleop, [this](const zimp::teleop_t& m) { node_.on_teleop(m); });
+    terrain_sub_ = subscribe<zimp::terrain_t>(ch::kTerrain, [this](const zimp::terrain_t& m) { node_.on_terrain(m); });
   }
 
  private:
-  template <typename T>
-  std::unique_ptr<zimp::CheckedSubscription<T>> keep_latest(const char* channel, std::optional<T>& slot,
-                                                            typename zimp::CheckedSubscription<T>::OnRefused refused) {
+  template <typename T, typename F>
+  std::unique_ptr<zimp::CheckedSubscription<T>> subscribe(const char* channel, F on_message) {
     return std::make_unique<zimp::CheckedSubscription<T>>(
-        lcm_, channel, [&slot](const lcm::ReceiveBuffer&, const T& m) { slot = m; }, std::move(refused));
-  }
-
-  void on_refused(const std::string& channel, std::size_t size) {
-    // Stamped with the last state's time: the node's only clock is its inputs.
-    const zimp::event_t e = zimp::controller::make_event(
-        state_.event_seq++, last_state_utime_, "message_refused",
-        channel + ": " + std::to_string(size) + " bytes that are not one intact message of its type", {},
-        static_cast<double>(size));
-    lcm_.publish(zimp::channel::kEvent, &e);
-  }
-
-  template <typename T>
-  static const T* ptr(const std::optional<T>& o) {
-    return o ? &*o : nullptr;
+        lcm_, channel, [on_message](const lcm::ReceiveBuffer&, const T& m) { on_message(m); },
+        [this](const std::string& ch, std::size_t size) {
+          const zimp::event_t e = node_.refused(ch, size);
+          lcm_.publish(zimp::channel::kEvent, &e);
+        });
   }
 
   void on_state(const zimp::aliengo_state_t& msg) {
-    last_state_utime_ = msg.utime;
-    const zimp::controller::ControllerInputs in{&msg,          ptr(arm_),     ptr(wrench_),    ptr(truth_),
-                                                ptr(teleop_), ptr(terrain_), last_solve_time_s_};
-    last_solve_time_s_.reset();  // each solve's time is given once, to the tick after it
-    const auto t0 = std::chrono::steady_clock::now();
-    zimp::controller::ControllerOutputs out = zimp::controller::step(params_, state_, in, *solver_);
-    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const zimp::controller::NodeOutputs out = node_.on_state(msg);
     for (const auto& e : out.events) lcm_.publish(zimp::channel::kEvent, &e);
     if (out.gait) lcm_.publish(zimp::channel::kGait, &*out.gait);
-    if (out.plan) {
-      out.plan->solve_time_s = elapsed;  // measured here so that replay reads it as data
-      last_solve_time_s_ = elapsed;
-      lcm_.publish(zimp::channel::kPlan, &*out.plan);
-    }
+    if (out.plan) lcm_.publish(zimp::channel::kPlan, &*out.plan);
     lcm_.publish(zimp::channel::kAliengoCommand, &out.command);  // last: in lockstep it releases the sim
   }
 
   lcm::LCM& lcm_;
-  zimp::controller::ControllerParams params_;
-  zimp::controller::ControllerState state_;
-  std::unique_ptr<zimp::controller::MpcSolver> solver_;  // the one mpc.solver names
-  std::optional<zimp::arm_state_t> arm_;
-  std::optional<zimp::wrench_t> wrench_;
-  std::optional<zimp::sim_truth_t> truth_;
-  std::optional<zimp::teleop_t> teleop_;
-  std::optional<zimp::terrain_t> terrain_;
-  std::int64_t last_state_utime_ = 0;
-  std::optional<double> last_solve_time_s_;  // of the solve in the previous tick
+  zimp::controller::ControllerNode node_;
   std::unique_ptr<zimp::CheckedSubscription<zimp::aliengo_state_t>> state_sub_;
   std::unique_ptr<zimp::CheckedSubscription<zimp::arm_state_t>> arm_sub_;
   std::unique_ptr<zimp::CheckedSubscription<zimp::wrench_t>> wrench_sub_;
@@ -129,8 +93,8 @@ int main(int argc, char** argv) {
     if (!lcm.good()) throw zimp::InputError("--lcm-url '" + url + "': cannot open LCM");
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
-    ControllerNode node(lcm, std::move(params));
-    node.subscribe();
+    LcmShell shell(lcm, std::move(params));
+    shell.subscribe();
     while (g_stop == 0) lcm.handleTimeout(100);
     return zimp::kExitOk;
   });

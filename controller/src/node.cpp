@@ -1,0 +1,43 @@
+#include "zimp/controller/node.hpp"
+
+#include <chrono>
+
+#include "zimp/controller/messages.hpp"
+#include "zimp/controller/solvers.hpp"
+
+namespace zimp::controller {
+namespace {
+
+template <typename T>
+const T* ptr(const std::optional<T>& o) {
+  return o ? &*o : nullptr;
+}
+
+}  // namespace
+
+ControllerNode::ControllerNode(ControllerParams params) : params_(std::move(params)), solver_(make_mpc_solver(params_.mpc)) {}
+
+ControllerNode::~ControllerNode() = default;
+
+NodeOutputs ControllerNode::on_state(const aliengo_state_t& msg) {
+  last_state_utime_ = msg.utime;
+  const ControllerInputs in{&msg, ptr(arm_), ptr(wrench_), ptr(truth_), ptr(teleop_), ptr(terrain_), last_solve_time_s_};
+  last_solve_time_s_.reset();  // each solve's time is given once, to the tick after it
+  const auto t0 = std::chrono::steady_clock::now();
+  ControllerOutputs out = step(params_, state_, in, *solver_);
+  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (out.plan) {
+    out.plan->solve_time_s = elapsed;  // measured here so that replay reads it as data
+    last_solve_time_s_ = elapsed;
+  }
+  return {std::move(out.events), std::move(out.gait), std::move(out.plan), out.command};
+}
+
+event_t ControllerNode::refused(const std::string& channel, std::size_t size) {
+  // Stamped with the last state's time: the node's only clock is its inputs.
+  return make_event(state_.event_seq++, last_state_utime_, "message_refused",
+                    channel + ": " + std::to_string(size) + " bytes that are not one intact message of its type", {},
+                    static_cast<double>(size));
+}
+
+}  // namespace zimp::controller
