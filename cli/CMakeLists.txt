@@ -13,8 +13,14 @@ target_link_libraries(zimp_analyze_solvers PUBLIC zimp_common CLI11::CLI11 PRIVA
   zimp_lcm_schema yaml-cpp::yaml-cpp)
 zimp_defaults(zimp_analyze_solvers)
 
+# Lockstep `zimp session` in one process: the sim and controller nodes' step functions.
+add_library(zimp_session_in_process src/session_in_process.cpp)
+target_include_directories(zimp_session_in_process PUBLIC include)
+target_link_libraries(zimp_session_in_process PUBLIC zimp_replay PRIVATE zimp_sim zimp_controller_config zimp_recorder)
+zimp_defaults(zimp_session_in_process)
+
 add_executable(zimp src/main.cpp)
-target_link_libraries(zimp PRIVATE zimp_analyze zimp_analyze_solvers)
+target_link_libraries(zimp PRIVATE zimp_analyze zimp_analyze_solvers zimp_session_in_process)
 # Verb libraries of the other parts (each defines zimp/<part>/verbs.hpp; see src/main.cpp).
 foreach(part recorder sim checks replay deploy)
   if(TARGET zimp_${part}_verbs)

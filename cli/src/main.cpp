@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "zimp/cli/analyze.hpp"
+#include "zimp/cli/session_in_process.hpp"
 #include "zimp/common/build_id.hpp"
 #include "zimp/common/error.hpp"
 
@@ -50,7 +51,7 @@ int main(int argc, char** argv) {
   checks::register_analyze_verbs(*analyze, exit_code);
 #endif
 #ifdef ZIMP_HAS_REPLAY_VERBS
-  replay::register_verbs(app, exit_code);
+  replay::register_verbs(app, exit_code, &cli::run_session_in_process);
 #endif
 #ifdef ZIMP_HAS_DEPLOY_VERBS
   deploy::register_verbs(app, exit_code);

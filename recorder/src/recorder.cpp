@@ -332,11 +332,13 @@ Recorder::~Recorder() {
 void Recorder::start() {
   Impl& d = *impl_;
   if (d.started) throw RecorderError("recorder already started");
-  d.lcm = lcm_create(d.url.c_str());
-  if (!d.lcm) throw RecorderError("lcm_url: cannot open '" + d.url + "'");
-  lcm_subscription_t* sub = lcm_subscribe(d.lcm, ".*", &Impl::on_message, &d);
-  // The recorder's own queue is the bounded one; LCM's per-subscription limit (30) would drop.
-  lcm_subscription_set_queue_capacity(sub, 0);
+  if (!d.url.empty()) {
+    d.lcm = lcm_create(d.url.c_str());
+    if (!d.lcm) throw RecorderError("lcm_url: cannot open '" + d.url + "'");
+    lcm_subscription_t* sub = lcm_subscribe(d.lcm, ".*", &Impl::on_message, &d);
+    // The recorder's own queue is the bounded one; LCM's per-subscription limit (30) would drop.
+    lcm_subscription_set_queue_capacity(sub, 0);
+  }
   d.session_start_utime = wall_utime();
   d.session_id = d.opt.session_id.empty() ? generated_session_id(d.session_start_utime) : d.opt.session_id;
   d.started_at = Clock::now();
@@ -344,13 +346,21 @@ void Recorder::start() {
   try {
     d.open_piece(d.session_start_utime);
   } catch (const LogError& e) {
-    lcm_destroy(d.lcm);
+    if (d.lcm) lcm_destroy(d.lcm);
     d.lcm = nullptr;
     throw RecorderError(e.what());
   }
   d.started = true;
-  d.receiver = std::thread([&d] { d.receive_loop(); });
+  if (d.lcm) d.receiver = std::thread([&d] { d.receive_loop(); });
   d.writer = std::thread([&d] { d.write_loop(); });
+}
+
+void Recorder::record(const std::string& channel, const void* data, std::size_t size) {
+  Impl& d = *impl_;
+  if (!d.started || d.stopped) throw RecorderError("record: the recorder is not running");
+  if (!d.wanted(channel.c_str())) return;
+  const auto* p = static_cast<const std::uint8_t*>(data);
+  d.queue.push_waiting(QueuedMessage{wall_utime(), channel, std::vector<std::uint8_t>(p, p + size)});
 }
 
 nlohmann::json Recorder::stop() {
@@ -358,11 +368,11 @@ nlohmann::json Recorder::stop() {
   if (!d.started || d.stopped) return d.manifest;
   d.stopped = true;
   d.stop_receiving = true;
-  d.receiver.join();
+  if (d.receiver.joinable()) d.receiver.join();
   d.stop_writing = true;
   d.queue.wake();
   d.writer.join();
-  lcm_destroy(d.lcm);
+  if (d.lcm) lcm_destroy(d.lcm);
   d.lcm = nullptr;
   std::vector<nlohmann::json> pieces = d.finisher->wait_all();
 

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -132,6 +133,29 @@ nlohmann::json processes_json(const std::vector<NodeRecord>& nodes) {
   return processes;
 }
 
+// The in-process execution: the recorder without a bus, the injected runner in this thread.
+HarnessResult run_in_process(const SessionOptions& o, const ScenarioFacts& sc, recorder::RecorderOptions ro,
+                             const std::string& record_path, const nlohmann::json& run) {
+  ro.lcm_url.clear();
+  recorder::Recorder rec(ro);
+  const auto t0 = std::chrono::steady_clock::now();
+  rec.start();
+  nlohmann::json running = run;
+  running["status"] = "running";
+  write_text_file(record_path, running.dump(2) + "\n");
+  HarnessResult hr;
+  try {
+    hr.failure = o.in_process({o.scenario_path, sc.controller_config, sc.robot_config, sc.gait_config, &rec});
+  } catch (...) {
+    rec.stop();  // the log up to the failure stays, closed, with its manifest
+    throw;
+  }
+  rec.stop();
+  hr.recorder = rec.status();
+  hr.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return hr;
+}
+
 }  // namespace
 
 std::string sim_binary() { return binary_path("ZIMP_SIM_BIN", kBuiltSim, "zimp-sim"); }
@@ -140,12 +164,19 @@ std::string controller_binary() { return binary_path("ZIMP_CONTROLLER_BIN", kBui
 SessionResult run_session(const SessionOptions& o) {
   const std::string sim = sim_binary(), controller = controller_binary();
   const ScenarioFacts sc = describe_scenario(sim, o.scenario_path);
+  const bool in_process = o.execution == Execution::InProcess ||
+                          (o.execution == Execution::Auto && sc.timing == "lockstep" && o.in_process);
+  if (in_process && sc.timing != "lockstep") {
+    throw InputError(o.scenario_path + ": timing " + sc.timing + " runs the node binaries (--execution processes)");
+  }
+  if (in_process && !o.in_process) throw InputError("--execution in-process: this build has no in-process runner");
   make_directories(o.out_dir);
   SessionResult r;
   r.log_path = (fs::path(o.out_dir) / "session.lcmlog").string();
   r.manifest_path = r.log_path + ".json";  // the recorder's manifest
   r.recorder = "recorder::Recorder (in-process)";
-  r.controller = "zimp-controller";
+  r.controller = in_process ? "controller::ControllerNode (in-process)" : "zimp-controller";
+  r.execution = in_process ? "in_process" : "processes";
   const std::string terrain_path = (fs::path(o.out_dir) / "terrain.bt").string();
   const std::string record_path = (fs::path(o.out_dir) / "session.json").string();
 
@@ -180,6 +211,7 @@ SessionResult run_session(const SessionOptions& o) {
                         {"manifest", r.manifest_path},
                         {"terrain_octree", terrain_path},
                         {"timing", sc.timing},
+                        {"execution", r.execution},
                         {"recorder", r.recorder},
                         {"controller", r.controller},
                         {"observer", "none (zimp-observer has not landed)"}};
@@ -191,7 +223,12 @@ SessionResult run_session(const SessionOptions& o) {
     write_text_file(record_path, running.dump(2) + "\n");
   };
 
-  const HarnessResult hr = run_harness(h);
+  HarnessResult hr;
+  if (in_process) {
+    hr = run_in_process(o, sc, h.recorder, record_path, run);
+  } else {
+    hr = run_harness(h);
+  }
   r.lcm_url = hr.lcm_url;
   r.wall_time_s = hr.wall_time_s;
   r.failure = hr.failure;

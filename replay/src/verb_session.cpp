@@ -13,10 +13,14 @@ namespace {
 
 struct SessionVerbOptions {
   SessionOptions session;
+  std::string execution = "auto";
   bool json = false;
 };
 
-int run_session_verb(const SessionVerbOptions& opt) {
+int run_session_verb(SessionVerbOptions opt) {
+  opt.session.execution = opt.execution == "processes"    ? Execution::Processes
+                          : opt.execution == "in-process" ? Execution::InProcess
+                                                          : Execution::Auto;
   const SessionResult r = run_session(opt.session);
   if (opt.json) {
     nlohmann::json doc = {{"log", r.log_path},
@@ -27,6 +31,8 @@ int run_session_verb(const SessionVerbOptions& opt) {
                           {"mean_forward_speed_mps", r.mean_forward_speed_mps},
                           {"lcm_url", r.lcm_url},
                           {"controller", r.controller},
+                          {"execution", r.execution},
+                          {"real_time_factor", r.wall_time_s > 0 ? r.sim_time_s / r.wall_time_s : 0.0},
                           {"recorder", r.recorder},
                           {"commands_rejected", r.commands_rejected},
                           {"recorder_drops", r.recorder_drops},
@@ -47,8 +53,9 @@ int run_session_verb(const SessionVerbOptions& opt) {
 
 }  // namespace
 
-void register_verbs(CLI::App& app, int& exit_code) {
+void register_verbs(CLI::App& app, int& exit_code, InProcessRunner in_process) {
   auto opt = std::make_shared<SessionVerbOptions>();
+  opt->session.in_process = std::move(in_process);
   CLI::App* sub = app.add_subcommand(
       "session", "Run one scenario: zimp-controller and zimp-sim on a private LCM URL with the recorder; one log and its manifest");
   sub->add_option("--scenario", opt->session.scenario_path, "scenario YAML (datasets/configs/scenarios/)")->required();
@@ -57,6 +64,10 @@ void register_verbs(CLI::App& app, int& exit_code) {
   sub->add_option("--stall-timeout", opt->session.stall_timeout_s, "wall seconds a node may stay silent before it counts as hung")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
+  sub->add_option("--execution", opt->execution,
+                  "auto (in-process for lockstep scenarios), processes (the node binaries over the bus) or in-process")
+      ->check(CLI::IsMember({"auto", "processes", "in-process"}))
+      ->capture_default_str();
   sub->add_flag("--json", opt->json, "print one JSON document");
   sub->callback([opt, &exit_code] { exit_code = run_session_verb(*opt); });
 }

@@ -126,20 +126,7 @@ class Shell {
   }
 
   int finish() {
-    std::ostringstream text;
-    text << "sim time " << static_cast<double>(sim_utime(state_)) * 1e-6 << " s, commands accepted "
-         << state_.commands_accepted << ", rejected " << state_.commands_rejected;
-    if (node_.scenario.timing == TimingMode::Realtime) text << ", ticks without a fresh command " << late_ticks_;
-    if (commands_.refused() > 0) text << ", damaged command packets refused " << commands_.refused();
-    if (state_.fell) text << ", fell";
-    event_t e;
-    e.utime = sim_utime(state_);
-    e.seq = state_.seq_event++;
-    e.source = kNodeName;
-    e.kind = "sim_end";
-    e.text = text.str();
-    e.value = static_cast<double>(state_.commands_rejected);
-    e.n_inputs = 0;
+    const event_t e = sim_end_event(node_, state_, late_ticks_, static_cast<long>(commands_.refused()));
     lcm_.publish(channel::kEvent, &e);
     return kExitOk;
   }

@@ -211,4 +211,22 @@ bool sim_node_done(const SimNode& node, const SimNodeState& s) {
   return s.fell || static_cast<double>(sim_utime(s)) * 1e-6 >= node.scenario.duration - 1e-9;
 }
 
+event_t sim_end_event(const SimNode& node, SimNodeState& state, long late_ticks, long refused_packets) {
+  std::ostringstream text;
+  text << "sim time " << static_cast<double>(sim_utime(state)) * 1e-6 << " s, commands accepted "
+       << state.commands_accepted << ", rejected " << state.commands_rejected;
+  if (node.scenario.timing == TimingMode::Realtime) text << ", ticks without a fresh command " << late_ticks;
+  if (refused_packets > 0) text << ", damaged command packets refused " << refused_packets;
+  if (state.fell) text << ", fell";
+  event_t e;
+  e.utime = sim_utime(state);
+  e.seq = state.seq_event++;
+  e.source = kNodeName;
+  e.kind = "sim_end";
+  e.text = text.str();
+  e.value = static_cast<double>(state.commands_rejected);
+  e.n_inputs = 0;
+  return e;
+}
+
 }  // namespace zimp::sim

@@ -82,7 +82,7 @@ class RunningSession {
         port_(LcmPortReservation::reserve()),
         lcm_(port_.url()),
         session_(Process::start({"zimp session", {ZIMP_BINARY, "session", "--scenario", walking_scenario(dir_), "--out",
-                                                  dir_ + "/out", "--lcm-url", port_.url(), "--json"},
+                                                  dir_ + "/out", "--lcm-url", port_.url(), "--execution", "processes", "--json"},
                                  dir_ + "/stdout", dir_ + "/stderr"})) {
     lcm_.subscribe(channel::kGait, &GaitCounter::on, &gait_);
   }

@@ -22,7 +22,7 @@ TEST(SessionSanitized, ShortWalkingLockstepSessionRunsClean) {
                                     << "  forward_speed: 0.1\n  walk_start: 0.5\n  duration: 3.0\n  timing: lockstep\n";
   // The sanitizers slow the nodes several times over: a generous stall timeout.
   const CommandResult r = run_command(std::string(ZIMP_BINARY) + " session --scenario " + dir + "/walk.yaml --out " + dir +
-                                      "/out --stall-timeout 30 --json");
+                                      "/out --execution processes --stall-timeout 30 --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto out = nlohmann::json::parse(r.out);
   EXPECT_EQ(out["fell"], false);

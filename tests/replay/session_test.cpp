@@ -13,6 +13,7 @@
 #include "zimp/channels.hpp"
 #include "zimp/common/lcm_url.hpp"
 #include "zimp/event_t.hpp"
+#include "zimp/plan_t.hpp"
 #include "zimp/recorder/log_reader.hpp"
 
 namespace zimp::test {
@@ -52,6 +53,12 @@ std::vector<Message> messages(const std::string& log) {
       s.utime = 0;
       bytes.assign(static_cast<std::size_t>(s.getEncodedSize()), '\0');
       s.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
+    } else if (ev->channel == channel::kPlan) {
+      plan_t p;  // solve_time_s is a measurement of the machine, not of the run
+      p.decode(ev->data, 0, static_cast<int>(ev->size));
+      p.solve_time_s = 0.0;
+      bytes.assign(static_cast<std::size_t>(p.getEncodedSize()), '\0');
+      p.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
     }
     out.push_back({std::string(ev->channel), bytes});
   }
@@ -64,8 +71,9 @@ TEST(Session, TwoLockstepRunsAtOnceGiveIdenticalLogs) {
       dir, "  disturbances:\n    - {type: impulse_train, start: 0.5, amplitude: 30, count: 3, pulse_width: 0.2, period: 0.8}\n"
            "  noise: {seed: 5, joint_position: 0.001, gyro: 0.002}\n");
   const std::string zimp = ZIMP_BINARY;
-  const CommandResult r = run_command("(" + zimp + " session --scenario " + scenario + " --out " + dir + "/a --json > " + dir +
-                                      "/a.json & " + zimp + " session --scenario " + scenario + " --out " + dir + "/b --json > " +
+  const CommandResult r = run_command("(" + zimp + " session --execution processes --scenario " + scenario + " --out " + dir +
+                                      "/a --json > " + dir + "/a.json & " + zimp + " session --execution processes --scenario " +
+                                      scenario + " --out " + dir + "/b --json > " +
                                       dir + "/b.json; wait)");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto a = nlohmann::json::parse(slurp(dir + "/a.json"));
@@ -93,6 +101,41 @@ TEST(Session, TwoLockstepRunsAtOnceGiveIdenticalLogs) {
   EXPECT_TRUE(fs::exists(a["manifest"].get<std::string>()));
   EXPECT_TRUE(fs::exists(dir + "/a/session.json"));
   EXPECT_TRUE(fs::exists(dir + "/a/terrain.bt"));
+}
+
+// The in-process execution (the default for lockstep) writes the log the node binaries write:
+// message for message, byte for byte, on a walk with pulses and sensor noise.
+TEST(Session, InProcessAndProcessesGiveTheSameLog) {
+  const std::string dir = scratch_dir("session_in_process");
+  const std::string scenario = write_scenario(
+      dir, "  gait: " + kConfigs + "/gait_back_diagonal_crawl_df08.yaml\n  forward_speed: 0.1\n  walk_start: 0.5\n"
+           "  disturbances:\n    - {type: impulse_train, start: 1.5, amplitude: 30, count: 2, pulse_width: 0.2, period: 0.6}\n"
+           "  noise: {seed: 7, joint_position: 0.001, gyro: 0.002}\n");
+  const std::string zimp = ZIMP_BINARY;
+  CommandResult r = run_command(zimp + " session --scenario " + scenario + " --out " + dir + "/in --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto in = nlohmann::json::parse(r.out);
+  r = run_command(zimp + " session --execution processes --scenario " + scenario + " --out " + dir + "/proc --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto proc = nlohmann::json::parse(r.out);
+  EXPECT_EQ(in["execution"], "in_process");
+  EXPECT_EQ(proc["execution"], "processes");
+  EXPECT_GT(in["real_time_factor"].get<double>(), 0.0);
+
+  std::vector<Message> mi = messages(in["log"]), mp = messages(proc["log"]);
+  // The session event differs by what ran (its builds); everything after it is the same.
+  ASSERT_FALSE(mi.empty());
+  ASSERT_EQ(mi.front().channel, channel::kSession);
+  mi.erase(mi.begin());
+  mp.erase(mp.begin());
+  ASSERT_EQ(mi.size(), mp.size());
+  std::size_t plans = 0;
+  for (std::size_t i = 0; i < mi.size(); ++i) {
+    ASSERT_EQ(mi[i].channel, mp[i].channel) << "message " << i;
+    ASSERT_TRUE(mi[i].bytes == mp[i].bytes) << "message " << i << " on " << mi[i].channel;
+    plans += mi[i].channel == channel::kPlan;
+  }
+  EXPECT_GT(plans, 50u);  // it walked
 }
 
 TEST(Session, BadScenariosExitTwoNamingTheField) {

@@ -41,6 +41,7 @@ struct BuildInfo {
 };
 
 struct RecorderOptions {
+  // Empty: no bus; the messages come from record() (a session that runs its nodes in process).
   std::string lcm_url = default_lcm_url();
   std::string channel_regex = ".*";  // ECMAScript, matched against the whole channel name
   bool invert = false;               // record the channels that do NOT match
@@ -84,6 +85,9 @@ class Recorder {
   Recorder& operator=(const Recorder&) = delete;
 
   void start();             // throws RecorderError if LCM or the first piece cannot be opened
+  // Records one message as if received now (lcm_url empty: the only way in). Never drops: it
+  // waits while the writer catches up. From one thread at a time, and not beside a bus.
+  void record(const std::string& channel, const void* data, std::size_t size);
   nlohmann::json stop();    // idempotent; the session manifest (all pieces)
   RecorderStatus status() const;
   bool failed() const;      // stopped on its own (disk full, quota); stop() still writes manifests

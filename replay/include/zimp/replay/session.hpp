@@ -4,17 +4,36 @@
 // private LCM URL with the recorder in process until the sim finishes (end of the scenario or a
 // fall), and one log with its manifest is left in OUT, with the run's record OUT/session.json.
 
+#include <functional>
 #include <string>
 
 #include "zimp/replay/harness.hpp"
 
 namespace zimp::replay {
 
+// How the nodes run. Processes: the node binaries over the bus (harness.hpp), in any timing.
+// InProcess (lockstep only): the same nodes' step functions called in one loop, each tick's
+// messages handed to the recorder in the order the binaries publish them, so the log is the
+// one the processes write, without the ~0.4 ms of bus traffic a tick costs between processes.
+// Auto: in process for a lockstep scenario when a runner is given, else processes.
+enum class Execution { Auto, Processes, InProcess };
+
+// What an in-process run needs; the runner (the top of the tree, which sees the plant and the
+// controller) fills the started recorder and returns "" or why the run failed.
+struct InProcessRun {
+  std::string scenario_path;
+  std::string controller_config, robot_config, gait_config;  // as zimp-controller would get them
+  recorder::Recorder* recorder = nullptr;                     // started, without a bus
+};
+using InProcessRunner = std::function<std::string(const InProcessRun&)>;
+
 struct SessionOptions {
   std::string scenario_path;
   std::string out_dir;
   std::string lcm_url;           // empty: a private udpm URL, its port reserved for the session
   double stall_timeout_s = 5.0;  // a node silent this long is hung (harness.hpp)
+  Execution execution = Execution::Auto;
+  InProcessRunner in_process;    // required for Execution::InProcess
 };
 
 struct SessionResult {
@@ -27,6 +46,7 @@ struct SessionResult {
   std::string lcm_url;
   std::string recorder;    // what wrote the log
   std::string controller;  // what answered the states
+  std::string execution;   // "processes" or "in_process"
   long commands_rejected = 0;
   long recorder_drops = 0;  // messages the recorder could not queue
   long recorder_gaps = 0;   // missing by seq

@@ -5,8 +5,12 @@ namespace CLI {
 class App;
 }
 
+#include "zimp/replay/session.hpp"
+
 namespace zimp::replay {
 
-void register_verbs(CLI::App& app, int& exit_code);
+// `in_process` runs lockstep sessions in one process (cli/, which sees the plant and the
+// controller, gives it); without one, every session runs the node binaries.
+void register_verbs(CLI::App& app, int& exit_code, InProcessRunner in_process = {});
 
 }  // namespace zimp::replay

@@ -75,4 +75,8 @@ void sim_node_advance(const SimNode& node, SimNodeState& state);
 
 bool sim_node_done(const SimNode& node, const SimNodeState& state);  // duration reached or fell
 
+// The ZIMP_EVENT `sim_end` that closes a run: sim time, commands accepted and rejected (its
+// value), and in realtime the ticks that ran without a fresh command, damaged packets refused.
+event_t sim_end_event(const SimNode& node, SimNodeState& state, long late_ticks, long refused_packets);
+
 }  // namespace zimp::sim

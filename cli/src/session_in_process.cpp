@@ -1,0 +1,99 @@
+// The in-process execution of a lockstep `zimp session` (replay/session.hpp): the sim node's and
+// the controller node's step functions (sim/sim_node.hpp, controller/node.hpp) called in one
+// loop, every message handed to the recorder in the order the two binaries publish it and the
+// controller given what it subscribes to. It lives here, at the top, because it is the one place
+// that sees both the plant and the controller; replay/ owns the session and its record.
+
+#include "zimp/cli/session_in_process.hpp"
+
+#include <stdexcept>
+#include <vector>
+
+#include "zimp/channels.hpp"
+#include "zimp/common/error.hpp"
+#include "zimp/controller/node.hpp"
+#include "zimp/controller/node_config.hpp"
+#include "zimp/recorder/recorder.hpp"
+#include "zimp/sim/scenario.hpp"
+#include "zimp/sim/sim_node.hpp"
+
+namespace zimp::cli {
+namespace {
+
+// Encodes into one reused buffer and records.
+class Publisher {
+ public:
+  explicit Publisher(recorder::Recorder& rec) : rec_(rec) {}
+  template <typename T>
+  void operator()(const char* channel, const T& msg) {
+    buffer_.resize(static_cast<std::size_t>(msg.getEncodedSize()));
+    msg.encode(buffer_.data(), 0, static_cast<int>(buffer_.size()));
+    rec_.record(channel, buffer_.data(), buffer_.size());
+  }
+
+ private:
+  recorder::Recorder& rec_;
+  std::vector<std::uint8_t> buffer_;
+};
+
+sim::SimNode make_sim_node(const sim::Scenario& scenario, const std::string& path) {
+  try {
+    return sim::SimNode(scenario);
+  } catch (const std::runtime_error& e) {  // a model MuJoCo refuses is the scenario's fault
+    throw InputError(path + ": " + e.what());
+  }
+}
+
+}  // namespace
+
+std::string run_session_in_process(const replay::InProcessRun& run) {
+  const sim::Scenario scenario = sim::load_scenario(run.scenario_path);
+  const sim::SimNode node = make_sim_node(scenario, run.scenario_path);
+  sim::SimNodeState sim_state = sim::make_node_state(node);
+  controller::ControllerNode ctl(controller::load_controller_params(run.controller_config, run.robot_config, run.gait_config));
+  Publisher publish(*run.recorder);
+
+  // zimp-sim's order (its publish()): terrain, events, teleop, arm, truth, then the state.
+  const auto sim_tick = [&](const sim::SimOutputs& out) {
+    for (const terrain_t& t : out.terrain) {
+      publish(channel::kTerrain, t);
+      ctl.on_terrain(t);
+    }
+    for (const event_t& e : out.events) publish(channel::kEvent, e);
+    for (const teleop_t& t : out.teleop) {
+      publish(channel::kTeleop, t);
+      ctl.on_teleop(t);
+    }
+    publish(channel::kArmState, out.arm);
+    ctl.on_arm(out.arm);
+    publish(channel::kSimTruth, out.truth);
+    ctl.on_truth(out.truth);
+    publish(channel::kAliengoState, out.state);
+    return out.state;
+  };
+  // zimp-controller's order: events, gait, plan, then the command that releases the sim.
+  const auto controller_tick = [&](const aliengo_state_t& state) {
+    const controller::NodeOutputs out = ctl.on_state(state);
+    for (const event_t& e : out.events) publish(channel::kEvent, e);
+    if (out.gait) publish(channel::kGait, *out.gait);
+    if (out.plan) publish(channel::kPlan, *out.plan);
+    publish(channel::kAliengoCommand, out.command);
+    return out.command;
+  };
+
+  for (;;) {
+    const aliengo_command_t command = controller_tick(sim_tick(sim::sim_node_observe(node, sim_state)));
+    // In lockstep the sim applies the answer to its last state (its utime is the state's).
+    if (command.utime == sim::sim_utime(sim_state)) {
+      std::vector<event_t> events;
+      sim::sim_node_accept_command(node, sim_state, command, events);
+      for (const event_t& e : events) publish(channel::kEvent, e);
+    }
+    if (sim::sim_node_done(node, sim_state)) break;
+    sim::sim_node_advance(node, sim_state);
+  }
+  publish(channel::kEvent, sim::sim_end_event(node, sim_state, 0, 0));
+  return "";
+}
+
+}  // namespace zimp::cli
