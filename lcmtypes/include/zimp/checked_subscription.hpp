@@ -25,12 +25,18 @@ class CheckedSubscription {
   CheckedSubscription(lcm::LCM& lcm, const std::string& channel, OnMessage on_message, OnRefused on_refused = {})
       : lcm_(lcm), on_message_(std::move(on_message)), on_refused_(std::move(on_refused)) {
     subscription_ = lcm_.subscribeFunction(channel, &CheckedSubscription::dispatch, this);
+    subscription_->setQueueCapacity(kQueueCapacity);
   }
   ~CheckedSubscription() { lcm_.unsubscribe(subscription_); }
   CheckedSubscription(const CheckedSubscription&) = delete;  // LCM holds `this`
   CheckedSubscription& operator=(const CheckedSubscription&) = delete;
 
   std::uint64_t refused() const { return refused_; }
+
+  // Messages LCM may hold for this subscription before the node handles them: 2 s of a 500 Hz
+  // channel. LCM's default of 30 is 60 ms, and a node the machine delays that long lost states
+  // (a realtime session went to damping on a 30 ms gap of ALIENGO_STATE under load).
+  static constexpr int kQueueCapacity = 1000;
 
  private:
   static void dispatch(const lcm::ReceiveBuffer* rbuf, const std::string& channel, CheckedSubscription* self) {
