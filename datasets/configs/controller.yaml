@@ -18,8 +18,8 @@ controller:
     max_tilt_deg: 40             # roll or pitch beyond this: fallen
     damping_kd: [4, 4, 4]
     max_solver_failures: 5       # consecutive failed (or late) solves held on the last plan, then damping
-    solve_deadline_s: 0          # > 0: a solve the node timed longer than this is late (hold, then damping).
-                                 # 0 here: lockstep waits for the controller, and Ipopt's ~40 ms would miss 20 ms
+    solve_deadline_s: 0.02       # > 0: a solve the node timed longer than this is late (hold, then damping);
+                                 # the plan period (update_every ticks). 0: none (mpc.solver ipopt needs 27-40 ms)
 
   walk:
     autostart_after_s: -1        # < 0: stand until ZIMP_TELEOP START; else walk this long after the first state

@@ -1,7 +1,8 @@
 # tests/checks/slurm_localhost_test.sh: two short walking sessions (nominal MPC, 2 kg, UD and CD
 # arm, 3 s) run by both backends; lockstep sessions are deterministic, so the aggregates match.
 # The MPC deadline is the one check of the machine rather than the run (a solve timed while the
-# test machine is loaded), so it is left out here: its 20 ms flipped `passed` under load.
+# test machine is loaded), so it is left out here: its 20 ms flipped `passed` under load. The
+# test script runs a copy of this file with a deadline-free controller (the same reason).
 campaign:
   name: slurm_localhost
   base_scenario: ../../datasets/configs/scenarios/walk_2kg_cd.yaml

@@ -9,9 +9,24 @@ set -euo pipefail
 zimp=$(realpath "$1")
 work=$2
 here=$(cd "$(dirname "$0")" && pwd)
-campaign=$here/slurm_campaign.yaml
 rm -rf "$work"
 mkdir -p "$work"
+# The stock controller without its solve deadline (a solve the loaded test machine delays past
+# 20 ms would hold the plan in one backend's run and not the other's), beside a copy of the
+# campaign that uses it.
+configs=$(realpath "$here/../../datasets/configs")
+sed -e "s|robot_config: |robot_config: $configs/|" -e "s|gait_config: |gait_config: $configs/|" \
+    -e "s|solve_deadline_s: [0-9.]*|solve_deadline_s: 0|" "$configs/controller.yaml" >"$work/controller.yaml"
+sed -e "s|base_scenario: ../../datasets|base_scenario: $configs/..|" -e "s|: ../../datasets/configs/|: $configs/|" \
+    "$here/slurm_campaign.yaml" >"$work/campaign.yaml"
+printf '    scenario.controller: %s\n' "$work/controller.yaml" >"$work/controller_line"
+python3 - "$work/campaign.yaml" "$work/controller_line" <<'PY'
+import sys
+path, line = sys.argv[1], open(sys.argv[2]).read()
+text = open(path).read().replace("    scenario.payload:", line + "    scenario.payload:", 1)
+open(path, "w").write(text)
+PY
+campaign=$work/campaign.yaml
 
 same_rows() {
   python3 - "$1" "$2" <<'PY'

@@ -22,13 +22,13 @@ namespace {
 namespace fs = std::filesystem;
 const std::string kConfigs = std::string(ZIMP_SOURCE_DIR) + "/datasets/configs";
 
-std::string write_scenario(const std::string& dir, const std::string& extra) {
+std::string write_scenario(const std::string& dir, const std::string& extra,
+                           const std::string& controller = kConfigs + "/controller.yaml") {
   fs::create_directories(dir);
   const std::string path = dir + "/scenario.yaml";
   std::ofstream(path) << "scenario:\n  name: test_session\n  robot: " << kConfigs << "/aliengo.yaml\n  arm: " << kConfigs
-                      << "/arm.yaml\n  controller: " << kConfigs
-                      << "/controller.yaml\n  payload: 2.5\n  regime: cd\n  duration: 3.0\n  timing: lockstep\n"
-                      << extra;
+                      << "/arm.yaml\n  controller: " << controller
+                      << "\n  payload: 2.5\n  regime: cd\n  duration: 3.0\n  timing: lockstep\n" << extra;
   return path;
 }
 
@@ -103,14 +103,33 @@ TEST(Session, TwoLockstepRunsAtOnceGiveIdenticalLogs) {
   EXPECT_TRUE(fs::exists(dir + "/a/terrain.bt"));
 }
 
+// The stock controller config without its solve deadline: a solve the machine delays past 20 ms
+// holds the plan in one run and not in the other, so two runs compared bit for bit run without it
+// (a replay reads the recorded solve times instead: replay/).
+std::string controller_without_deadline(const std::string& dir) {
+  std::string text = slurp(kConfigs + "/controller.yaml");
+  for (const std::string file : {"robot_config: ", "gait_config: "}) {
+    const std::size_t at = text.find(file) + file.size();
+    text.insert(at, kConfigs + "/");
+  }
+  const std::string deadline = "solve_deadline_s: ";
+  const std::size_t at = text.find(deadline) + deadline.size();
+  text.replace(at, text.find(' ', at) - at, "0");
+  const std::string path = dir + "/controller_no_deadline.yaml";
+  std::ofstream(path) << text;
+  return path;
+}
+
 // The in-process execution (the default for lockstep) writes the log the node binaries write:
 // message for message, byte for byte, on a walk with pulses and sensor noise.
 TEST(Session, InProcessAndProcessesGiveTheSameLog) {
   const std::string dir = scratch_dir("session_in_process");
+  fs::create_directories(dir);
   const std::string scenario = write_scenario(
       dir, "  gait: " + kConfigs + "/gait_back_diagonal_crawl_df08.yaml\n  forward_speed: 0.1\n  walk_start: 0.5\n"
            "  disturbances:\n    - {type: impulse_train, start: 1.5, amplitude: 30, count: 2, pulse_width: 0.2, period: 0.6}\n"
-           "  noise: {seed: 7, joint_position: 0.001, gyro: 0.002}\n");
+           "  noise: {seed: 7, joint_position: 0.001, gyro: 0.002}\n",
+      controller_without_deadline(dir));
   const std::string zimp = ZIMP_BINARY;
   CommandResult r = run_command(zimp + " session --scenario " + scenario + " --out " + dir + "/in --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
