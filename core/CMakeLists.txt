@@ -5,6 +5,7 @@ add_library(zimp_core
   src/arm_modes.cpp
   src/config.cpp
   src/config_reader.cpp
+  src/fall.cpp
   src/leg_kinematics.cpp
   src/spectrum.cpp
   src/support_polygon.cpp

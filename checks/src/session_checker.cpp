@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "zimp/checks/system_model.hpp"
+#include "zimp/core/fall.hpp"
 #include "zimp/core/support_polygon.hpp"
 #include "zimp/core/zmp.hpp"
 
@@ -228,10 +229,9 @@ void SessionChecker::evaluate(const aliengo_state_t& s) {
   // Falls; the stability metrics cover the window up to the first one (what follows is the
   // robot on the ground, not its balance).
   const double height = base.position.z() - (have_ground_ ? ground_z_ : 0.0);
-  const double tilt = base.tilt * kRadToDeg;
   m_.min_base_height_m = std::min(m_.min_base_height_m, height);
-  m_.max_tilt_deg = std::max(m_.max_tilt_deg, tilt);
-  if ((height < th.min_base_height_m || tilt > th.max_tilt_deg) && !m_.fall_time_s) {
+  m_.max_tilt_deg = std::max(m_.max_tilt_deg, base.tilt * kRadToDeg);
+  if (has_fallen(p_.robot.fall, height, base.tilt) && !m_.fall_time_s) {
     m_.fell = true;
     m_.fall_time_s = t;
   }

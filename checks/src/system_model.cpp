@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "zimp/core/arm_model.hpp"
+#include "zimp/core/fall.hpp"
 
 namespace zimp::checks {
 
@@ -17,7 +18,7 @@ BaseState base_state(const aliengo_state_t& s) {
   b.roll = rpy.x();
   b.pitch = rpy.y();
   const Mat3 r = q.toRotationMatrix();
-  b.tilt = std::acos(std::clamp(r(2, 2), -1.0, 1.0));
+  b.tilt = tilt_from_vertical(r);
   const Vec3 specific_force(s.imu_accel[0], s.imu_accel[1], s.imu_accel[2]);
   b.acceleration_from_imu = r * specific_force + Vec3(0, 0, -kGravity);
   return b;

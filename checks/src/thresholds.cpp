@@ -48,13 +48,11 @@ Thresholds parse_thresholds(const std::string& scenario_yaml, const std::string&
       {"max_solver_failure_percent", non_neg(t.max_solver_failure_percent)},
       {"max_observer_rms_error_n", non_neg(t.max_observer_rms_error_n)},
       {"max_controller_disagreement_m", non_neg(t.max_controller_disagreement_m)},
-      {"min_base_height_m", real(t.min_base_height_m)},
-      {"max_tilt_deg", non_neg(t.max_tilt_deg)},
   };
   for (const auto& [key, read] : fields) {
     if (c.has(key)) read(c, key);
   }
-  c.reject_unknown_keys();  // "checks.max_tilt: unknown key, did you mean max_tilt_deg?"
+  c.reject_unknown_keys();  // "checks.max_violaton_percent: unknown key, did you mean max_violation_percent?"
   return t;
 }
 

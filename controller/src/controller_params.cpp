@@ -58,8 +58,6 @@ ControllerParams parse_controller_config(const std::string& yaml_text, const std
   p.safety.stale_after_s = safety.positive("stale_after_s");
   p.safety.aux_stale_after_s = safety.positive("aux_stale_after_s");
   p.safety.quaternion_tolerance = safety.positive("quaternion_tolerance");
-  p.safety.min_base_height = safety.positive("min_base_height");
-  p.safety.max_tilt_rad = safety.positive("max_tilt_deg") * M_PI / 180.0;
   p.safety.damping_kd = safety.non_negative_vec3("damping_kd");
   p.safety.max_solver_failures = positive_int(safety, "max_solver_failures");
   p.safety.solve_deadline_s = safety.has("solve_deadline_s") ? safety.non_negative("solve_deadline_s") : 0.0;

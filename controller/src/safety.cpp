@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "zimp/controller/leg_command.hpp"
+#include "zimp/core/fall.hpp"
 
 namespace zimp::controller {
 namespace {
@@ -53,16 +54,13 @@ std::optional<SafeModeCause> check_state(const SafetyParams& safety, const LastS
   return std::nullopt;
 }
 
-std::optional<SafeModeCause> check_fall(const SafetyParams& safety, double base_height_above_ground, double roll, double pitch) {
-  if (base_height_above_ground < safety.min_base_height) {
+std::optional<SafeModeCause> check_fall(const FallLimits& fall, double base_height_above_ground, double tilt_rad) {
+  if (!has_fallen(fall, base_height_above_ground, tilt_rad)) return std::nullopt;
+  if (base_height_above_ground < fall.min_base_height) {
     return SafeModeCause{"fall", "base " + std::to_string(base_height_above_ground) + " m above the ground (minimum " +
-                                     std::to_string(safety.min_base_height) + ")"};
+                                     std::to_string(fall.min_base_height) + ")"};
   }
-  if (std::abs(roll) > safety.max_tilt_rad || std::abs(pitch) > safety.max_tilt_rad) {
-    return SafeModeCause{"fall", "tilt roll " + std::to_string(roll) + " pitch " + std::to_string(pitch) + " rad (limit " +
-                                     std::to_string(safety.max_tilt_rad) + ")"};
-  }
-  return std::nullopt;
+  return SafeModeCause{"fall", "tilt " + std::to_string(tilt_rad) + " rad from vertical (limit " + std::to_string(fall.max_tilt_rad) + ")"};
 }
 
 bool command_is_finite(const aliengo_command_t& c) {

@@ -7,6 +7,7 @@
 #include "zimp/controller/leg_command.hpp"
 #include "zimp/controller/messages.hpp"
 #include "zimp/controller/walk_control.hpp"
+#include "zimp/core/fall.hpp"
 #include "zimp/core/leg_kinematics.hpp"
 
 namespace zimp::controller {
@@ -149,7 +150,7 @@ ControllerOutputs step(const ControllerParams& p, ControllerState& state, const 
   if (state.terrain) refs.push_back(state.terrain_ref);
 
   if (state.mode != Mode::Damping) {
-    if (auto fall = check_fall(p.safety, body.position.z() - state.ground_height, body.rpy.x(), body.rpy.y())) {
+    if (auto fall = check_fall(p.robot.fall, body.position.z() - state.ground_height, tilt_from_vertical(body.rotation))) {
       enter_damping(state, out, s, *fall);
     }
   }

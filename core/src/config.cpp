@@ -1,6 +1,7 @@
 #include "zimp/core/config.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace zimp {
 namespace {
@@ -70,6 +71,12 @@ RobotParams parse_robot_config(const std::string& yaml_text, const std::string& 
   const ConfigReader standing = r.child("standing");
   p.standing_height = standing.positive("height");
   p.standing_joints = standing.vec3("joints");
+  p.control_period_s = r.positive("control_period_s");
+  const ConfigReader fall = r.child("fall");
+  p.fall.min_base_height = fall.positive("min_base_height");
+  const double max_tilt_deg = fall.positive("max_tilt_deg");
+  if (max_tilt_deg >= 90.0) fall.fail("max_tilt_deg", "must be below 90");
+  p.fall.max_tilt_rad = max_tilt_deg * M_PI / 180.0;
   doc.reject_unknown_keys();
   return p;
 }

@@ -30,3 +30,7 @@ robot:
   standing:
     height: 0.35
     joints: [0.0, 0.9, -1.8]
+  control_period_s: 0.002                   # the low level's 500 Hz tick: one ALIENGO_STATE, one ALIENGO_COMMAND
+  fall:                                     # one definition for the plant, the controller and the checks
+    min_base_height: 0.15                   # m of the base above the ground under it
+    max_tilt_deg: 40                        # of the base z axis from vertical

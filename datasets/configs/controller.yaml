@@ -10,12 +10,10 @@ controller:
     ramp_s: 1.0                  # blend from the first measured pose to the standing pose
     gravity_feedforward: true    # -J^T f with the weight split over the feet
 
-  safety:
+  safety:                        # a fall: the robot config's fall limits (aliengo.yaml)
     stale_after_s: 0.02          # gap between ALIENGO_STATE utimes (10 ticks at 500 Hz)
     aux_stale_after_s: 0.05      # older ARM_STATE / ZIMP_WRENCH / SIM_TRUTH are not used
     quaternion_tolerance: 1.0e-3
-    min_base_height: 0.15        # m: below this the robot has fallen
-    max_tilt_deg: 40             # roll or pitch beyond this: fallen
     damping_kd: [4, 4, 4]
     max_solver_failures: 5       # consecutive failed (or late) solves held on the last plan, then damping
     solve_deadline_s: 0          # > 0: a solve the node timed longer than this is late (hold, then damping).

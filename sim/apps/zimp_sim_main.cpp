@@ -1,6 +1,7 @@
 // zimp-sim: the LCM shell around the sim node's step machine (sim_node.hpp). Lockstep: publish a
 // tick's messages, wait for the ALIENGO_COMMAND answering its ALIENGO_STATE, apply it, advance.
-// Realtime: advance every 2 ms of wall clock with whatever command arrived last.
+// Realtime: advance every tick (the robot's control period) of wall clock with whatever command
+// arrived last.
 #include <lcm/lcm-cpp.hpp>
 
 #include <CLI/CLI.hpp>
@@ -55,7 +56,7 @@ class Shell {
 
   int run_realtime() {
     using clock = std::chrono::steady_clock;
-    const auto tick = std::chrono::microseconds(2000);
+    const auto tick = std::chrono::microseconds(node_.tick_us);
     auto next = clock::now();
     publish(sim_node_observe(node_, state_));
     while (!sim_node_done(node_, state_) && g_stop == 0) {
@@ -94,7 +95,7 @@ class Shell {
   void on_refused(const std::string& ch, std::size_t size) {
     if (commands_.refused() > 1) return;  // the count is in sim_end
     event_t e;
-    e.utime = sim_utime(state_);
+    e.utime = sim_utime(node_, state_);
     e.seq = state_.seq_event++;
     e.source = kNodeName;
     e.kind = "message_refused";
@@ -108,7 +109,7 @@ class Shell {
     const aliengo_command_t* cmd = &command;
     // In lockstep only the answer to the last state counts (its utime is the state's); in
     // realtime every command is applied, the last one to arrive wins.
-    const bool answers = cmd->utime == sim_utime(state_);
+    const bool answers = cmd->utime == sim_utime(node_, state_);
     if (node_.scenario.timing == TimingMode::Lockstep && !answers) return;
     std::vector<event_t> events;
     sim_node_accept_command(node_, state_, *cmd, events);
@@ -127,13 +128,13 @@ class Shell {
 
   int finish() {
     std::ostringstream text;
-    text << "sim time " << static_cast<double>(sim_utime(state_)) * 1e-6 << " s, commands accepted "
+    text << "sim time " << static_cast<double>(sim_utime(node_, state_)) * 1e-6 << " s, commands accepted "
          << state_.commands_accepted << ", rejected " << state_.commands_rejected;
     if (node_.scenario.timing == TimingMode::Realtime) text << ", ticks without a fresh command " << late_ticks_;
     if (commands_.refused() > 0) text << ", damaged command packets refused " << commands_.refused();
     if (state_.fell) text << ", fell";
     event_t e;
-    e.utime = sim_utime(state_);
+    e.utime = sim_utime(node_, state_);
     e.seq = state_.seq_event++;
     e.source = kNodeName;
     e.kind = "sim_end";

@@ -19,17 +19,16 @@ std::string read(const std::string& name) {
 }
 
 void BM_PlantTick(benchmark::State& st) {
-  zimp::sim::PlantConfig c;
-  c.robot = zimp::parse_robot_config(read("aliengo.yaml"), "aliengo.yaml");
-  c.arm = zimp::parse_arm_config(read("arm.yaml"), "arm.yaml");
-  c.arm_setup = zimp::make_arm_setup(c.arm, static_cast<double>(st.range(0)) / 10.0, zimp::ArmRegime::CD);
+  zimp::sim::TerrainSpec terrain;
   if (st.range(1) != 0) {
-    c.terrain.kind = zimp::sim::TerrainKind::Rough;
-    c.terrain.seed = 3;
-    c.terrain.amplitude = 0.03;
-    c.terrain.wavelength = 0.4;
+    terrain.kind = zimp::sim::TerrainKind::Rough;
+    terrain.seed = 3;
+    terrain.amplitude = 0.03;
+    terrain.wavelength = 0.4;
   }
-  const zimp::sim::Plant plant(c);
+  const zimp::sim::Plant plant(zimp::sim::make_plant_config(zimp::parse_robot_config(read("aliengo.yaml"), "aliengo.yaml"),
+                                                            zimp::parse_arm_config(read("arm.yaml"), "arm.yaml"),
+                                                            static_cast<double>(st.range(0)) / 10.0, zimp::ArmRegime::CD, terrain));
   zimp::sim::PlantState s = zimp::sim::make_state(plant);
   const zimp::sim::JointCommand cmd = zimp::sim::standing_pd_command(plant);
   for (auto _ : st) zimp::sim::step_tick(plant, s, cmd, zimp::Vec3::Zero());

@@ -104,6 +104,18 @@ double standing_base_height(const RobotParams& robot, double ground_height) {
   return ground_height - foot.z() + robot.foot_radius;
 }
 
+PlantConfig make_plant_config(const RobotParams& robot, const ArmParams& arm, double payload_kg, ArmRegime regime,
+                              const TerrainSpec& terrain) {
+  PlantConfig c;
+  c.robot = robot;
+  c.arm = arm;
+  c.arm_setup = make_arm_setup(arm, payload_kg, regime);
+  c.terrain = terrain;
+  c.substeps = 1;
+  c.timestep = robot.control_period_s;
+  return c;
+}
+
 std::string make_mjcf(const PlantConfig& c, const HeightMap& map) {
   const RobotParams& r = c.robot;
   std::ostringstream x;

@@ -1,3 +1,4 @@
+#include "zimp/core/fall.hpp"
 #include "zimp/sim/plant.hpp"
 
 #include <algorithm>
@@ -266,14 +267,7 @@ Wrench arm_mount_wrench(const Plant& plant, const PlantState& s) {
 bool has_fallen(const Plant& plant, const PlantState& s) {
   const Vec3 p = base_position(plant, s);
   const double ground = plant.height_map().rows > 0 ? plant.height_map().height_at(p.x(), p.y()) : 0.0;
-  const Vec3 up = base_orientation(plant, s) * Vec3::UnitZ();
-  if (p.z() - ground < 0.15 || up.z() < std::cos(60.0 * M_PI / 180.0)) return true;
-  const mjModel& m = plant.model();
-  for (int i = 0; i < s.data->ncon; ++i) {
-    const mjContact& c = s.data->contact[i];
-    if (m.geom_bodyid[c.geom1] == plant.trunk_body || m.geom_bodyid[c.geom2] == plant.trunk_body) return true;
-  }
-  return false;
+  return zimp::has_fallen(plant.config().robot.fall, p.z() - ground, tilt_from_vertical(base_orientation(plant, s).toRotationMatrix()));
 }
 
 }  // namespace zimp::sim

@@ -103,14 +103,7 @@ TerrainSpec parse_terrain(const ConfigReader& s, const std::string& base_dir, st
 
 const char* to_string(TimingMode m) { return m == TimingMode::Lockstep ? "lockstep" : "realtime"; }
 
-PlantConfig Scenario::plant_config() const {
-  PlantConfig c;
-  c.robot = robot;
-  c.arm = arm;
-  c.arm_setup = make_arm_setup(arm, payload_kg, regime);
-  c.terrain = terrain;
-  return c;
-}
+PlantConfig Scenario::plant_config() const { return make_plant_config(robot, arm, payload_kg, regime, terrain); }
 
 std::vector<std::string> Scenario::config_paths() const {
   std::vector<std::string> paths = {file.name, robot_file.name, arm_file.name};

@@ -25,9 +25,9 @@ void copy_quat(double (&dst)[4], const Quat& q) {
   dst[3] = q.z();
 }
 
-event_t make_event(SimNodeState& s, const std::string& kind, const std::string& text, double value) {
+event_t make_event(const SimNode& node, SimNodeState& s, const std::string& kind, const std::string& text, double value) {
   event_t e;
-  e.utime = sim_utime(s);
+  e.utime = sim_utime(node, s);
   e.seq = s.seq_event++;
   e.source = kNodeName;
   e.kind = kind;
@@ -48,7 +48,11 @@ std::vector<input_ref_t> applied_inputs(const SimNodeState& s) {
 
 }  // namespace
 
-SimNode::SimNode(const Scenario& sc) : scenario(sc), plant(sc.plant_config()), edges(disturbance_edges(sc.disturbances)) {}
+SimNode::SimNode(const Scenario& sc)
+    : scenario(sc),
+      plant(sc.plant_config()),
+      edges(disturbance_edges(sc.disturbances)),
+      tick_us(std::llround(plant.tick_seconds() * 1e6)) {}
 
 SimNodeState make_node_state(const SimNode& node) {
   SimNodeState s;
@@ -58,13 +62,13 @@ SimNodeState make_node_state(const SimNode& node) {
   return s;
 }
 
-std::int64_t sim_utime(const SimNodeState& s) { return s.tick * 2000; }
+std::int64_t sim_utime(const SimNode& node, const SimNodeState& s) { return s.tick * node.tick_us; }
 
 SimOutputs sim_node_observe(const SimNode& node, SimNodeState& s) {
   const Plant& p = node.plant;
   const PlantState& ps = s.plant;
   const NoiseSpec& noise = node.scenario.noise;
-  const std::int64_t utime = sim_utime(s);
+  const std::int64_t utime = sim_utime(node, s);
   SimOutputs out;
 
   if (!s.terrain_sent) {
@@ -82,11 +86,11 @@ SimOutputs sim_node_observe(const SimNode& node, SimNodeState& s) {
   const double now = static_cast<double>(utime) * 1e-6;
   while (s.next_edge < node.edges.size() && node.edges[s.next_edge].time <= now + 1e-9) {
     const DisturbanceEdge& e = node.edges[s.next_edge++];
-    out.events.push_back(make_event(s, e.start ? "disturbance_start" : "disturbance_end", e.text, e.value));
+    out.events.push_back(make_event(node, s, e.start ? "disturbance_start" : "disturbance_end", e.text, e.value));
   }
   if (!s.fell && has_fallen(p, ps)) {
     s.fell = true;
-    out.events.push_back(make_event(s, "fall", "base low, tilted or touching the ground", base_position(p, ps).z()));
+    out.events.push_back(make_event(node, s, "fall", "base low or tilted (the robot config's fall limits)", base_position(p, ps).z()));
   }
   if (!s.teleop_sent && node.scenario.forward_speed != 0.0 && now >= node.scenario.walk_start - 1e-9) {
     teleop_t t{};
@@ -181,7 +185,7 @@ bool sim_node_accept_command(const SimNode& node, SimNodeState& s, const aliengo
     ++s.commands_rejected;
     std::ostringstream text;
     text << channel::kAliengoCommand << " seq " << c.seq << ": " << why.str();
-    events.push_back(make_event(s, "command_rejected", text.str(),
+    events.push_back(make_event(node, s, "command_rejected", text.str(),
                                 static_cast<double>(s.commands_rejected)));
     return false;
   }
@@ -202,13 +206,13 @@ bool sim_node_accept_command(const SimNode& node, SimNodeState& s, const aliengo
 }
 
 void sim_node_advance(const SimNode& node, SimNodeState& s) {
-  const double t = static_cast<double>(sim_utime(s)) * 1e-6;
+  const double t = static_cast<double>(sim_utime(node, s)) * 1e-6;
   step_tick(node.plant, s.plant, s.applied, disturbance_force(node.scenario.disturbances, t));
   ++s.tick;
 }
 
 bool sim_node_done(const SimNode& node, const SimNodeState& s) {
-  return s.fell || static_cast<double>(sim_utime(s)) * 1e-6 >= node.scenario.duration - 1e-9;
+  return s.fell || static_cast<double>(sim_utime(node, s)) * 1e-6 >= node.scenario.duration - 1e-9;
 }
 
 }  // namespace zimp::sim

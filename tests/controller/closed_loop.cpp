@@ -94,12 +94,7 @@ double contact_margin(const sim::FootContacts& fc) {
 }  // namespace
 
 WalkResult run_walk(const controller::ControllerParams& params, const WalkRun& run) {
-  sim::PlantConfig pc;
-  pc.robot = params.robot;
-  pc.arm = stock_arm();
-  pc.arm_setup = make_arm_setup(pc.arm, run.payload_kg, run.regime);
-  pc.terrain = run.terrain;
-  const Plant plant(pc);
+  const Plant plant(sim::make_plant_config(params.robot, stock_arm(), run.payload_kg, run.regime, run.terrain));
   // The map zimp-sim publishes on ZIMP_TERRAIN (same resolution and flat extent), given once.
   terrain_t terrain{};
   terrain.seq = 0;

@@ -10,8 +10,8 @@ namespace {
 
 const std::string kMinimal = R"(controller:
   stand: {kp: [1, 1, 1], kd: [1, 1, 1], ramp_s: 1}
-  safety: {stale_after_s: 0.02, aux_stale_after_s: 0.05, quaternion_tolerance: 0.001, min_base_height: 0.15,
-           max_tilt_deg: 40, damping_kd: [4, 4, 4], max_solver_failures: 5}
+  safety: {stale_after_s: 0.02, aux_stale_after_s: 0.05, quaternion_tolerance: 0.001,
+           damping_kd: [4, 4, 4], max_solver_failures: 5}
   walk: {autostart_after_s: -1, velocity: [0.1, 0, 0], max_acceleration: 0.1, start_delay_s: 0.5}
   swing: {kp: [1, 1, 1], kd: [1, 1, 1], foothold_velocity_gain: 0.05, foothold_lateral_offset: 0, touchdown_depth: 0, foothold_zmp_shift: 0.5, max_reach: 0.15}
   stance: {kp: [0, 0, 0], kd: [1, 1, 1]}
@@ -31,7 +31,7 @@ TEST(ControllerConfig, StockFileLoads) {
   EXPECT_DOUBLE_EQ(p.mpc.zmp_margin, 0.04);
   EXPECT_EQ(p.mpc.horizon, 20);
   EXPECT_EQ(p.wrench_source, WrenchSource::SimTruth);
-  EXPECT_NEAR(p.safety.max_tilt_rad, 40 * M_PI / 180, 1e-12);
+  EXPECT_NEAR(p.robot.fall.max_tilt_rad, 40 * M_PI / 180, 1e-12);  // the robot config's fall, the controller's too
 }
 
 TEST(ControllerConfig, BadFieldIsNamed) {

@@ -11,6 +11,7 @@ GaitParams crawl(GaitType type, double duty) {
   g.type = type;
   g.step_frequency_hz = 0.5;
   g.duty_factor = duty;
+  g.swing_apex_m = 0.08;
   return g;
 }
 

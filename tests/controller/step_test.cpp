@@ -169,6 +169,27 @@ TEST_F(StepTest, FallGoesToDamping) {
   EXPECT_TRUE(has_event(out, "safe_mode", "fall"));
 }
 
+// The robot config's fall limit is on the tilt of the base z axis (the plant's and the checks'
+// definition): 30 degrees of roll and 30 of pitch tilt it 41.4 degrees, beyond aliengo.yaml's 40.
+TEST_F(StepTest, FallIsTheRobotConfigsTiltOfTheBase) {
+  auto tilted = [&](double roll_deg, double pitch_deg) {
+    aliengo_state_t s = next();
+    const Quat q = Eigen::AngleAxisd(pitch_deg * M_PI / 180, Vec3::UnitY()) * Eigen::AngleAxisd(roll_deg * M_PI / 180, Vec3::UnitX());
+    s.base_orientation[0] = q.w();
+    s.base_orientation[1] = q.x();
+    s.base_orientation[2] = q.y();
+    s.base_orientation[3] = q.z();
+    s.base_position[2] = 1.0;  // high enough: only the tilt can be a fall
+    return s;
+  };
+  ASSERT_NEAR(p.robot.fall.max_tilt_rad, 40 * M_PI / 180, 1e-12);
+  tick(next());
+  EXPECT_FALSE(has_event(tick(tilted(35, 0)), "safe_mode", "fall"));
+  const ControllerOutputs out = tick(tilted(30, 30));
+  expect_damping(out);
+  EXPECT_TRUE(has_event(out, "safe_mode", "fall: tilt 0.72"));
+}
+
 TEST_F(StepTest, TeleopStartLeavesDampingForStand) {
   aliengo_state_t bad = next();
   bad.dq[0] = INFINITY;

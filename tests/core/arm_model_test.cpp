@@ -8,8 +8,18 @@
 namespace zimp {
 namespace {
 
+// The arm's geometry with no spring sets: mount (0.25, 0, 0.06), links 0.3 m, rods 0.75 kg.
 ArmParams bare_arm() {
-  ArmParams a;  // geometry defaults: mount (0.25, 0, 0.06), links 0.3 m, rods 0.75 kg
+  ArmParams a;
+  a.mount = Vec3(0.25, 0.0, 0.06);
+  a.link1_length = 0.30;
+  a.link2_length = 0.30;
+  a.link1_mass = 0.75;
+  a.link2_mass = 0.75;
+  a.link_radius = 0.015;
+  a.nominal_ee = Vec3(0.70, 0.0, 0.0);
+  a.joint_lower = Vec3(-1.5, -2.0, -0.2);
+  a.joint_upper = Vec3(1.5, 1.0, 2.8);
   return a;
 }
 

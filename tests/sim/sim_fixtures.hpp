@@ -8,11 +8,7 @@
 namespace zimp::test {
 
 inline sim::PlantConfig stock_plant_config(double payload_kg, ArmRegime regime = ArmRegime::CD) {
-  sim::PlantConfig c;
-  c.robot = stock_robot();
-  c.arm = stock_arm();
-  c.arm_setup = make_arm_setup(c.arm, payload_kg, regime);
-  return c;
+  return sim::make_plant_config(stock_robot(), stock_arm(), payload_kg, regime);
 }
 
 // Runs the standing PD for `seconds` with a force profile at the end-effector.

@@ -15,7 +15,7 @@ const std::string kScenario = std::string(ZIMP_SOURCE_DIR) + "/datasets/configs/
 aliengo_command_t standing_command(const SimNode& node, const SimNodeState& s) {
   const JointCommand j = standing_pd_command(node.plant);
   aliengo_command_t c{};
-  c.utime = sim_utime(s);
+  c.utime = sim_utime(node, s);
   c.seq = s.commands_accepted + s.commands_rejected;
   c.mode = int8_t{aliengo_command_t::MODE_STAND};
   for (std::size_t i = 0; i < kNumLegJoints; ++i) {
@@ -99,7 +99,7 @@ TEST(SimNode, DisturbanceEdgesBecomeEventsAtTheirTicks) {
   SimNodeState s = make_node_state(node);
   std::vector<event_t> all, unused;
   sim_node_accept_command(node, s, standing_command(node, s), unused);
-  while (sim_utime(s) < 4'300'000) {
+  while (sim_utime(node, s) < 4'300'000) {
     SimOutputs out = sim_node_observe(node, s);
     for (event_t& e : out.events) all.push_back(e);
     sim_node_advance(node, s);

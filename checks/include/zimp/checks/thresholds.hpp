@@ -1,6 +1,8 @@
 #pragma once
 // Thresholds of the invariants, from the `checks:` section of a scenario file. Every field has a
-// documented default (checks/README.md) so a scenario names only what it changes.
+// documented default (checks/README.md) so a scenario names only what it changes. A fall is not
+// a threshold here: it is the robot config's (robot.fall, core/fall.hpp), the plant's and the
+// controller's too.
 
 #include <string>
 
@@ -27,8 +29,6 @@ struct Thresholds {
   double max_solver_failure_percent = 1.0;
   double max_observer_rms_error_n = 5.0;  // |ZIMP_WRENCH force - SIM_TRUTH ee_force|, RMS
   double max_controller_disagreement_m = 0.05;  // mean |plan margin[0] - recomputed margin|
-  double min_base_height_m = 0.15;        // above the stance feet: lower is a fall
-  double max_tilt_deg = 45.0;             // base z axis from vertical: more is a fall
 };
 
 // Reads the optional `checks:` mapping of a scenario (YAML text); unknown keys are errors

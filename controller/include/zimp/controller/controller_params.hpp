@@ -22,13 +22,12 @@ struct StandParams {
   bool gravity_feedforward{};  // add -J^T f with the weight split over the stance feet
 };
 
-// What sends the controller to damping (DESIGN.md reliability rules).
+// What sends the controller to damping (DESIGN.md reliability rules). A fall is the robot
+// config's (robot.fall, core/fall.hpp), the same for the plant and the checks.
 struct SafetyParams {
   double stale_after_s{};  // ALIENGO_STATE utime gap above this: stale
   double aux_stale_after_s{};  // ARM_STATE / ZIMP_WRENCH / SIM_TRUTH older than this: not used
   double quaternion_tolerance{};  // | |q| - 1 | above this: bad orientation
-  double min_base_height{};  // m above the ground estimate: fall
-  double max_tilt_rad{};  // roll or pitch beyond this: fall
   Vec3 damping_kd = Vec3::Zero();  // joint damping in damping mode
   int max_solver_failures{};  // consecutive failed (or late) MPC solves held before damping
   // A solve that took longer than this (measured by the shell, given to the next step as an

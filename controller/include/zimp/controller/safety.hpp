@@ -29,8 +29,9 @@ struct LastState {
 // with a gap no longer than safety.stale_after_s. nullopt when it is fit to control with.
 std::optional<SafeModeCause> check_state(const SafetyParams& safety, const LastState& last, const aliengo_state_t& s);
 
-// A fall: base below the minimum height above the ground estimate, or roll/pitch beyond the limit.
-std::optional<SafeModeCause> check_fall(const SafetyParams& safety, double base_height_above_ground, double roll, double pitch);
+// A fall by the robot's fall limits (core/fall.hpp): the base below fall.min_base_height above the
+// ground estimate, or its z axis tilted beyond fall.max_tilt_rad from vertical.
+std::optional<SafeModeCause> check_fall(const FallLimits& fall, double base_height_above_ground, double tilt_rad);
 
 bool command_is_finite(const aliengo_command_t& c);
 

@@ -1,6 +1,8 @@
 #pragma once
 // Immutable parameters of the robot, the passive arm, the payload and the gait (the "model" in
-// MuJoCo's model/data split). Filled from YAML by config.hpp, never hard-coded elsewhere.
+// MuJoCo's model/data split). Filled from YAML by config.hpp, never hard-coded elsewhere: no
+// field has a value of its own here (all zero), so no number in this header can disagree with
+// the configs that are run (datasets/configs/).
 
 #include <string>
 #include <vector>
@@ -10,29 +12,40 @@
 namespace zimp {
 
 struct RigidLink {
-  double mass = 0.0;          // kg
-  Vec3 com = Vec3::Zero();    // in the link frame, m
+  double mass = 0.0;            // kg
+  Vec3 com = Vec3::Zero();      // in the link frame, m
   Vec3 inertia = Vec3::Zero();  // principal moments, kg m^2
 };
 
+// When the robot has fallen (fall.hpp): the one definition the plant, the controller and the
+// checks use.
+struct FallLimits {
+  double min_base_height = 0.0;  // m of the base above the ground: lower is a fall
+  double max_tilt_rad = 0.0;     // of the base z axis from vertical: more is a fall
+};
+
 struct RobotParams {
-  std::string name = "aliengo";
+  std::string name;
   RigidLink trunk;
-  std::array<Vec3, kNumLegs> hip_position;  // hip joint in base frame
-  double thigh_offset = 0.083;              // |y| offset thigh joint from hip joint (+ left legs)
-  double thigh_length = 0.25;
-  double calf_length = 0.25;
-  double foot_radius = 0.0265;
-  RigidLink hip, thigh, calf;               // front-right leg; mirrored_leg_link() for the others
-  Vec3 joint_lower = Vec3::Zero();          // hip, thigh, calf
+  std::array<Vec3, kNumLegs> hip_position{Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};  // hip joint, base frame
+  double thigh_offset = 0.0;  // |y| offset thigh joint from hip joint (+ left legs)
+  double thigh_length = 0.0;
+  double calf_length = 0.0;
+  double foot_radius = 0.0;
+  RigidLink hip, thigh, calf;          // front-right leg; mirrored_leg_link() for the others
+  Vec3 joint_lower = Vec3::Zero();     // hip, thigh, calf
   Vec3 joint_upper = Vec3::Zero();
   Vec3 torque_limit = Vec3::Zero();
   Vec3 velocity_limit = Vec3::Zero();
   Vec3 armature = Vec3::Zero();
   Vec3 friction_loss = Vec3::Zero();
   Vec3 joint_damping = Vec3::Zero();
-  double standing_height = 0.35;
-  Vec3 standing_joints = Vec3(0.0, 0.9, -1.8);
+  double standing_height = 0.0;
+  Vec3 standing_joints = Vec3::Zero();
+  // The low level's tick: one ALIENGO_STATE and one ALIENGO_COMMAND each (2 ms, 500 Hz). The
+  // plant's physics step and the sim's clock come from it.
+  double control_period_s = 0.0;
+  FallLimits fall;
 
   double total_mass() const { return trunk.mass + kNumLegs * (hip.mass + thigh.mass + calf.mass); }
 };
@@ -48,17 +61,17 @@ struct ArmSpringSet {
 };
 
 struct ArmParams {
-  Vec3 mount = Vec3(0.25, 0.0, 0.06);  // joints 1 and 2 in the base frame
-  double link1_length = 0.30;
-  double link2_length = 0.30;
-  double link1_mass = 0.75;  // uniform rods
-  double link2_mass = 0.75;
-  double link_radius = 0.015;  // for collision and the rods' axial inertia
+  Vec3 mount = Vec3::Zero();  // joints 1 and 2 in the base frame
+  double link1_length = 0.0;
+  double link2_length = 0.0;
+  double link1_mass = 0.0;  // uniform rods
+  double link2_mass = 0.0;
+  double link_radius = 0.0;  // for collision and the rods' axial inertia
   // Nominal carrying configuration: the end-effector position in the base frame; the joint
   // angles follow from the elbow-up inverse kinematics.
-  Vec3 nominal_ee = Vec3(0.70, 0.0, 0.0);
-  Vec3 joint_lower = Vec3(-1.5, -2.0, -0.2);
-  Vec3 joint_upper = Vec3(1.5, 1.0, 2.8);
+  Vec3 nominal_ee = Vec3::Zero();
+  Vec3 joint_lower = Vec3::Zero();
+  Vec3 joint_upper = Vec3::Zero();
   std::vector<ArmSpringSet> spring_sets;
 
   double mass() const { return link1_mass + link2_mass; }
@@ -74,10 +87,10 @@ struct ArmJointSprings {
 enum class GaitType { Stand, BackDiagonalCrawl, CircularCrawl };
 
 struct GaitParams {
-  GaitType type = GaitType::BackDiagonalCrawl;
-  double step_frequency_hz = 0.5;
-  double duty_factor = 0.7;
-  double swing_apex_m = 0.08;
+  GaitType type = GaitType::Stand;
+  double step_frequency_hz = 0.0;
+  double duty_factor = 0.0;
+  double swing_apex_m = 0.0;
 };
 
 }  // namespace zimp

@@ -17,11 +17,17 @@ struct PlantConfig {
   ArmParams arm;
   ArmSetup arm_setup;           // payload, regime, springs (stiffness, damping, rest)
   TerrainSpec terrain;
-  double timestep = 0.002;      // s, physics step
-  int substeps = 1;             // physics steps per 500 Hz control tick
+  double timestep = 0.0;        // s, physics step: robot.control_period_s / substeps for a session
+  int substeps = 1;             // physics steps per control tick
   double ground_friction = 0.8;
   bool fixed_base = false;      // trunk welded to the world (tf-validate)
 };
+
+// The plant of a robot carrying `payload_kg` on the arm in `regime`, on `terrain`: one physics
+// step per tick of the robot's low level (robot.control_period_s). What sessions, tests and the
+// benchmarks build.
+PlantConfig make_plant_config(const RobotParams& robot, const ArmParams& arm, double payload_kg, ArmRegime regime,
+                              const TerrainSpec& terrain = {});
 
 // MJCF text. `height_field` names the MuJoCo hfield asset when the terrain is not flat; its data
 // is filled after compiling (see plant.hpp).

@@ -127,8 +127,8 @@ Wrench base_support_wrench(const Plant& plant, const PlantState& state);
 // The wrench the arm exerts on the trunk at the mount (world frame; moment about the mount).
 Wrench arm_mount_wrench(const Plant& plant, const PlantState& state);
 
-// Fell: base below 0.15 m above the ground under it, or tilted more than 60 degrees, or
-// the trunk touches the ground.
+// Fell by the robot config's fall limits (core/fall.hpp): the base below fall.min_base_height
+// above the ground under it, or its z axis tilted more than fall.max_tilt_rad.
 bool has_fallen(const Plant& plant, const PlantState& state);
 
 }  // namespace zimp::sim

@@ -4,7 +4,7 @@
 //   sim_node_accept_command(node, state, command)  validate, then apply from the next tick
 //   sim_node_advance(node, state)                  one 500 Hz tick of the plant
 // All memory is in SimNodeState; every message's utime is sim time; noise comes from the
-// scenario's seed. In lockstep the shell calls advance only after the command answering the
+// scenario's seed; a tick is the robot config's control period. In lockstep the shell calls advance only after the command answering the
 // last ALIENGO_STATE arrived, so two runs give identical messages.
 
 #include <cstdint>
@@ -28,6 +28,7 @@ struct SimNode {
   Scenario scenario;
   Plant plant;
   std::vector<DisturbanceEdge> edges;
+  std::int64_t tick_us;  // one tick of sim time: the robot's control period
 };
 
 struct SimNodeState {
@@ -56,7 +57,7 @@ struct SimOutputs {
   aliengo_state_t state;  // publish last: in lockstep it is what the controller answers
 };
 
-std::int64_t sim_utime(const SimNodeState& s);  // microseconds of sim time
+std::int64_t sim_utime(const SimNode& node, const SimNodeState& s);  // microseconds of sim time
 SimOutputs sim_node_observe(const SimNode& node, SimNodeState& state);
 
 // Rejects (and counts, with a ZIMP_EVENT `command_rejected` in `events`) a command with a
