@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "zimp/common/lcm_url.hpp"
+#include "zimp/common/process.hpp"
 
 namespace zimp {
 namespace {
@@ -47,17 +48,11 @@ TEST(LcmPortReservation, AChildProcessDoesNotInheritTheLock) {
   // that a node left running never keeps a port from the next session.
   std::optional<LcmPortReservation> r = LcmPortReservation::reserve();
   const int port = r->port();
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    ::execl("/bin/sleep", "sleep", "5", nullptr);  // O_CLOEXEC: the descriptor is gone here
-    ::_exit(127);
-  }
-  ASSERT_GT(pid, 0);
-  ::usleep(100000);  // the child has exec'd
+  Process child = Process::start({"sleep", {"/bin/sleep", "5"}, "", ""});  // exec'd when start returns
   r.reset();
-  EXPECT_FALSE(port_is_held(port));  // the child does not hold it
-  ::kill(pid, SIGKILL);
-  ::waitpid(pid, nullptr, 0);
+  EXPECT_FALSE(port_is_held(port));  // O_CLOEXEC: the child does not hold it
+  child.signal(SIGKILL);
+  child.wait();
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 
 #include "cli/run_command.hpp"
 #include "zimp/common/lcm_url.hpp"
+#include "zimp/common/process.hpp"
 #include "zimp/channels.hpp"
 
 namespace {
@@ -53,14 +54,9 @@ struct RunningController {
   zimp::LcmPortReservation port = zimp::LcmPortReservation::reserve();
   lcm::LCM lcm{port.url()};
   Collector col;
-  pid_t pid = -1;
+  zimp::Process node = zimp::Process::start({"controller", {kController, "--config", kConfig, "--lcm-url", port.url()}, "", ""});
 
   RunningController() {
-    pid = ::fork();
-    if (pid == 0) {
-      ::execl(kController.c_str(), kController.c_str(), "--config", kConfig.c_str(), "--lcm-url", port.url().c_str(), nullptr);
-      ::_exit(127);
-    }
     lcm.subscribe(zimp::channel::kAliengoCommand, &Collector::on, &col);
     lcm.subscribe(zimp::channel::kEvent, &Collector::on_event, &col);
     std::this_thread::sleep_for(std::chrono::milliseconds(500));  // let the node subscribe
@@ -71,10 +67,8 @@ struct RunningController {
   }
   // SIGTERM; true when the node exited 0.
   bool stop() {
-    ::kill(pid, SIGTERM);
-    int status = 0;
-    ::waitpid(pid, &status, 0);
-    return WIFEXITED(status) && WEXITSTATUS(status) == 0;
+    node.signal(SIGTERM);
+    return node.wait().ok();
   }
 };
 
@@ -91,7 +85,7 @@ TEST(ControllerNode, SurvivesDamagedPacketsOnEveryChannel) {
   // On the robot anything can arrive on a channel; the node must refuse it and go on. LCM's
   // typed decode would resize to an overwritten array count and end the process.
   RunningController node;
-  ASSERT_GT(node.pid, 0);
+  ASSERT_TRUE(node.node.running());
   ASSERT_TRUE(node.lcm.good());
 
   zimp::aliengo_state_t s = standing_state();
@@ -118,7 +112,7 @@ TEST(ControllerNode, SurvivesDamagedPacketsOnEveryChannel) {
 
 TEST(ControllerNode, AnswersEachStateWithOneCommandNamingIt) {
   RunningController node;
-  ASSERT_GT(node.pid, 0);
+  ASSERT_TRUE(node.node.running());
   ASSERT_TRUE(node.lcm.good());
 
   zimp::aliengo_state_t s = standing_state();

@@ -60,8 +60,8 @@ TEST(Recorder, TwentyThousandPerSecondForThreeSecondsLosesNothing) {
   Process rec = start_record(dir, url, dir + "/run.lcmlog");
   const auto sent = run_loadgen(url, 20000, 3);
   sleep_s(0.3);
-  kill(rec.pid, SIGINT);
-  ASSERT_EQ(wait_exit(rec), 0) << slurp(rec.err_path);
+  rec.signal(SIGINT);
+  ASSERT_EQ(wait_exit(rec), 0) << slurp(rec.spec().stderr_path);
   const auto info = info_json(dir + "/run.lcmlog");
   EXPECT_EQ(info["events"], sent["sent"].get<int>() + 1);  // + the ZIMP_SESSION event
   EXPECT_EQ(info["damaged_bytes"], 0);
@@ -113,8 +113,8 @@ TEST(Recorder, SessionEventOpensTheLogWithConfigsAndNote) {
   const auto port = LcmPortReservation::reserve();  // tests (and engineers) never hear each other
   const std::string url = port.url();
   Process rec = start_record(dir, url, dir + "/s.lcmlog", {"--config", dir + "/arm.yaml", "--note", "first walk", "--source", "sim"});
-  kill(rec.pid, SIGTERM);
-  ASSERT_EQ(wait_exit(rec), 0) << slurp(rec.err_path);
+  rec.signal(SIGTERM);
+  ASSERT_EQ(wait_exit(rec), 0) << slurp(rec.spec().stderr_path);
   recorder::LogReader reader(dir + "/s.lcmlog");
   const auto* ev = reader.next();
   ASSERT_TRUE(ev);
@@ -140,7 +140,7 @@ TEST(Recorder, SigkillThenRepairRecoversEveryCompleteEventAndLcmLogplayerReadsIt
   Process rec = start_record(dir, url, dir + "/k.lcmlog");
   Process gen = spawn({kLoadgen, "--lcm-url", url, "--rate", "20000", "--duration", "3"}, dir + "/gen.out", dir + "/gen.err");
   sleep_s(1.5);
-  kill(rec.pid, SIGKILL);
+  rec.signal(SIGKILL);
   EXPECT_EQ(wait_exit(rec), 128 + SIGKILL);
   wait_exit(gen);
 
@@ -175,8 +175,8 @@ TEST(Recorder, SplitsBySizeIntoCompressedPiecesEachAValidLog) {
   Process rec = start_record(dir, url, dir + "/p.lcmlog", {"--split-size", "1MB", "--compress"});
   const auto sent = run_loadgen(url, 5000, 2);
   sleep_s(0.3);
-  kill(rec.pid, SIGINT);
-  ASSERT_EQ(wait_exit(rec), 0) << slurp(rec.err_path);
+  rec.signal(SIGINT);
+  ASSERT_EQ(wait_exit(rec), 0) << slurp(rec.spec().stderr_path);
   std::uint64_t total = 0;
   int pieces = 0;
   for (int i = 0;; ++i) {
@@ -209,8 +209,8 @@ TEST(Recorder, RecordsOnlyTheSelectedChannels) {
   sleep_s(0.5);
   const auto sent = run_loadgen(url, 2000, 0.5);
   sleep_s(0.2);
-  kill(a.pid, SIGINT);
-  kill(b.pid, SIGINT);
+  a.signal(SIGINT);
+  b.signal(SIGINT);
   ASSERT_EQ(wait_exit(a), 0);
   ASSERT_EQ(wait_exit(b), 0);
   const auto only = info_json(dir + "/only.lcmlog");
@@ -230,7 +230,7 @@ TEST(Recorder, DiskQuotaStopsCleanlyAndKeepsAValidLog) {
   run_loadgen(url, 5000, 1);
   const int code = wait_exit(rec);  // stops on its own
   EXPECT_EQ(code, 1);
-  const std::string err = slurp(rec.err_path);
+  const std::string err = slurp(rec.spec().stderr_path);
   EXPECT_NE(err.find("disk quota of 200000 bytes reached"), std::string::npos) << err;
   const auto info = info_json(dir + "/q.lcmlog");
   EXPECT_EQ(info["damaged_bytes"], 0);

@@ -3,8 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <lcm/lcm-cpp.hpp>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -14,6 +12,7 @@
 #include "zimp/aliengo_command_t.hpp"
 #include "zimp/channels.hpp"
 #include "zimp/common/lcm_url.hpp"
+#include "zimp/common/process.hpp"
 #include "zimp/event_t.hpp"
 
 namespace zimp::test {
@@ -62,27 +61,20 @@ TEST(SimCli, NodeRefusesDamagedCommandPacketsAndRunsOn) {
   EventCollector col;
   lcm.subscribe(channel::kEvent, &EventCollector::on, &col);
   const std::string sim = ZIMP_SIM_BINARY;
-  const pid_t pid = ::fork();
-  ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    const std::string config = dir + "/s.yaml";
-    ::execl(sim.c_str(), sim.c_str(), "--config", config.c_str(), "--lcm-url", url.c_str(), nullptr);
-    ::_exit(127);
-  }
+  Process node = Process::start({"sim", {sim, "--config", dir + "/s.yaml", "--lcm-url", url}, "", ""});
   aliengo_command_t c{};
   c.n_inputs = 0;
   std::vector<std::uint8_t> bytes(static_cast<std::size_t>(c.getEncodedSize()));
   c.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
   for (std::size_t i = bytes.size() - 4; i < bytes.size(); ++i) bytes[i] = 0x5a;  // n_inputs = 1.5 G
-  int status = 0;
-  for (int k = 0; k < 400 && ::waitpid(pid, &status, WNOHANG) == 0; ++k) {
+  for (int k = 0; k < 400 && node.running(); ++k) {
     lcm.publish(channel::kAliengoCommand, bytes.data(), static_cast<unsigned>(bytes.size()));
     lcm.handleTimeout(10);
   }
-  if (::waitpid(pid, &status, WNOHANG) == 0) ::waitpid(pid, &status, 0);
+  const ExitStatus status = node.wait();
   while (lcm.handleTimeout(100) > 0) {
   }
-  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "status " << status;
+  EXPECT_TRUE(status.ok()) << status.describe();
   const auto kind_is = [&](const std::string& kind) {
     return std::find_if(col.events.begin(), col.events.end(), [&](const event_t& e) { return e.kind == kind; });
   };
