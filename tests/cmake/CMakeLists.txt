@@ -19,3 +19,7 @@ foreach(c ${link_rule_cases})
   add_test(NAME link_rules_${name} COMMAND ${CMAKE_COMMAND} ${args} -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_link_rule.cmake)
   set_tests_properties(link_rules_${name} PROPERTIES LABELS cmake)
 endforeach()
+
+# The top README's layout table and the link rules say the same.
+add_test(NAME readme_layout_matches_link_rules COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/readme_layout.cmake)
+set_tests_properties(readme_layout_matches_link_rules PROPERTIES LABELS cmake)

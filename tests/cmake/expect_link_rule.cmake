@@ -1,6 +1,7 @@
 # cmake -DCASE=NAME -DSOURCE=DIR -DBINARY=DIR [-DEXPECT=TEXT] -P expect_link_rule.cmake
 # Configures link_rules/ with ZIMP_CASE=CASE: with EXPECT, the configure must fail saying it;
 # without, it must succeed.
+cmake_minimum_required(VERSION 3.22)
 execute_process(
   COMMAND "${CMAKE_COMMAND}" -S "${SOURCE}/tests/cmake/link_rules" -B "${BINARY}/${CASE}" -DZIMP_CASE=${CASE}
           -DZIMP_SOURCE_DIR=${SOURCE}
