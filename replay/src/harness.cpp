@@ -33,7 +33,7 @@ class BusWatch {
  public:
   BusWatch(const std::string& url, const std::vector<std::string>& channels) : lcm_(url) {
     if (!lcm_.good()) throw InputError("harness: cannot open LCM at '" + url + "'");
-    for (const std::string& c : channels) lcm_.subscribe(c, &BusWatch::on_message, this);
+    for (const std::string& c : channels) lcm_.subscribeFunction(c, &BusWatch::on_message, this);
     thread_ = std::thread([this] {
       while (!stop_) lcm_.handleTimeout(50);
     });
@@ -52,9 +52,11 @@ class BusWatch {
   }
 
  private:
-  void on_message(const lcm::ReceiveBuffer*, const std::string& channel) {
-    std::lock_guard<std::mutex> lock(mutex_);
-    last_[channel] = Clock::now();
+  // A plain function with the object as context, as CheckedSubscription subscribes: LCM's
+  // member-function subscription trips UBSan's vptr check in its own header (lcm 1.3.1).
+  static void on_message(const lcm::ReceiveBuffer*, const std::string& channel, BusWatch* self) {
+    std::lock_guard<std::mutex> lock(self->mutex_);
+    self->last_[channel] = Clock::now();
   }
 
   lcm::LCM lcm_;
