@@ -28,7 +28,8 @@ endif()
 function(zimp_add_test name)
   cmake_parse_arguments(ARG "SERIAL" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
-  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main GTest::gmock)
+  # zimp_common: tests/cli/run_command.hpp runs command lines through its process runner.
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} zimp_common GTest::gtest GTest::gtest_main GTest::gmock)
   zimp_defaults(${name})
   target_compile_definitions(${name} PRIVATE ZIMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     ZIMP_BINARY_DIR="${PROJECT_BINARY_DIR}")

@@ -1,13 +1,13 @@
 #pragma once
 // Runs a command line and captures its exit code, stdout and stderr (for CLI tests).
-#include <sys/wait.h>
+#include <unistd.h>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+
+#include "zimp/common/process.hpp"
 
 namespace zimp::test {
 
@@ -27,10 +27,10 @@ inline std::string slurp(const std::string& path) {
 inline CommandResult run_command(const std::string& command) {
   const std::string dir = std::filesystem::temp_directory_path() / ("zimp_cmd_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
-  const std::string full = command + " >" + dir + "/out 2>" + dir + "/err";
-  const int status = std::system(full.c_str());
+  // Through the one process runner (common/process.hpp): the shell dies with the test.
+  Process sh = Process::start({"command", {"/bin/sh", "-c", command}, dir + "/out", dir + "/err"});
   CommandResult r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  r.exit_code = sh.wait().shell_code();
   r.out = slurp(dir + "/out");
   r.err = slurp(dir + "/err");
   return r;
