@@ -84,7 +84,7 @@ std::string run_session_in_process(const replay::InProcessRun& run) {
   for (;;) {
     const aliengo_command_t command = controller_tick(sim_tick(sim::sim_node_observe(node, sim_state)));
     // In lockstep the sim applies the answer to its last state (its utime is the state's).
-    if (command.utime == sim::sim_utime(sim_state)) {
+    if (command.utime == sim::sim_utime(node, sim_state)) {
       std::vector<event_t> events;
       sim::sim_node_accept_command(node, sim_state, command, events);
       for (const event_t& e : events) publish(channel::kEvent, e);
