@@ -84,10 +84,11 @@ inline void b_transpose_times_add(const Stage& g, int cols, const double* x, dou
   for (int j = 0; j < cols; ++j) y[j] += dot(g.b.col(j).data(), x, nx);
 }
 
-// out = P B(:, 0..cols) (nx x cols) for a symmetric P
-inline void p_times_b(const Stage& g, const MatXX& p, int cols, MatXU& out) {
+// out = P B(:, 0..cols) (nx x cols, `out` of that size) for a symmetric P
+template <typename Out>
+void p_times_b(const Stage& g, const MatXX& p, int cols, Out&& out) {
   const int nx = static_cast<int>(p.rows());
-  out.setZero(nx, cols);
+  out.setZero();
   for (int j = 0; j < cols; ++j) {
     const auto& rows = g.b_pattern.row[static_cast<std::size_t>(j)];
     for (int e = 0; e < g.b_pattern.count[static_cast<std::size_t>(j)]; ++e) {
@@ -98,11 +99,30 @@ inline void p_times_b(const Stage& g, const MatXX& p, int cols, MatXU& out) {
 
 // lower triangle of G(0..cols, 0..cols) += B' (P B), by dot products of contiguous columns
 // (cheaper than gathering B's non-zeros at these lengths)
-template <typename Out>
-void add_b_transpose_times_lower(const Stage& g, const MatXU& pb, int cols, Out& out) {
+template <typename In, typename Out>
+void add_b_transpose_times_lower(const Stage& g, const In& pb, int cols, Out& out) {
   const int nx = static_cast<int>(pb.rows());
   for (int j = 0; j < cols; ++j) {
     for (int i = j; i < cols; ++i) out(i, j) += dot(g.b.col(i).data(), pb.col(j).data(), nx);
+  }
+}
+
+// M += M E (columns) and M += E' M (rows), in place: only when E's entries allow it (in_place).
+template <typename M>
+void add_times_e_in_place(const Stage& g, M&& m) {
+  const IdentityPlusSparse& s = g.a_sparse;
+  const int rows = static_cast<int>(m.rows());
+  for (int e = 0; e < s.count; ++e) axpy(m.col(s.col[e]).data(), m.col(s.row[e]).data(), s.value[e], rows);
+}
+template <typename M>
+void add_e_transpose_times_in_place(const Stage& g, M&& m) {
+  const IdentityPlusSparse& s = g.a_sparse;
+  const int cols = static_cast<int>(m.cols());
+  const Eigen::Index ld = m.outerStride();
+  double* d = m.data();
+  for (int c = 0; c < cols; ++c) {
+    double* col = d + c * ld;
+    for (int e = 0; e < s.count; ++e) col[s.col[e]] += s.value[e] * col[s.row[e]];
   }
 }
 
@@ -126,6 +146,10 @@ inline void find_sparsity(Stage& g, int nx) {
     }
   }
   s.used = s.used && 6 * s.count <= nx * nx;
+  s.in_place = s.used;
+  for (int a = 0; a < s.count && s.in_place; ++a) {
+    for (int b = 0; b < s.count; ++b) s.in_place = s.in_place && s.row[a] != s.col[b];
+  }
   for (int j = 0; j < g.m; ++j) {
     int c = 0;
     for (int i = 0; i < nx; ++i) {
@@ -177,7 +201,8 @@ void times_a(const In& m, const Stage& g, Out& out) {
   for (int e = 0; e < s.count; ++e) axpy(out.col(s.col[e]).data(), m.col(s.row[e]).data(), s.value[e], rows);
 }
 
-// out = A' X, for X with nx rows and `out` already of X's size
+// out = A' X, for X with nx rows and `out` already of X's size (raw columns: the copy and E's few
+// entries cost less than Eigen's per-coefficient block indexing, 3.6k instructions a stage)
 template <typename In, typename Out>
 void a_transpose_times(const Stage& g, const In& x, Out&& out) {
   if (!g.a_sparse.used) {
@@ -185,10 +210,15 @@ void a_transpose_times(const Stage& g, const In& x, Out&& out) {
     return;
   }
   const IdentityPlusSparse& s = g.a_sparse;
-  out = x;
-  const int cols = static_cast<int>(x.cols());
+  const int rows = static_cast<int>(x.rows()), cols = static_cast<int>(x.cols());
+  const Eigen::Index ldx = x.outerStride(), ldo = out.outerStride();
+  const double* xd = x.data();
+  double* od = out.data();
   for (int c = 0; c < cols; ++c) {
-    for (int e = 0; e < s.count; ++e) out(s.col[e], c) += s.value[e] * x(s.row[e], c);
+    const double* xc = xd + c * ldx;
+    double* oc = od + c * ldo;
+    for (int i = 0; i < rows; ++i) oc[i] = xc[i];
+    for (int e = 0; e < s.count; ++e) oc[s.col[e]] += s.value[e] * xc[s.row[e]];
   }
 }
 

@@ -95,6 +95,39 @@ void set_sigma(Ineq& q, int n) {
 
 }  // namespace
 
+// W's blocks below G: L' = A' P B (+ Dx' Sigma Du) and Qt + A' P A (+ Dx' Sigma Dx), with G's
+// B' P B on the way. For A = I + E whose entries read and write apart (the SRBD's), P B goes
+// straight into its block and A' acts in place (no copies); else through the stage's scratch.
+void fill_state_blocks(Stage& g, const VecX& hx_k, int nx, MatWW& f) {
+  const int m = g.m, mf = m - 1;
+  auto guu = f.topLeftCorner(m, m);
+  auto wxu = f.block(m, 0, nx, m);
+  auto wxx = f.bottomRightCorner(nx, nx);
+  if (g.a_sparse.in_place) {
+    p_times_b(g, g.p_mat, mf, wxu.leftCols(mf));
+    add_b_transpose_times_lower(g, wxu.leftCols(mf), mf, guu);
+    add_e_transpose_times_in_place(g, wxu.leftCols(mf));
+    wxx = g.p_mat;
+    add_times_e_in_place(g, wxx);
+    add_e_transpose_times_in_place(g, wxx);
+  } else {
+    g.pb.resize(nx, mf);
+    p_times_b(g, g.p_mat, mf, g.pb);
+    add_b_transpose_times_lower(g, g.pb, mf, guu);
+    a_transpose_times(g, g.pb, wxu.leftCols(mf));
+    g.pa.resize(nx, nx);
+    times_a(g.p_mat, g, g.pa);
+    a_transpose_times_lower(g, g.pa, wxx);
+  }
+  wxu.col(mf).setZero();  // the slack
+  wxx.diagonal() += hx_k;
+  if (g.rows_on_state) {
+    g.scaled_dx.noalias() = g.rows.sigma.asDiagonal() * g.dx;
+    wxu.noalias() += g.scaled_dx.transpose() * g.du;
+    wxx.triangularView<Eigen::Lower>() += g.dx.transpose() * g.scaled_dx;
+  }
+}
+
 bool factor_newton(Workspace& w) {
   const int n = w.horizon, nx = w.nx;
   for (int k = 0; k < n; ++k) {
@@ -118,23 +151,13 @@ bool factor_newton(Workspace& w) {
     guu.setZero();
     guu.diagonal() = g.hu + g.box_lo.sigma + g.box_hi.sigma;
     add_du_weighted_gram_lower(g, g.rows.sigma, f);
-    p_times_b(g, g.p_mat, mf, g.pb);
-    add_b_transpose_times_lower(g, g.pb, mf, guu);
-    if (k > 0) {
-      Stage& prev = w.stages[static_cast<std::size_t>(k - 1)];
-      auto wxu = f.block(m, 0, nx, m);
-      auto wxx = f.bottomRightCorner(nx, nx);
-      a_transpose_times(g, g.pb, wxu.leftCols(mf));  // A' P B
-      wxu.col(mf).setZero();
-      g.pa.resize(nx, nx);
-      times_a(g.p_mat, g, g.pa);
-      a_transpose_times_lower(g, g.pa, wxx);  // A' P A
-      wxx.diagonal() += prev.hx;
-      if (g.rows_on_state) {
-        g.scaled_dx.noalias() = g.rows.sigma.asDiagonal() * g.dx;
-        wxu.noalias() += g.scaled_dx.transpose() * g.du;
-        wxx.triangularView<Eigen::Lower>() += g.dx.transpose() * g.scaled_dx;
-      }
+    if (k == 0) {
+      g.pb.resize(nx, mf);
+      p_times_b(g, g.p_mat, mf, g.pb);
+      add_b_transpose_times_lower(g, g.pb, mf, guu);
+    } else {
+      const Stage& prev = w.stages[static_cast<std::size_t>(k - 1)];
+      fill_state_blocks(g, prev.hx, nx, f);
     }
     if (!partial_cholesky(f, size, m, g.inv_pivot)) return false;
     if (k == 0) break;

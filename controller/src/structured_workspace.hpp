@@ -68,6 +68,9 @@ struct Inequalities {
 // entries: the products with A then cost E's entries, not nx^3. Any other A is used dense.
 struct IdentityPlusSparse {
   bool used = false;
+  // No index is both a row and a column of E's entries (the SRBD's: positions and angles read,
+  // velocities written): M E and E' M can then be added into M itself.
+  bool in_place = false;
   int count = 0;
   std::array<int, kMaxX * kMaxX> row{}, col{};
   std::array<double, kMaxX * kMaxX> value{};
