@@ -9,6 +9,7 @@ add_library(zimp_controller
   src/messages.cpp
   src/mpc_problem.cpp
   src/node.cpp
+  src/observer.cpp
   src/plan_message.cpp
   src/safety.cpp
   src/srbd_mpc.cpp
@@ -38,3 +39,8 @@ zimp_defaults(zimp_controller_config)
 add_executable(zimp-controller node/main.cpp)
 target_link_libraries(zimp-controller PRIVATE zimp_controller_config zimp_lcm_schema CLI11::CLI11 PkgConfig::LCM)
 zimp_defaults(zimp-controller)
+
+# zimp-observer: the end-effector wrench observer's shell (src/observer.cpp is its step).
+add_executable(zimp-observer observer_node/main.cpp)
+target_link_libraries(zimp-observer PRIVATE zimp_controller_config zimp_lcm_schema CLI11::CLI11 PkgConfig::LCM)
+zimp_defaults(zimp-observer)

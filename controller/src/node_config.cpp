@@ -19,4 +19,13 @@ ControllerParams load_controller_params(const std::string& config_path, const st
   return parse_controller_config(text, config_path, robot, gait);
 }
 
+ObserverParams load_observer_params(const std::string& config_path, const std::string& arm_path, double payload_kg,
+                                    const std::string& regime) {
+  const std::string text = read_text_file(config_path);
+  const std::filesystem::path dir = std::filesystem::path(config_path).parent_path();
+  const ObserverConfigFiles files = parse_observer_config_files(text, config_path);
+  const std::string arm_file = arm_path.empty() ? (dir / files.arm_config).string() : arm_path;
+  return parse_observer_config(text, config_path, load_arm_config(arm_file), payload_kg, regime);
+}
+
 }  // namespace zimp::controller

@@ -90,10 +90,13 @@ Mat3 arm_mass_matrix(const ArmParams& arm, double payload_kg, const Vec3& q) {
 }
 
 Vec3 arm_gravity_torque(const ArmParams& arm, double payload_kg, const Vec3& q) {
+  return arm_gravity_torque(arm, payload_kg, q, Vec3(0, 0, -kGravity));
+}
+
+Vec3 arm_gravity_torque(const ArmParams& arm, double payload_kg, const Vec3& q, const Vec3& g) {
   const ArmPose pose = arm_forward_kinematics(arm, q);
   const Vec3 c1 = arm.mount + pose.link1_rotation * Vec3(0.5 * arm.link1_length, 0, 0);
   const Vec3 c2 = pose.elbow + pose.link2_rotation * Vec3(0.5 * arm.link2_length, 0, 0);
-  const Vec3 g(0, 0, -kGravity);
   return point_jacobians(arm, pose, q, 1, c1).linear.transpose() * (arm.link1_mass * g) +
          point_jacobians(arm, pose, q, 2, c2).linear.transpose() * (arm.link2_mass * g) +
          point_jacobians(arm, pose, q, 2, pose.end_effector).linear.transpose() * (payload_kg * g);
@@ -109,6 +112,18 @@ Mat3 arm_gravity_torque_gradient(const ArmParams& arm, double payload_kg, const 
     grad.col(i) = (arm_gravity_torque(arm, payload_kg, q + dq) - arm_gravity_torque(arm, payload_kg, q - dq)) / (2 * h);
   }
   return 0.5 * (grad + grad.transpose());  // the Hessian of a potential is symmetric
+}
+
+Vec3 arm_momentum_velocity_term(const ArmParams& arm, double payload_kg, const Vec3& q, const Vec3& dq) {
+  constexpr double h = 1e-6;  // central differences, as for the gravity gradient
+  Vec3 term;
+  for (int i = 0; i < 3; ++i) {
+    Vec3 step = Vec3::Zero();
+    step[i] = h;
+    const Mat3 dm = (arm_mass_matrix(arm, payload_kg, q + step) - arm_mass_matrix(arm, payload_kg, q - step)) / (2 * h);
+    term[i] = 0.5 * dq.dot(dm * dq);
+  }
+  return term;
 }
 
 Vec3 arm_rest_for_equilibrium(const ArmParams& arm, double payload_kg, const Vec3& stiffness, const Vec3& q_nominal) {

@@ -1,6 +1,6 @@
 # Controller unit tests: gait schedule, MPC rows, Ipopt solver, step (stand, safe mode, inputs).
 zimp_add_test(controller_test
-  SOURCES gait_test.cpp srbd_rows_test.cpp ipopt_solver_test.cpp structured_solver_test.cpp step_test.cpp config_test.cpp terrain_test.cpp
+  SOURCES gait_test.cpp srbd_rows_test.cpp ipopt_solver_test.cpp structured_solver_test.cpp step_test.cpp config_test.cpp terrain_test.cpp observer_test.cpp
   LIBS zimp_controller_config ${OCTOMAP_LIBRARIES} LABELS controller)
 target_include_directories(controller_test SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 
@@ -13,6 +13,12 @@ zimp_add_test(controller_node_test SOURCES node_test.cpp LIBS zimp_lcmtypes zimp
 target_compile_definitions(controller_node_test PRIVATE ZIMP_CONTROLLER="$<TARGET_FILE:zimp-controller>")
 target_include_directories(controller_node_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 add_dependencies(controller_node_test zimp-controller)
+
+# The zimp-observer binary: --help, bad input, one LCM round trip a tick.
+zimp_add_test(controller_observer_node_test SOURCES observer_node_test.cpp LIBS zimp_lcmtypes zimp_common LABELS controller)
+target_compile_definitions(controller_observer_node_test PRIVATE ZIMP_OBSERVER="$<TARGET_FILE:zimp-observer>")
+target_include_directories(controller_observer_node_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+add_dependencies(controller_observer_node_test zimp-observer)
 
 # Closed loop on the MuJoCo plant, in-process (tests may link sim/; controller/ never does).
 if(TARGET zimp_sim)
@@ -28,6 +34,10 @@ if(TARGET zimp_sim)
   zimp_defaults(controller_walk)
 
   zimp_add_test(controller_walk_test SOURCES walk_test.cpp solver_agreement_test.cpp LIBS zimp_controller_closed_loop
+    LABELS controller)
+
+  # The observer against the plant's truth (controller/README.md "The observer").
+  zimp_add_test(controller_observer_plant_test SOURCES observer_plant_test.cpp LIBS zimp_controller_closed_loop
     LABELS controller)
 
   # The structured solver against Ipopt on problems of walking sessions (controller/README.md).

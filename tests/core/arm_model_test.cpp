@@ -107,5 +107,30 @@ TEST(ArmModel, RestPositionsMakeNominalTheEquilibrium) {
   EXPECT_LT(net.norm(), 1e-12);
 }
 
+// The momentum observer's velocity term is the kinetic energy's gradient at fixed joint rates,
+// dT/dq_i with T = 0.5 dq' M(q) dq (what the Lagrangian's dL/dq adds to dp/dt).
+TEST(ArmModel, MomentumVelocityTermIsTheKineticEnergyGradient) {
+  const ArmParams a = test::stock_arm();
+  const Vec3 q(0.3, -0.4, 1.1), dq(0.8, -1.3, 2.0);
+  const auto kinetic = [&](const Vec3& at) { return 0.5 * dq.dot(arm_mass_matrix(a, 2.0, at) * dq); };
+  const Vec3 term = arm_momentum_velocity_term(a, 2.0, q, dq);
+  for (int i = 0; i < 3; ++i) {
+    Vec3 h = Vec3::Zero();
+    h[i] = 1e-5;
+    EXPECT_NEAR(term[i], (kinetic(q + h) - kinetic(q - h)) / 2e-5, 1e-6) << "joint " << i;
+  }
+  EXPECT_EQ(arm_momentum_velocity_term(a, 2.0, q, Vec3::Zero()), Vec3::Zero());
+}
+
+// Gravity in any direction: the stock field gives the stock torque, and the torque is linear in it.
+TEST(ArmModel, GravityTorqueInAnyField) {
+  const ArmParams a = test::stock_arm();
+  const Vec3 q(0.2, -0.5, 0.9);
+  EXPECT_EQ(arm_gravity_torque(a, 2.0, q, Vec3(0, 0, -kGravity)), arm_gravity_torque(a, 2.0, q));
+  const Vec3 g1(1.0, -2.0, -9.0), g2(-0.5, 0.3, 0.7);
+  const Vec3 sum = arm_gravity_torque(a, 2.0, q, g1) + arm_gravity_torque(a, 2.0, q, g2);
+  EXPECT_LT((arm_gravity_torque(a, 2.0, q, g1 + g2) - sum).norm(), 1e-12);
+}
+
 }  // namespace
 }  // namespace zimp

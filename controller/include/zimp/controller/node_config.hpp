@@ -4,6 +4,7 @@
 #include <string>
 
 #include "zimp/controller/controller_params.hpp"
+#include "zimp/controller/observer.hpp"
 
 namespace zimp::controller {
 
@@ -12,5 +13,10 @@ namespace zimp::controller {
 // or zimp::ConfigError (a bad field), each naming the file.
 ControllerParams load_controller_params(const std::string& config_path, const std::string& robot_path = "",
                                         const std::string& gait_path = "");
+
+// Reads the observer YAML and the arm file it names (relative to its folder) unless arm_path
+// overrides it; payload_kg >= 0 and a non-empty regime override the file's (a scenario's).
+ObserverParams load_observer_params(const std::string& config_path, const std::string& arm_path = "",
+                                    double payload_kg = -1.0, const std::string& regime = "");
 
 }  // namespace zimp::controller

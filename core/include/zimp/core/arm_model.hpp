@@ -30,6 +30,13 @@ Vec3 arm_spring_damper_torque(const ArmJointSprings& springs, const Vec3& q, con
 Mat3 arm_mass_matrix(const ArmParams& arm, double payload_kg, const Vec3& q);
 // Generalised gravity force (positive where gravity pushes the joint): -dV/dq.
 Vec3 arm_gravity_torque(const ArmParams& arm, double payload_kg, const Vec3& q);
+// The same for any uniform field in the base frame: on a base that accelerates by a (and does not
+// turn), the arm moves as on a fixed base under gravity g - a.
+Vec3 arm_gravity_torque(const ArmParams& arm, double payload_kg, const Vec3& q, const Vec3& gravity_base);
+// The velocity-product term of the generalised momentum's rate, p = M(q) dq:
+//   dp/dt = tau + gravity + arm_momentum_velocity_term(q, dq),  its i-th entry 0.5 dq' dM/dq_i dq
+// (the Lagrangian's dL/dq_i), what a momentum observer integrates instead of C(q, dq) dq.
+Vec3 arm_momentum_velocity_term(const ArmParams& arm, double payload_kg, const Vec3& q, const Vec3& dq);
 // d(gravity torque)/dq: the gravity "stiffness" that adds to the springs' (with a minus sign).
 Mat3 arm_gravity_torque_gradient(const ArmParams& arm, double payload_kg, const Vec3& q);
 
