@@ -35,6 +35,6 @@ add_library(zimp_controller_config src/node_config.cpp)
 target_link_libraries(zimp_controller_config PUBLIC zimp_controller zimp_common)
 zimp_defaults(zimp_controller_config)
 
-add_executable(zimp-controller node/main.cpp)
+add_executable(zimp-controller node/main.cpp node/replay_mode.cpp)
 target_link_libraries(zimp-controller PRIVATE zimp_controller_config zimp_lcm_schema CLI11::CLI11 PkgConfig::LCM)
 zimp_defaults(zimp-controller)

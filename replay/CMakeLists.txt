@@ -1,7 +1,8 @@
 # replay/: the harness that runs node binaries on a private LCM URL with the recorder in process,
 # and `zimp session` over it (README.md). Links the recorder, never sim/: it knows the node
 # binaries only by their command lines (zimp-sim --describe tells it what a scenario names).
-add_library(zimp_replay src/harness.cpp src/session.cpp)
+add_library(zimp_replay src/harness.cpp src/session.cpp src/wire.cpp src/node_io.cpp src/feed.cpp src/compare.cpp
+  src/node_configs.cpp src/replay.cpp)
 target_include_directories(zimp_replay PUBLIC include)
 target_link_libraries(zimp_replay PUBLIC zimp_recorder zimp_common zimp_lcmtypes zimp_lcm_schema PkgConfig::LCM)
 # Where `zimp session` finds the node binaries in the build tree (ZIMP_SIM_BIN /
@@ -14,6 +15,6 @@ if(TARGET zimp-controller)
 endif()
 zimp_defaults(zimp_replay)
 
-add_library(zimp_replay_verbs src/verb_session.cpp)
+add_library(zimp_replay_verbs src/verb_session.cpp src/verb_replay.cpp)
 target_link_libraries(zimp_replay_verbs PUBLIC zimp_replay CLI11::CLI11)
 zimp_defaults(zimp_replay_verbs)

@@ -16,6 +16,7 @@
 #include "zimp/common/lcm_url.hpp"
 #include "zimp/controller/node_config.hpp"
 #include "zimp/controller/node.hpp"
+#include "replay_mode.hpp"
 
 namespace {
 
@@ -76,10 +77,17 @@ int main(int argc, char** argv) {
       "with one ALIENGO_COMMAND; publishes ZIMP_PLAN at each MPC update, ZIMP_GAIT on contact changes and "
       "ZIMP_EVENT on safe-mode entry. See controller/README.md."};
   std::string config_path, robot_path, gait_path, url = zimp::default_lcm_url();
-  app.add_option("--config", config_path, "controller YAML (datasets/configs/controller.yaml)")->required();
+  std::string feed_path, out_path;
+  bool describe = false;
+  app.add_option("--config", config_path, "controller YAML (datasets/configs/controller.yaml); required unless --describe-io");
   app.add_option("--robot", robot_path, "robot YAML, instead of the one the config names");
   app.add_option("--gait", gait_path, "gait YAML, instead of the one the config names");
   app.add_option("--lcm-url", url, "LCM provider URL")->capture_default_str();
+  app.add_flag("--describe-io", describe, "print the input and output channels as JSON (what zimp replay reads) and exit");
+  auto* feed_opt = app.add_option("--replay-feed", feed_path,
+                                  "replay mode: step over this feed (a plain LCM log zimp replay builds), no LCM");
+  app.add_option("--replay-out", out_path, "replay mode: write the outputs here (plain LCM log)")->needs(feed_opt);
+  feed_opt->needs("--replay-out");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -87,8 +95,20 @@ int main(int argc, char** argv) {
     std::cerr << "zimp-controller: " << e.what() << "\n";
     return zimp::kExitBadInput;
   }
+  if (describe) {
+    std::cout << zimp::controller::describe_io() << "\n";
+    return zimp::kExitOk;
+  }
+  if (config_path.empty()) {
+    std::cerr << "zimp-controller: --config is required\n";
+    return zimp::kExitBadInput;
+  }
   return zimp::run_reporting_errors("zimp-controller", [&] {
     zimp::controller::ControllerParams params = zimp::controller::load_controller_params(config_path, robot_path, gait_path);
+    if (!feed_path.empty()) {
+      zimp::controller::replay_feed(std::move(params), feed_path, out_path);
+      return zimp::kExitOk;
+    }
     lcm::LCM lcm(url);
     if (!lcm.good()) throw zimp::InputError("--lcm-url '" + url + "': cannot open LCM");
     std::signal(SIGINT, on_signal);

@@ -19,15 +19,16 @@ ControllerNode::ControllerNode(ControllerParams params) : params_(std::move(para
 
 ControllerNode::~ControllerNode() = default;
 
-NodeOutputs ControllerNode::on_state(const aliengo_state_t& msg) {
+NodeOutputs ControllerNode::on_state(const aliengo_state_t& msg, std::optional<double> recorded_solve_time_s) {
   last_state_utime_ = msg.utime;
   const ControllerInputs in{&msg, ptr(arm_), ptr(wrench_), ptr(truth_), ptr(teleop_), ptr(terrain_), last_solve_time_s_};
   last_solve_time_s_.reset();  // each solve's time is given once, to the tick after it
   const auto t0 = std::chrono::steady_clock::now();
   ControllerOutputs out = step(params_, state_, in, *solver_);
-  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double elapsed = recorded_solve_time_s.value_or(
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   if (out.plan) {
-    out.plan->solve_time_s = elapsed;  // measured here so that replay reads it as data
+    out.plan->solve_time_s = elapsed;  // measured here (or given by the log) so that replay reads it as data
     last_solve_time_s_ = elapsed;
   }
   return {std::move(out.events), std::move(out.gait), std::move(out.plan), out.command};

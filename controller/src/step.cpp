@@ -144,7 +144,9 @@ ControllerOutputs step(const ControllerParams& p, ControllerState& state, const 
       state.terrain = std::move(map);
       state.terrain_ref = ref(channel::kTerrain, in.terrain->seq, in.terrain->utime);
     } else {
-      out.events.push_back(make_event(state.event_seq++, s.utime, "terrain_rejected", error, {state_ref(s)}));
+      // Names the map it refused, so that a replay feeds it too.
+      out.events.push_back(make_event(state.event_seq++, s.utime, "terrain_rejected", error,
+                                      {state_ref(s), ref(channel::kTerrain, in.terrain->seq, in.terrain->utime)}));
     }
   }
   if (state.terrain) refs.push_back(state.terrain_ref);

@@ -44,48 +44,6 @@ std::string binary_path(const char* env, const char* built, const char* name) {
   return name;  // from PATH
 }
 
-// What zimp-sim says of the scenario (its --describe document): the sim owns the scenario format.
-struct ScenarioFacts {
-  std::string name, robot, timing, controller_config, robot_config, gait_config, sha256;
-  double duration_s = 0.0;
-  std::vector<std::string> config_files;
-};
-
-ScenarioFacts describe_scenario(const std::string& sim, const std::string& scenario) {
-  static std::atomic<int> counter{0};
-  const std::string stem = (fs::temp_directory_path() / ("zimp-describe-" + std::to_string(::getpid()) + "-" +
-                                                          std::to_string(counter++)))
-                               .string();
-  Process p = Process::start({"sim", {sim, "--config", scenario, "--describe"}, stem + ".json", stem + ".err"});
-  const ExitStatus status = p.wait();
-  const std::string out = read_text_file(stem + ".json");
-  std::string line = p.last_stderr_lines(1);
-  fs::remove(stem + ".json");
-  fs::remove(stem + ".err");
-  if (!status.ok()) {
-    const std::string prefix = std::string(kSimNodeName) + ": ";
-    if (line.rfind(prefix, 0) == 0) line = line.substr(prefix.size());
-    if (status.code == kExitBadInput) throw InputError(line);
-    throw InputError("sim: --describe " + status.describe() + (line.empty() ? "" : ": " + line));
-  }
-  const nlohmann::json j = parse_json(out, sim + " --describe");
-  ScenarioFacts f;
-  try {
-    f.name = j.at("name").get<std::string>();
-    f.robot = j.at("robot").get<std::string>();
-    f.timing = j.at("timing").get<std::string>();
-    f.controller_config = j.at("controller_config").get<std::string>();
-    f.robot_config = j.at("robot_config").get<std::string>();
-    f.gait_config = j.at("gait_config").get<std::string>();
-    f.sha256 = j.at("sha256").get<std::string>();
-    f.duration_s = j.at("duration_s").get<double>();
-    f.config_files = j.at("config_files").get<std::vector<std::string>>();
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(sim + " --describe: " + e.what());
-  }
-  return f;
-}
-
 // What the log says about the run: the end, falls, the base's way along its start heading; and
 // the terrain the sim published, as OUT/terrain.bt for the checks.
 void summarize(const std::string& log, const std::string& terrain_path, SessionResult& r) {
@@ -157,6 +115,42 @@ HarnessResult run_in_process(const SessionOptions& o, const ScenarioFacts& sc, r
 }
 
 }  // namespace
+
+ScenarioFacts describe_scenario(const std::string& sim, const std::string& scenario) {
+  static std::atomic<int> counter{0};
+  const std::string stem = (fs::temp_directory_path() / ("zimp-describe-" + std::to_string(::getpid()) + "-" +
+                                                          std::to_string(counter++)))
+                               .string();
+  Process p = Process::start({"sim", {sim, "--config", scenario, "--describe"}, stem + ".json", stem + ".err"});
+  const ExitStatus status = p.wait();
+  const std::string out = read_text_file(stem + ".json");
+  std::string line = p.last_stderr_lines(1);
+  fs::remove(stem + ".json");
+  fs::remove(stem + ".err");
+  if (!status.ok()) {
+    const std::string prefix = std::string(kSimNodeName) + ": ";
+    if (line.rfind(prefix, 0) == 0) line = line.substr(prefix.size());
+    if (status.code == kExitBadInput) throw InputError(line);
+    throw InputError("sim: --describe " + status.describe() + (line.empty() ? "" : ": " + line));
+  }
+  const nlohmann::json j = parse_json(out, sim + " --describe");
+  ScenarioFacts f;
+  try {
+    f.name = j.at("name").get<std::string>();
+    f.robot = j.at("robot").get<std::string>();
+    f.timing = j.at("timing").get<std::string>();
+    f.controller_config = j.at("controller_config").get<std::string>();
+    f.robot_config = j.at("robot_config").get<std::string>();
+    f.gait_config = j.at("gait_config").get<std::string>();
+    f.sha256 = j.at("sha256").get<std::string>();
+    f.duration_s = j.at("duration_s").get<double>();
+    f.config_files = j.at("config_files").get<std::vector<std::string>>();
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(sim + " --describe: " + e.what());
+  }
+  return f;
+}
+
 
 std::string sim_binary() { return binary_path("ZIMP_SIM_BIN", kBuiltSim, "zimp-sim"); }
 std::string controller_binary() { return binary_path("ZIMP_CONTROLLER_BIN", kBuiltController, "zimp-controller"); }

@@ -70,6 +70,7 @@ void register_verbs(CLI::App& app, int& exit_code, InProcessRunner in_process) {
       ->capture_default_str();
   sub->add_flag("--json", opt->json, "print one JSON document");
   sub->callback([opt, &exit_code] { exit_code = run_session_verb(*opt); });
+  register_replay_verb(app, exit_code);
 }
 
 }  // namespace zimp::replay

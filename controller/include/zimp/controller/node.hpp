@@ -38,7 +38,10 @@ class ControllerNode {
   void on_teleop(const teleop_t& m) { teleop_ = m; }
   void on_terrain(const terrain_t& m) { terrain_ = m; }
 
-  NodeOutputs on_state(const aliengo_state_t& state);
+  // One tick. `recorded_solve_time_s` (replay): the solve time the log recorded for this tick's
+  // plan, used instead of the clock, so the plan carries it and the next tick's deadline check
+  // decides on it; a tick that solves without one (a changed config) is timed.
+  NodeOutputs on_state(const aliengo_state_t& state, std::optional<double> recorded_solve_time_s = std::nullopt);
 
   // The ZIMP_EVENT that says a packet on `channel` was refused (not one intact message).
   event_t refused(const std::string& channel, std::size_t size);

@@ -6,6 +6,7 @@
 
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "zimp/replay/harness.hpp"
 
@@ -56,6 +57,15 @@ struct SessionResult {
 // Where the node binaries are: $ZIMP_SIM_BIN / $ZIMP_CONTROLLER_BIN, else the build tree's, else PATH.
 std::string sim_binary();
 std::string controller_binary();
+
+// What zimp-sim says of a scenario (its --describe document: the sim owns the scenario format).
+struct ScenarioFacts {
+  std::string name, robot, timing, controller_config, robot_config, gait_config, sha256;
+  double duration_s = 0.0;
+  std::vector<std::string> config_files;
+};
+// Throws InputError with zimp-sim's one line for a bad scenario.
+ScenarioFacts describe_scenario(const std::string& sim, const std::string& scenario);
 
 // Throws InputError for a bad scenario (zimp-sim's one line), or when a node cannot start.
 SessionResult run_session(const SessionOptions& options);

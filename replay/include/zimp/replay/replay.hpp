@@ -1,0 +1,50 @@
+#pragma once
+// `zimp replay`: a node binary over a recorded log in its replay mode (the feed, feed.hpp), its
+// outputs compared with the recorded ones (compare.hpp); and the golden suite over a folder.
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "zimp/replay/compare.hpp"
+
+namespace zimp::replay {
+
+struct ReplayOptions {
+  std::string log;
+  std::string node = "zimp-controller";
+  std::string config;   // replaces the recorded controller config (the node's "controller" role)
+  std::string out;      // the replayed log (empty: a temporary one, removed)
+  std::vector<FieldRule> rules;  // --tolerance / --ignore, after the node's machine measurements
+  bool compare_measurements = false;  // compare the fields the node lists as machine measurements
+};
+
+struct ReplayResult {
+  std::string log, node;
+  Comparison comparison;
+  long steps = 0;
+  double wall_time_s = 0.0;     // the whole replay: reading, the node's run, the comparison
+  double node_time_s = 0.0;     // the node process alone
+  double log_duration_s = 0.0;  // first to last replayed tick, message time
+  std::string damage;           // where the log's damage stopped the replay (empty: none)
+  std::vector<Output> replayed; // the node's outputs
+  bool identical() const { return comparison.differences == 0; }
+};
+
+// Throws InputError for bad input (unknown node, a log without its inputs, another schema,
+// a bad config: the node's own line), std::runtime_error when the node fails otherwise.
+ReplayResult run_replay(const ReplayOptions& options);
+
+nlohmann::json to_json(const ReplayResult& r);
+// "identical: 512 messages, 10.0 s of log in 0.41 s (24x)" or the first divergence and summary.
+std::string describe(const ReplayResult& r);
+
+// Rewrites LOG with the replayed outputs in place of the recorded ones of the steps replayed
+// (the inputs and everything else as they were): what `--suite --update` does to a golden.
+void rewrite_outputs(const std::string& log, const ReplayResult& r, const std::string& tick_output);
+
+// The golden logs of a folder (*.lcmlog, *.lcmlog.zst), sorted.
+std::vector<std::string> suite_logs(const std::string& dir);
+
+}  // namespace zimp::replay

@@ -1,0 +1,176 @@
+#include "zimp/replay/feed.hpp"
+
+#include <map>
+#include <optional>
+#include <tuple>
+#include <unordered_map>
+
+#include "wire.hpp"
+#include "zimp/channels.hpp"
+#include "zimp/common/error.hpp"
+#include "zimp/recorder/log_reader.hpp"
+#include "zimp/recorder/log_writer.hpp"
+
+namespace zimp::replay {
+namespace {
+
+using Key = std::tuple<std::string, std::int64_t, std::int64_t>;  // channel, seq, utime
+
+std::string hex(std::int64_t v) {
+  char buf[24];
+  std::snprintf(buf, sizeof buf, "0x%016llx", static_cast<unsigned long long>(v));
+  return buf;
+}
+
+// The event's type hash against this build's, for a channel the node reads or writes.
+void check_hash(const std::string& log, const recorder::LogEvent& ev) {
+  const std::string ch(ev.channel);
+  const auto type = channel_type(ch);
+  if (!type) return;
+  const auto h = wire_hash(ev.data, ev.size);
+  if (h && *h != type->hash) {
+    throw InputError(log + ": " + ch + " carries type hash " + hex(*h) + ", not zimp." + type->name + "'s " +
+                     hex(type->hash) + " (a log of another schema version)");
+  }
+}
+
+std::optional<Output> output_of(const NodeIo& io, std::string_view channel, const std::uint8_t* data, std::size_t size) {
+  const auto h = decode_header(channel, data, size);
+  if (!h) return std::nullopt;
+  if (channel == channel::kEvent && h->source != io.event_source) return std::nullopt;  // another node's
+  Output o;
+  o.channel = std::string(channel);
+  o.bytes.assign(data, data + size);
+  o.utime = h->utime;
+  o.seq = h->seq;
+  for (const input_ref_t& r : h->inputs) {
+    if (r.channel == io.tick) {
+      o.tick_seq = r.seq;
+      o.tick_utime = r.utime;
+      break;
+    }
+  }
+  return o;
+}
+
+std::string describe_damage(const recorder::LogReader& r) {
+  if (r.damaged_ranges().empty()) return "damaged";
+  const recorder::DamagedRange& d = r.damaged_ranges().front();
+  return "damaged at byte " + std::to_string(d.begin) + " (" + d.reason + ")";
+}
+
+}  // namespace
+
+RecordedLog build_feed(const std::string& log, const NodeIo& io, const std::string& feed) {
+  RecordedLog rec;
+  std::map<Key, std::vector<std::uint8_t>> inputs;  // every input message, by what names it
+  long tick_messages = 0;
+  {
+    recorder::LogReader reader(log);
+    while (const recorder::LogEvent* ev = reader.next()) {
+      if (reader.damaged_bytes() > 0) {
+        rec.damage = describe_damage(reader);
+        break;
+      }
+      const std::string ch(ev->channel);
+      if (ch == channel::kSession && rec.session.empty()) {
+        rec.session.assign(ev->data, ev->data + ev->size);
+        continue;
+      }
+      const bool in = io.is_input(ch), out = io.is_output(ch);
+      if (!in && !out) continue;
+      check_hash(log, *ev);
+      if (in) {
+        if (const auto h = decode_header(ch, ev->data, ev->size)) {
+          inputs[{ch, h->seq, h->utime}].assign(ev->data, ev->data + ev->size);
+          if (ch == io.tick) ++tick_messages;
+        }
+      }
+      if (out) {
+        auto o = output_of(io, ch, ev->data, ev->size);
+        if (!o) continue;
+        if (o->tick_seq < 0) {
+          ++rec.unreplayable_outputs;
+        } else {
+          rec.outputs.push_back(std::move(*o));
+        }
+      }
+    }
+    if (rec.damage.empty() && reader.damaged_bytes() > 0) rec.damage = describe_damage(reader);
+  }
+  if (tick_messages == 0) {
+    throw NoInputsError(log + ": no " + io.tick + " (the channel " + io.node + " steps on): not a log of " + io.node + "'s inputs");
+  }
+  // The steps, in the recorded order of their tick output; what each step's outputs name.
+  std::vector<std::size_t> tick_outputs;
+  std::map<std::pair<std::int64_t, std::int64_t>, std::vector<std::size_t>> step_outputs;
+  for (std::size_t i = 0; i < rec.outputs.size(); ++i) {
+    const Output& o = rec.outputs[i];
+    step_outputs[{o.tick_seq, o.tick_utime}].push_back(i);
+    if (o.channel == io.tick_output) tick_outputs.push_back(i);
+  }
+  if (tick_outputs.empty()) throw InputError(log + ": no " + io.tick_output + " from " + io.node + " to replay against");
+
+  recorder::LogWriter writer(feed);
+  std::map<std::string, Key> last_fed;
+  auto feed_input = [&](const Key& k, const Output& named_by) {
+    const auto it = inputs.find(k);
+    if (it == inputs.end()) {
+      throw InputError(log + ": " + named_by.channel + " seq " + std::to_string(named_by.seq) + " names " + std::get<0>(k) +
+                       " seq " + std::to_string(std::get<1>(k)) + ", which the log does not hold");
+    }
+    writer.write(std::get<2>(k), std::get<0>(k), it->second.data(), it->second.size());
+  };
+  for (std::size_t t : tick_outputs) {
+    const Output& tick_out = rec.outputs[t];
+    const auto& members = step_outputs[{tick_out.tick_seq, tick_out.tick_utime}];
+    for (std::size_t m : members) {
+      const Output& o = rec.outputs[m];
+      const auto h = decode_header(o.channel, o.bytes.data(), o.bytes.size());
+      for (const input_ref_t& r : h->inputs) {
+        if (r.channel == io.tick || !io.is_input(r.channel)) continue;
+        const Key k{r.channel, r.seq, r.utime};
+        auto last = last_fed.find(r.channel);
+        if (last != last_fed.end() && last->second == k) continue;
+        feed_input(k, o);
+        last_fed[r.channel] = k;
+      }
+    }
+    for (std::size_t m : members) {
+      const Output& o = rec.outputs[m];
+      for (const std::string& field : io.machine_measurements) {
+        if (field.rfind(o.channel + ".", 0) == 0) {
+          writer.write(o.utime, io.recorded_prefix + o.channel, o.bytes.data(), o.bytes.size());
+          break;
+        }
+      }
+    }
+    feed_input({io.tick, tick_out.tick_seq, tick_out.tick_utime}, tick_out);
+    if (rec.steps == 0) rec.first_tick_utime = tick_out.tick_utime;
+    rec.last_tick_utime = tick_out.tick_utime;
+    ++rec.steps;
+  }
+  writer.close();
+  // Outputs of a step whose tick output was lost (the log ends inside the step) are not compared.
+  std::vector<Output> kept;
+  kept.reserve(rec.outputs.size());
+  std::map<std::pair<std::int64_t, std::int64_t>, bool> has_tick;
+  for (std::size_t t : tick_outputs) has_tick[{rec.outputs[t].tick_seq, rec.outputs[t].tick_utime}] = true;
+  for (Output& o : rec.outputs) {
+    if (has_tick.count({o.tick_seq, o.tick_utime}) != 0) kept.push_back(std::move(o));
+  }
+  rec.outputs = std::move(kept);
+  return rec;
+}
+
+std::vector<Output> read_outputs(const std::string& log, const NodeIo& io) {
+  std::vector<Output> out;
+  recorder::LogReader reader(log);
+  while (const recorder::LogEvent* ev = reader.next()) {
+    if (!io.is_output(std::string(ev->channel))) continue;
+    if (auto o = output_of(io, ev->channel, ev->data, ev->size)) out.push_back(std::move(*o));
+  }
+  return out;
+}
+
+}  // namespace zimp::replay

@@ -1,0 +1,73 @@
+#include "node_configs.hpp"
+
+#include <filesystem>
+
+#include "zimp/common/error.hpp"
+#include "zimp/common/files.hpp"
+#include "zimp/replay/session.hpp"
+#include "zimp/safe_decode.hpp"
+#include "zimp/session_t.hpp"
+
+namespace zimp::replay {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path common_root(const std::vector<fs::path>& paths) {
+  fs::path root = paths.front().parent_path();
+  for (const fs::path& p : paths) {
+    while (!root.empty() && std::mismatch(root.begin(), root.end(), p.begin(), p.end()).first != root.end()) {
+      root = root.parent_path();
+    }
+  }
+  return root;
+}
+
+}  // namespace
+
+std::vector<std::string> node_config_args(const std::vector<std::uint8_t>& session_bytes, const NodeIo& io,
+                                          const std::string& config_override, const std::string& dir,
+                                          const std::string& log) {
+  auto option = [&](const char* role) {
+    const auto it = io.config_options.find(role);
+    return it == io.config_options.end() ? std::string() : it->second;
+  };
+  session_t s;
+  const bool have = !session_bytes.empty() && safe_decode(session_bytes.data(), session_bytes.size(), s) && s.n_configs > 0;
+  if (!have) {
+    if (config_override.empty()) throw InputError(log + ": no recorded configs in ZIMP_SESSION: give --config");
+    return {option("controller"), config_override};
+  }
+  // The recorded files under DIR, their names made absolute against one virtual root.
+  std::vector<fs::path> names;
+  for (const config_file_t& c : s.configs) names.push_back((fs::path("/recorded") / c.name).lexically_normal());
+  const fs::path root = common_root(names);
+  std::vector<std::string> written;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const fs::path out = fs::path(dir) / names[i].lexically_relative(root);
+    make_directories(out.parent_path().string());
+    write_text_file(out.string(), s.configs[i].text);
+    written.push_back(out.string());
+  }
+  ScenarioFacts sc;
+  try {
+    sc = describe_scenario(sim_binary(), written.front());  // the scenario is the first config recorded
+  } catch (const InputError& e) {
+    if (config_override.empty()) {
+      throw InputError(log + ": the recorded scenario does not describe (" + std::string(e.what()) + "): give --config");
+    }
+    return {option("controller"), config_override};
+  }
+  std::vector<std::string> args{option("controller"), config_override.empty() ? sc.controller_config : config_override};
+  if (!option("robot").empty()) {
+    args.push_back(option("robot"));
+    args.push_back(sc.robot_config);
+  }
+  if (!option("gait").empty() && !sc.gait_config.empty()) {
+    args.push_back(option("gait"));
+    args.push_back(sc.gait_config);
+  }
+  return args;
+}
+
+}  // namespace zimp::replay

@@ -1,0 +1,207 @@
+#include "zimp/replay/replay.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <set>
+
+#include "node_configs.hpp"
+#include "wire.hpp"
+#include "zimp/channels.hpp"
+#include "zimp/common/build_id.hpp"
+#include "zimp/common/error.hpp"
+#include "zimp/common/process.hpp"
+#include "zimp/recorder/log_reader.hpp"
+#include "zimp/recorder/log_writer.hpp"
+#include "zimp/safe_decode.hpp"
+
+namespace zimp::replay {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// A private scratch folder, removed when the replay ends.
+struct WorkDir {
+  fs::path path;
+  WorkDir() {
+    static std::atomic<int> counter{0};
+    path = fs::temp_directory_path() / ("zimp-replay-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
+    fs::remove_all(path);
+    fs::create_directories(path);
+  }
+  ~WorkDir() {
+    std::error_code ec;
+    fs::remove_all(path, ec);
+  }
+  std::string operator/(const char* name) const { return (path / name).string(); }
+};
+
+// The replayed log: the recorded ZIMP_SESSION marked as a replay, then the node's outputs.
+void write_replayed_log(const std::string& path, const std::vector<std::uint8_t>& session_bytes, const ReplayResult& r) {
+  recorder::LogWriter w = recorder::LogWriter::for_path(path);
+  session_t s;
+  if (!session_bytes.empty() && safe_decode(session_bytes.data(), session_bytes.size(), s)) {
+    s.source = session_t::SOURCE_REPLAY;
+    s.note = "zimp replay of " + r.log + " through " + r.node;
+    s.builds.push_back(build_id_t{r.node, project_version(), git_commit()});
+    s.n_builds = static_cast<int32_t>(s.builds.size());
+    std::vector<std::uint8_t> buf(static_cast<std::size_t>(s.getEncodedSize()));
+    s.encode(buf.data(), 0, static_cast<int>(buf.size()));
+    w.write(s.utime, channel::kSession, buf.data(), buf.size());
+  }
+  for (const Output& o : r.replayed) w.write(o.utime, o.channel, o.bytes.data(), o.bytes.size());
+  w.close();
+}
+
+// A field's value as JSON: a number when it is one (finite), its text otherwise.
+nlohmann::json value_json_text(const std::string& v) {
+  char* end = nullptr;
+  const double x = std::strtod(v.c_str(), &end);
+  if (!v.empty() && end != nullptr && *end == '\0' && std::isfinite(x)) return x;
+  return v;
+}
+
+}  // namespace
+
+ReplayResult run_replay(const ReplayOptions& o) {
+  const auto t0 = Clock::now();
+  const NodeIo io = describe_node(o.node);
+  WorkDir work;
+  const std::string feed = work / "feed.lcmlog", out = work / "replayed.lcmlog";
+  RecordedLog rec = build_feed(o.log, io, feed);
+  std::vector<std::string> argv{io.binary};
+  for (const std::string& a : node_config_args(rec.session, io, o.config, work / "configs", o.log)) argv.push_back(a);
+  argv.insert(argv.end(), {io.replay_options[0], feed, io.replay_options[1], out});
+
+  const auto t_node = Clock::now();
+  Process p = Process::start({io.node, argv, work / "node.out", work / "node.err"});
+  const ExitStatus status = p.wait();
+  ReplayResult r;
+  r.node_time_s = since(t_node);
+  if (!status.ok()) {
+    std::string line = p.last_stderr_lines(1);
+    if (status.code == kExitBadInput) throw InputError(line);
+    throw std::runtime_error(io.node + " (replay mode) " + status.describe() + ": " + p.last_stderr_lines(5));
+  }
+  r.log = o.log;
+  r.node = io.node;
+  r.steps = rec.steps;
+  r.damage = rec.damage;
+  r.log_duration_s = 1e-6 * static_cast<double>(rec.last_tick_utime - rec.first_tick_utime);
+  r.replayed = read_outputs(out, io);
+  std::vector<FieldRule> rules;
+  if (!o.compare_measurements) {
+    for (const std::string& f : io.machine_measurements) rules.push_back({f, true});
+  }
+  rules.insert(rules.end(), o.rules.begin(), o.rules.end());
+  r.comparison = compare_outputs(rec.outputs, r.replayed, rules);
+  if (!o.out.empty()) write_replayed_log(o.out, rec.session, r);
+  r.wall_time_s = since(t0);
+  return r;
+}
+
+nlohmann::json to_json(const ReplayResult& r) {
+  nlohmann::json first = nullptr;
+  if (const auto& d = r.comparison.first) {
+    first = {{"utime", d->utime}, {"channel", d->channel}, {"seq", d->seq}, {"field", d->field},
+             {"recorded", value_json_text(d->recorded)}, {"replayed", value_json_text(d->replayed)}};
+  }
+  nlohmann::json fields = nlohmann::json::array();
+  for (const FieldSummary& f : r.comparison.fields) {
+    fields.push_back({{"field", f.field}, {"messages", f.messages}, {"max_abs", f.max_abs}, {"max_rel", f.max_rel}});
+  }
+  nlohmann::json j = {{"identical", r.identical()},       {"compared", r.comparison.compared},
+                      {"differences", r.comparison.differences}, {"first_divergence", first},
+                      {"fields", fields},                  {"wall_time_s", r.wall_time_s},
+                      {"log_duration_s", r.log_duration_s}};
+  j["log"] = r.log;
+  j["node"] = r.node;
+  j["steps"] = r.steps;
+  j["node_time_s"] = r.node_time_s;
+  if (!r.damage.empty()) j["stopped_at"] = r.damage;
+  return j;
+}
+
+std::string describe(const ReplayResult& r) {
+  char speed[160];
+  std::snprintf(speed, sizeof speed, "%ld steps, %.2f s of log in %.2f s (%.1fx real time)", r.steps, r.log_duration_s,
+                r.wall_time_s, r.wall_time_s > 0 ? r.log_duration_s / r.wall_time_s : 0.0);
+  const Comparison& c = r.comparison;
+  std::string s = r.log + " through " + r.node + ": ";
+  if (r.identical()) return s + "identical, " + std::to_string(c.compared) + " messages; " + speed + "\n";
+  const Divergence& d = *c.first;
+  s += std::to_string(c.differences) + " of " + std::to_string(c.compared) + " messages differ; " + speed + "\n";
+  s += "  first divergence: utime " + std::to_string(d.utime) + " " + d.channel + " seq " + std::to_string(d.seq) + " " +
+       d.field + ": recorded " + d.recorded + ", replayed " + d.replayed + "\n";
+  for (const FieldSummary& f : c.fields) {
+    char line[256];
+    std::snprintf(line, sizeof line, "  %-40s %6ld messages, max abs %.3g, max rel %.3g\n", f.field.c_str(), f.messages,
+                  f.max_abs, f.max_rel);
+    s += line;
+  }
+  return s;
+}
+
+void rewrite_outputs(const std::string& log, const ReplayResult& r, const std::string& tick_output) {
+  // The replayed outputs of each step, by the tick they name, in publishing order.
+  std::map<std::pair<std::int64_t, std::int64_t>, std::vector<const Output*>> by_step;
+  for (const Output& o : r.replayed) by_step[{o.tick_seq, o.tick_utime}].push_back(&o);
+  const NodeIo io = describe_node(r.node);
+  const std::string tmp = log + ".update" + (recorder::has_zst_suffix(log) ? ".zst" : "");
+  {
+    recorder::LogWriter w(tmp, recorder::has_zst_suffix(log));
+    recorder::LogReader reader(log);
+    while (const recorder::LogEvent* ev = reader.next()) {
+      if (reader.damaged_bytes() > 0) break;  // the golden ends where the replay stopped
+      const std::string ch(ev->channel);
+      if (io.is_output(ch)) {
+        const auto h = decode_header(ch, ev->data, ev->size);
+        std::int64_t tick_seq = -1, tick_utime = 0;
+        if (h && (ch != channel::kEvent || h->source == io.event_source)) {
+          for (const input_ref_t& ref : h->inputs) {
+            if (ref.channel == io.tick) {
+              tick_seq = ref.seq;
+              tick_utime = ref.utime;
+              break;
+            }
+          }
+        }
+        const auto it = by_step.find({tick_seq, tick_utime});
+        if (tick_seq >= 0 && it != by_step.end()) {
+          if (ch == tick_output) {  // the step's new outputs where its last one was
+            for (const Output* o : it->second) w.write(ev->timestamp_us, o->channel, o->bytes.data(), o->bytes.size());
+          }
+          continue;
+        }
+      }
+      w.write(ev->timestamp_us, ch, ev->data, ev->size);
+    }
+    w.close();
+  }
+  fs::rename(tmp, log);
+}
+
+std::vector<std::string> suite_logs(const std::string& dir) {
+  if (!fs::is_directory(dir)) throw InputError("--suite '" + dir + "': not a folder");
+  std::vector<std::string> logs;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    const std::string name = e.path().filename().string();
+    auto ends = [&](const std::string& s) { return name.size() >= s.size() && name.compare(name.size() - s.size(), s.size(), s) == 0; };
+    if (e.is_regular_file() && (ends(".lcmlog") || ends(".lcmlog.zst"))) logs.push_back(e.path().string());
+  }
+  std::sort(logs.begin(), logs.end());
+  if (logs.empty()) throw InputError("--suite '" + dir + "': no *.lcmlog or *.lcmlog.zst");
+  return logs;
+}
+
+}  // namespace zimp::replay

@@ -1,0 +1,103 @@
+// `zimp replay`: one log through a node, or the golden suite (README.md).
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "zimp/common/error.hpp"
+#include "zimp/common/json.hpp"
+#include "zimp/replay/replay.hpp"
+#include "zimp/replay/verbs.hpp"
+
+namespace zimp::replay {
+namespace {
+
+struct ReplayArgs {
+  std::string log, node = "zimp-controller", config, out, suite;
+  std::vector<std::string> tolerances, ignores;
+  bool json = false, update = false, compare_measurements = false;
+};
+
+ReplayOptions options_for(const ReplayArgs& a, const std::string& log, const std::string& node) {
+  ReplayOptions o;
+  o.log = log;
+  o.node = node;
+  o.config = a.config;
+  o.out = a.out;
+  o.compare_measurements = a.compare_measurements;
+  for (const std::string& t : a.tolerances) o.rules.push_back(parse_tolerance(t));
+  for (const std::string& f : a.ignores) o.rules.push_back({f, true});
+  return o;
+}
+
+int run_one(const ReplayArgs& a) {
+  const ReplayResult r = run_replay(options_for(a, a.log, a.node));
+  if (a.json) {
+    print_json(to_json(r));
+  } else {
+    std::cout << describe(r);
+  }
+  if (!r.damage.empty()) {
+    throw InputError(a.log + ": " + r.damage + ": replayed the " + std::to_string(r.steps) + " steps before it");
+  }
+  return r.identical() ? kExitOk : kExitFailed;
+}
+
+int run_suite(const ReplayArgs& a) {
+  const std::vector<std::string> logs = suite_logs(a.suite);
+  const std::vector<std::string> nodes = a.node.empty() ? known_nodes() : std::vector<std::string>{a.node};
+  nlohmann::json sessions = nlohmann::json::array();
+  bool all_identical = true;
+  for (const std::string& log : logs) {
+    for (const std::string& node : nodes) {
+      ReplayResult r;
+      try {
+        r = run_replay(options_for(a, log, node));
+      } catch (const NoInputsError&) {
+        continue;  // this node has no inputs in this log
+      }
+      if (!r.damage.empty()) throw InputError(log + ": " + r.damage + " (a golden must be intact)");
+      all_identical = all_identical && r.identical();
+      if (a.update && !r.identical()) rewrite_outputs(log, r, describe_node(node).tick_output);
+      if (a.json) {
+        sessions.push_back(to_json(r));
+      } else {
+        std::cout << (a.update ? (r.identical() ? "unchanged: " : "updated: ") : "") << describe(r) << std::flush;
+      }
+    }
+  }
+  if (a.json) print_json({{"identical", all_identical}, {"updated", a.update && !all_identical}, {"sessions", sessions}});
+  return all_identical || a.update ? kExitOk : kExitFailed;
+}
+
+}  // namespace
+
+void register_replay_verb(CLI::App& app, int& exit_code) {
+  auto args = std::make_shared<ReplayArgs>();
+  CLI::App* sub = app.add_subcommand(
+      "replay",
+      "replay a log through a node binary (its replay mode: the inputs each recorded output names, time from the log) "
+      "and compare its outputs with the recorded ones, bit for bit by default; exit 1 on a difference (README: replay/)");
+  sub->add_option("log", args->log, "the recorded log (.lcmlog or .lcmlog.zst)");
+  sub->add_option("--node", args->node, "the node binary to replay (known: zimp-controller)")->capture_default_str();
+  sub->add_option("--config", args->config, "replay with this controller config instead of the recorded one");
+  sub->add_option("--out", args->out, "write the replayed log here (.zst: compressed)");
+  sub->add_option("--tolerance", args->tolerances, "FIELD=ABS[,REL]: equal within max(ABS, REL*max(|a|,|b|)) (repeatable)");
+  sub->add_option("--ignore", args->ignores, "FIELD (CHANNEL.field or field): not compared (repeatable)");
+  sub->add_flag("--compare-measurements", args->compare_measurements,
+                "compare the fields the node lists as machine measurements too (ZIMP_PLAN.solve_time_s)");
+  sub->add_option("--suite", args->suite, "replay every golden log in this folder through every known node");
+  sub->add_flag("--update", args->update, "with --suite: rewrite each golden's outputs with this build's, saying what changed");
+  sub->add_flag("--json", args->json, "one JSON document on stdout");
+  sub->callback([args, &exit_code, sub] {
+    exit_code = run_reporting_errors("zimp replay", [&] {
+      if (args->suite.empty() == args->log.empty()) throw InputError("zimp replay: give either LOG or --suite DIR");
+      if (args->update && args->suite.empty()) throw InputError("zimp replay: --update needs --suite");
+      if (!args->suite.empty()) {
+        if (sub->count("--node") == 0) args->node.clear();  // every known node
+        return run_suite(*args);
+      }
+      return run_one(*args);
+    });
+  });
+}
+
+}  // namespace zimp::replay
