@@ -63,7 +63,9 @@ std::string describe_damage(const recorder::LogReader& r) {
 
 RecordedLog build_feed(const std::string& log, const NodeIo& io, const std::string& feed) {
   RecordedLog rec;
-  std::map<Key, std::vector<std::uint8_t>> inputs;  // every input message, by what names it
+  // Every input message, by what names it: its bytes in one arena (offset, size).
+  std::vector<std::uint8_t> arena;
+  std::map<Key, std::pair<std::size_t, std::size_t>> inputs;
   long tick_messages = 0;
   {
     recorder::LogReader reader(log);
@@ -81,8 +83,9 @@ RecordedLog build_feed(const std::string& log, const NodeIo& io, const std::stri
       if (!in && !out) continue;
       check_hash(log, *ev);
       if (in) {
-        if (const auto h = decode_header(ch, ev->data, ev->size)) {
-          inputs[{ch, h->seq, h->utime}].assign(ev->data, ev->data + ev->size);
+        if (const auto h = utime_seq(ch, ev->data, ev->size)) {
+          inputs[{ch, h->seq, h->utime}] = {arena.size(), ev->size};
+          arena.insert(arena.end(), ev->data, ev->data + ev->size);
           if (ch == io.tick) ++tick_messages;
         }
       }
@@ -119,7 +122,7 @@ RecordedLog build_feed(const std::string& log, const NodeIo& io, const std::stri
       throw InputError(log + ": " + named_by.channel + " seq " + std::to_string(named_by.seq) + " names " + std::get<0>(k) +
                        " seq " + std::to_string(std::get<1>(k)) + ", which the log does not hold");
     }
-    writer.write(std::get<2>(k), std::get<0>(k), it->second.data(), it->second.size());
+    writer.write(std::get<2>(k), std::get<0>(k), arena.data() + it->second.first, it->second.second);
   };
   for (std::size_t t : tick_outputs) {
     const Output& tick_out = rec.outputs[t];

@@ -40,6 +40,7 @@ struct WorkDir {
     fs::create_directories(path);
   }
   ~WorkDir() {
+    if (std::getenv("ZIMP_REPLAY_KEEP") != nullptr) return;  // for a look at the feed (README)
     std::error_code ec;
     fs::remove_all(path, ec);
   }

@@ -33,6 +33,23 @@ std::optional<std::int64_t> wire_hash(const std::uint8_t* data, std::size_t size
   return static_cast<std::int64_t>(h);
 }
 
+std::optional<UtimeSeq> utime_seq(std::string_view channel, const std::uint8_t* data, std::size_t size) {
+  const auto type = channel_type(channel);
+  if (!type || wire_hash(data, size) != type->hash) return std::nullopt;
+  const SchemaStruct* s = zimp_schemas().find(type->name);
+  const bool leads = s != nullptr && s->members.size() >= 2 && s->members[0].name == "utime" && s->members[1].name == "seq" &&
+                     s->members[0].kind == WireKind::kInt64 && s->members[1].kind == WireKind::kInt64 &&
+                     s->members[0].dims.empty() && s->members[1].dims.empty();
+  if (!leads) {
+    const auto h = decode_header(channel, data, size);
+    if (!h) return std::nullopt;
+    return UtimeSeq{h->utime, h->seq};
+  }
+  const auto exact = SchemaSet::encoded_size(*s, data, size);
+  if (!exact || *exact != size) return std::nullopt;
+  return UtimeSeq{*wire_hash(data + 8, size - 8), *wire_hash(data + 16, size - 16)};  // big-endian int64s
+}
+
 std::optional<MessageHeader> decode_header(std::string_view channel, const std::uint8_t* data, std::size_t size) {
 #define ZIMP_REPLAY_HEADER(ch, T)                  \
   if (channel == (ch)) {                           \

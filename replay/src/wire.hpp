@@ -26,6 +26,13 @@ struct MessageHeader {
   std::vector<input_ref_t> inputs;  // empty for types without
   std::string source;               // event_t's; empty for the others
 };
+// utime and seq of an intact message of the channel's type, without decoding the rest (every
+// zimp channel type starts with them; checked against the schema); nullopt otherwise.
+struct UtimeSeq {
+  std::int64_t utime = 0, seq = 0;
+};
+std::optional<UtimeSeq> utime_seq(std::string_view channel, const std::uint8_t* data, std::size_t size);
+
 // nullopt when the bytes are not one intact message of the channel's type.
 std::optional<MessageHeader> decode_header(std::string_view channel, const std::uint8_t* data, std::size_t size);
 

@@ -11,3 +11,12 @@ add_dependencies(replay_session_fault_test zimp zimp-sim zimp-controller)
 zimp_add_test(replay_session_sanitized_test SOURCES session_sanitized_test.cpp LIBS nlohmann_json::nlohmann_json LABELS asan)
 target_compile_definitions(replay_session_sanitized_test PRIVATE ZIMP_BINARY="$<TARGET_FILE:zimp>")
 add_dependencies(replay_session_sanitized_test zimp zimp-sim zimp-controller)
+
+# `zimp replay` over the golden sessions (datasets/sessions/), --config, --update, bad input.
+zimp_add_test(replay_replay_test SOURCES replay_test.cpp LIBS zimp_log zimp_lcm_schema zimp_common nlohmann_json::nlohmann_json LABELS replay)
+target_compile_definitions(replay_replay_test PRIVATE ZIMP_BINARY="$<TARGET_FILE:zimp>")
+add_dependencies(replay_replay_test zimp zimp-sim zimp-controller)
+# The golden suite as scripts/test runs it: every golden through every known node, bit for bit.
+add_test(NAME replay_golden_suite COMMAND zimp replay --suite ${PROJECT_SOURCE_DIR}/datasets/sessions
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(replay_golden_suite PROPERTIES LABELS replay)

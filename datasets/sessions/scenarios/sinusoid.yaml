@@ -1,0 +1,16 @@
+# Golden: walking as golden_walk under 5 N (10 N from 1.5 s falls within 2 s with the stock controller) at 1 Hz along x at the end-effector.
+scenario:
+  name: golden_sinusoid
+  robot: ../../configs/aliengo.yaml
+  arm: ../../configs/arm.yaml
+  payload: 2.0
+  regime: cd
+  controller: ../../configs/controller.yaml
+  gait: ../../configs/gait_back_diagonal_crawl_df07.yaml
+  forward_speed: 0.1
+  walk_start: 0.5
+  terrain: {type: flat}
+  disturbances:
+    - {type: sinusoid, start: 1.5, amplitude: 5.0, frequency: 1.0, duration: 2.5}
+  duration: 4.0
+  timing: lockstep

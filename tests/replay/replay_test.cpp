@@ -1,0 +1,227 @@
+// `zimp replay` as a user runs it: the golden sessions replay bit for bit through zimp-controller
+// (three times in a row, and from two processes at once), a changed gain diverges at the first
+// command it changes, naming the field, `--update` rewrites a golden, and bad input is one line
+// and exit 2.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <regex>
+
+#include "../cli/run_command.hpp"
+#include "zimp/aliengo_command_t.hpp"
+#include "zimp/channels.hpp"
+#include "zimp/common/process.hpp"
+#include "zimp/recorder/log_reader.hpp"
+#include "zimp/safe_decode.hpp"
+
+namespace zimp::test {
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kZimp = ZIMP_BINARY;
+const std::string kSource = ZIMP_SOURCE_DIR;
+const std::string kGoldens = kSource + "/datasets/sessions";
+const std::string kWalk = kGoldens + "/walk.lcmlog.zst";
+
+nlohmann::json json_of(const CommandResult& r) {
+  try {
+    return nlohmann::json::parse(r.out);
+  } catch (const std::exception&) {
+    ADD_FAILURE() << "not JSON: " << r.out << "\nstderr: " << r.err;
+    return {};
+  }
+}
+
+void expect_suite_identical(const nlohmann::json& j) {
+  EXPECT_TRUE(j.value("identical", false));
+  ASSERT_TRUE(j.contains("sessions"));
+  EXPECT_EQ(j["sessions"].size(), 6u);  // standing, walk, impulse, sinusoid, rough, realtime walk
+  for (const auto& s : j["sessions"]) {
+    EXPECT_TRUE(s["identical"].get<bool>()) << s.dump();
+    EXPECT_EQ(s["differences"].get<int>(), 0) << s["log"];
+    EXPECT_GE(s["compared"].get<int>(), 1500) << s["log"];  // every command of 3-4 s at 500 Hz, and plans
+    EXPECT_TRUE(s["first_divergence"].is_null());
+  }
+}
+
+// A copy of the stock controller config with one line replaced, its relative paths made absolute.
+std::string controller_config_with(const std::string& dir, const std::string& from, const std::string& to) {
+  std::string text = slurp(kSource + "/datasets/configs/controller.yaml");
+  auto replace = [&](const std::string& a, const std::string& b) {
+    const auto at = text.find(a);
+    EXPECT_NE(at, std::string::npos) << a;
+    if (at != std::string::npos) text.replace(at, a.size(), b);
+  };
+  replace("robot_config: aliengo.yaml", "robot_config: " + kSource + "/datasets/configs/aliengo.yaml");
+  replace("gait_config: gait_", "gait_config: " + kSource + "/datasets/configs/gait_");
+  if (!from.empty()) replace(from, to);
+  const std::string path = dir + "/controller.yaml";
+  write_file(path, text);
+  return path;
+}
+
+TEST(ReplayGoldens, EverySessionReplaysBitExactlyThreeTimesInARow) {
+  for (int i = 0; i < 3; ++i) {
+    const CommandResult r = run_command(kZimp + " replay --suite " + kGoldens + " --json");
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    expect_suite_identical(json_of(r));
+  }
+}
+
+TEST(ReplayGoldens, TwoProcessesAtOnceBothReplayBitExactly) {
+  const std::string dir = scratch_dir("replay_parallel");
+  std::vector<Process> ps;
+  for (int i = 0; i < 2; ++i) {
+    const std::string stem = dir + "/run" + std::to_string(i);
+    ps.push_back(Process::start({"replay", {kZimp, "replay", "--suite", kGoldens, "--json"}, stem + ".out", stem + ".err"}));
+  }
+  for (int i = 0; i < 2; ++i) {
+    const std::string stem = dir + "/run" + std::to_string(i);
+    EXPECT_TRUE(ps[static_cast<std::size_t>(i)].wait().ok()) << slurp(stem + ".err");
+    CommandResult r;
+    r.out = slurp(stem + ".out");
+    expect_suite_identical(json_of(r));
+  }
+}
+
+// The swing kp is used from the first lift-off on: the first command with a leg at 60 (the swing
+// kp; stand is 250, stance 0) is the first the change reaches, and nothing before it differs.
+TEST(ReplayConfig, ChangedGainDivergesAtTheFirstCommandItChangesNamingTheField) {
+  std::int64_t first_swing_seq = -1;
+  recorder::LogReader reader(kWalk);
+  while (const recorder::LogEvent* ev = reader.next()) {
+    if (ev->channel != channel::kAliengoCommand) continue;
+    aliengo_command_t c;
+    ASSERT_TRUE(safe_decode(ev->data, ev->size, c));
+    if (std::find(std::begin(c.kp), std::end(c.kp), 60.0) != std::end(c.kp)) {
+      first_swing_seq = c.seq;
+      break;
+    }
+  }
+  ASSERT_GT(first_swing_seq, 0);
+  const std::string dir = scratch_dir("replay_gain");
+  const std::string changed = controller_config_with(dir, "    kp: [60, 60, 60]", "    kp: [61, 60, 60]");
+  const CommandResult r = run_command(kZimp + " replay " + kWalk + " --config " + changed + " --json");
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  const nlohmann::json j = json_of(r);
+  EXPECT_FALSE(j.value("identical", true));
+  ASSERT_TRUE(j["first_divergence"].is_object()) << r.out;
+  const auto& d = j["first_divergence"];
+  EXPECT_EQ(d["channel"], "ALIENGO_COMMAND");
+  EXPECT_EQ(d["seq"].get<std::int64_t>(), first_swing_seq);
+  EXPECT_TRUE(std::regex_match(d["field"].get<std::string>(), std::regex(R"(kp\[(0|3|6|9)\])"))) << d.dump();
+  EXPECT_EQ(d["recorded"].get<double>(), 60.0);
+  EXPECT_EQ(d["replayed"].get<double>(), 61.0);
+  ASSERT_EQ(j["fields"].size(), 1u) << j["fields"].dump();  // open loop: the states are the recorded ones
+  EXPECT_EQ(j["fields"][0]["field"], "ALIENGO_COMMAND.kp");
+  EXPECT_DOUBLE_EQ(j["fields"][0]["max_abs"].get<double>(), 1.0);
+
+  // The same config unchanged replays identically (the copy itself changes nothing).
+  const std::string same = controller_config_with(scratch_dir("replay_gain_same"), "", "");
+  const CommandResult s = run_command(kZimp + " replay " + kWalk + " --config " + same);
+  EXPECT_EQ(s.exit_code, 0) << s.out << s.err;
+  // A tolerance that covers the change, or ignoring the field, makes it pass.
+  EXPECT_EQ(run_command(kZimp + " replay " + kWalk + " --config " + changed + " --tolerance kp=1").exit_code, 0);
+  EXPECT_EQ(run_command(kZimp + " replay " + kWalk + " --config " + changed + " --ignore ALIENGO_COMMAND.kp").exit_code, 0);
+  EXPECT_EQ(run_command(kZimp + " replay " + kWalk + " --config " + changed + " --tolerance kp=0.5").exit_code, 1);
+}
+
+// `--suite --update` rewrites a golden's outputs (here with a changed gain standing in for a
+// changed controller): afterwards the suite passes with the change and fails without it.
+TEST(ReplaySuite, UpdateRewritesTheOutputsAndSaysWhatChanged) {
+  const std::string dir = scratch_dir("replay_update");
+  fs::create_directories(dir + "/suite");
+  fs::copy_file(kWalk, dir + "/suite/walk.lcmlog.zst");
+  const std::string changed = controller_config_with(dir, "    kp: [60, 60, 60]", "    kp: [61, 60, 60]");
+  const CommandResult u = run_command(kZimp + " replay --suite " + dir + "/suite --update --config " + changed);
+  EXPECT_EQ(u.exit_code, 0) << u.err;
+  EXPECT_NE(u.out.find("updated: "), std::string::npos) << u.out;
+  EXPECT_NE(u.out.find("first divergence"), std::string::npos) << u.out;
+  EXPECT_NE(u.out.find("ALIENGO_COMMAND.kp"), std::string::npos) << u.out;
+  EXPECT_EQ(run_command(kZimp + " replay --suite " + dir + "/suite --config " + changed).exit_code, 0);
+  const CommandResult stock = run_command(kZimp + " replay --suite " + dir + "/suite");
+  EXPECT_EQ(stock.exit_code, 1) << stock.out;
+  EXPECT_NE(stock.out.find("kp["), std::string::npos) << stock.out;
+}
+
+// One line on stderr, exit 2.
+void expect_bad_input(const CommandResult& r, const std::string& says) {
+  EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
+  EXPECT_NE(r.err.find(says), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+}
+
+TEST(ReplayBadInput, UnknownNode) {
+  expect_bad_input(run_command(kZimp + " replay " + kWalk + " --node zimp-nope"), "unknown node 'zimp-nope'");
+}
+
+TEST(ReplayBadInput, LogWithoutTheNodesInputsNamesTheChannel) {
+  const std::string dir = scratch_dir("replay_no_inputs");
+  ASSERT_EQ(run_command(kZimp + " log filter " + kWalk + " " + dir + "/no_state.lcmlog --channels ALIENGO_STATE --invert").exit_code, 0);
+  expect_bad_input(run_command(kZimp + " replay " + dir + "/no_state.lcmlog"), "no ALIENGO_STATE");
+  ASSERT_EQ(run_command(kZimp + " log filter " + kWalk + " " + dir + "/no_command.lcmlog --channels ALIENGO_COMMAND --invert").exit_code, 0);
+  expect_bad_input(run_command(kZimp + " replay " + dir + "/no_command.lcmlog"), "no ALIENGO_COMMAND");
+}
+
+// The plain log of the walk golden, and where each event starts.
+std::string plain_walk(const std::string& dir, std::vector<std::uint64_t>* starts = nullptr) {
+  const std::string plain = dir + "/walk.lcmlog";
+  EXPECT_EQ(run_command("zstd -q -d -f " + kWalk + " -o " + plain).exit_code, 0);
+  if (starts != nullptr) {
+    recorder::LogReader reader(plain);
+    while (const recorder::LogEvent* ev = reader.next()) starts->push_back(ev->offset);
+  }
+  return plain;
+}
+
+TEST(ReplayBadInput, AnotherSchemaVersionNamesTheType) {
+  const std::string dir = scratch_dir("replay_schema");
+  const std::string plain = plain_walk(dir);
+  std::string bytes = slurp(plain);
+  recorder::LogReader reader(plain);
+  std::vector<std::uint64_t> state_data;
+  while (const recorder::LogEvent* ev = reader.next()) {
+    if (ev->channel == channel::kAliengoState) state_data.push_back(ev->offset + 28 + ev->channel.size());
+  }
+  ASSERT_FALSE(state_data.empty());
+  for (std::uint64_t at : state_data) bytes[at] = static_cast<char>(bytes[at] ^ 0x55);  // the type hash's first byte
+  write_file(dir + "/schema.lcmlog", bytes);
+  expect_bad_input(run_command(kZimp + " replay " + dir + "/schema.lcmlog"), "zimp.aliengo_state_t");
+}
+
+TEST(ReplayBadInput, TruncatedOrDamagedLogReplaysUpToTheDamageAndSaysWhere) {
+  const std::string dir = scratch_dir("replay_damage");
+  std::vector<std::uint64_t> starts;
+  const std::string plain = plain_walk(dir, &starts);
+  const std::string bytes = slurp(plain);
+  // Truncated in the middle of an event.
+  write_file(dir + "/truncated.lcmlog", bytes.substr(0, bytes.size() / 2));
+  CommandResult r = run_command(kZimp + " replay " + dir + "/truncated.lcmlog --json");
+  expect_bad_input(r, "damaged at byte");
+  nlohmann::json j = json_of(r);
+  EXPECT_TRUE(j.value("identical", false));
+  EXPECT_GT(j.value("steps", 0), 500);
+  EXPECT_LT(j.value("steps", 0), 1800);
+  // A header overwritten in the middle: the replay stops there, the events after it unread.
+  std::string damaged = bytes;
+  const std::uint64_t at = starts[starts.size() / 3];
+  for (int i = 0; i < 16; ++i) damaged[at + static_cast<std::uint64_t>(i)] = '\x7f';
+  write_file(dir + "/damaged.lcmlog", damaged);
+  r = run_command(kZimp + " replay " + dir + "/damaged.lcmlog --json");
+  expect_bad_input(r, "damaged at byte " + std::to_string(at));
+  j = json_of(r);
+  EXPECT_TRUE(j.value("identical", false));
+  EXPECT_GT(j.value("steps", 0), 300);
+  EXPECT_LT(j.value("steps", 0), 1000);
+}
+
+TEST(ReplayBadInput, BadConfigIsTheControllersLine) {
+  const std::string dir = scratch_dir("replay_bad_config");
+  const std::string bad = controller_config_with(dir, "    kp: [60, 60, 60]", "    kpp: [60, 60, 60]");
+  expect_bad_input(run_command(kZimp + " replay " + kWalk + " --config " + bad), "kpp");
+}
+
+}  // namespace
+}  // namespace zimp::test
