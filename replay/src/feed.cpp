@@ -15,6 +15,12 @@ namespace zimp::replay {
 namespace {
 
 using Key = std::tuple<std::string, std::int64_t, std::int64_t>;  // channel, seq, utime
+struct KeyHash {
+  std::size_t operator()(const Key& k) const {
+    const std::size_t h = std::hash<std::string>{}(std::get<0>(k));
+    return h ^ (std::hash<std::int64_t>{}(std::get<1>(k)) * 0x9e3779b97f4a7c15ULL) ^ std::hash<std::int64_t>{}(std::get<2>(k) << 1);
+  }
+};
 
 std::string hex(std::int64_t v) {
   char buf[24];
@@ -65,7 +71,8 @@ RecordedLog build_feed(const std::string& log, const NodeIo& io, const std::stri
   RecordedLog rec;
   // Every input message, by what names it: its bytes in one arena (offset, size).
   std::vector<std::uint8_t> arena;
-  std::map<Key, std::pair<std::size_t, std::size_t>> inputs;
+  std::unordered_map<Key, std::pair<std::size_t, std::size_t>, KeyHash> inputs;
+  arena.reserve(std::size_t{64} << 20);  // an hour-long log grows it; a minute's fits
   long tick_messages = 0;
   {
     recorder::LogReader reader(log);

@@ -79,7 +79,9 @@ ReplayResult run_replay(const ReplayOptions& o) {
   const NodeIo io = describe_node(o.node);
   WorkDir work;
   const std::string feed = work / "feed.lcmlog", out = work / "replayed.lcmlog";
+  const auto t_feed = Clock::now();
   RecordedLog rec = build_feed(o.log, io, feed);
+  const double feed_time_s = since(t_feed);
   std::vector<std::string> argv{io.binary};
   for (const std::string& a : node_config_args(rec.session, io, o.config, work / "configs", o.log)) argv.push_back(a);
   argv.insert(argv.end(), {io.replay_options[0], feed, io.replay_options[1], out});
@@ -89,6 +91,7 @@ ReplayResult run_replay(const ReplayOptions& o) {
   const ExitStatus status = p.wait();
   ReplayResult r;
   r.node_time_s = since(t_node);
+  r.feed_time_s = feed_time_s;
   if (!status.ok()) {
     std::string line = p.last_stderr_lines(1);
     if (status.code == kExitBadInput) throw InputError(line);
@@ -99,6 +102,7 @@ ReplayResult run_replay(const ReplayOptions& o) {
   r.steps = rec.steps;
   r.damage = rec.damage;
   r.log_duration_s = 1e-6 * static_cast<double>(rec.last_tick_utime - rec.first_tick_utime);
+  const auto t_compare = Clock::now();
   r.replayed = read_outputs(out, io);
   std::vector<FieldRule> rules;
   if (!o.compare_measurements) {
@@ -106,6 +110,7 @@ ReplayResult run_replay(const ReplayOptions& o) {
   }
   rules.insert(rules.end(), o.rules.begin(), o.rules.end());
   r.comparison = compare_outputs(rec.outputs, r.replayed, rules);
+  r.compare_time_s = since(t_compare);
   if (!o.out.empty()) write_replayed_log(o.out, rec.session, r);
   r.wall_time_s = since(t0);
   return r;
@@ -128,7 +133,9 @@ nlohmann::json to_json(const ReplayResult& r) {
   j["log"] = r.log;
   j["node"] = r.node;
   j["steps"] = r.steps;
+  j["feed_time_s"] = r.feed_time_s;
   j["node_time_s"] = r.node_time_s;
+  j["compare_time_s"] = r.compare_time_s;
   if (!r.damage.empty()) j["stopped_at"] = r.damage;
   return j;
 }

@@ -11,9 +11,11 @@
 
 #include "../cli/run_command.hpp"
 #include "zimp/aliengo_command_t.hpp"
+#include "zimp/plan_t.hpp"
 #include "zimp/channels.hpp"
 #include "zimp/common/process.hpp"
 #include "zimp/recorder/log_reader.hpp"
+#include "zimp/recorder/log_writer.hpp"
 #include "zimp/safe_decode.hpp"
 
 namespace zimp::test {
@@ -126,6 +128,49 @@ TEST(ReplayConfig, ChangedGainDivergesAtTheFirstCommandItChangesNamingTheField) 
   EXPECT_EQ(run_command(kZimp + " replay " + kWalk + " --config " + changed + " --tolerance kp=1").exit_code, 0);
   EXPECT_EQ(run_command(kZimp + " replay " + kWalk + " --config " + changed + " --ignore ALIENGO_COMMAND.kp").exit_code, 0);
   EXPECT_EQ(run_command(kZimp + " replay " + kWalk + " --config " + changed + " --tolerance kp=0.5").exit_code, 1);
+}
+
+// The deadline decision is data: a recorded solve time over safety.solve_deadline_s (0.02 s) in one
+// ZIMP_PLAN of the walk makes the replayed controller hold at the next tick, the machine's own
+// timing of the replayed solve notwithstanding (it takes ~1 ms).
+TEST(ReplayTiming, TheLateSolveDecisionComesFromTheRecordedSolveTime) {
+  const std::string dir = scratch_dir("replay_late");
+  const std::string late = dir + "/late.lcmlog";
+  std::int64_t plan_utime = -1, next_command_seq = -1;
+  {
+    recorder::LogReader reader(kWalk);
+    recorder::LogWriter writer(late);
+    int plans = 0;
+    while (const recorder::LogEvent* ev = reader.next()) {
+      std::string bytes(reinterpret_cast<const char*>(ev->data), ev->size);
+      if (ev->channel == channel::kPlan && ++plans == 40) {
+        plan_t p;
+        ASSERT_TRUE(safe_decode(ev->data, ev->size, p));
+        EXPECT_LT(p.solve_time_s, 0.02);
+        p.solve_time_s = 0.05;
+        plan_utime = p.utime;
+        bytes.assign(static_cast<std::size_t>(p.getEncodedSize()), '\0');
+        p.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
+      }
+      if (ev->channel == channel::kAliengoCommand && plan_utime >= 0 && next_command_seq < 0) {
+        aliengo_command_t c;
+        ASSERT_TRUE(safe_decode(ev->data, ev->size, c));
+        if (c.utime > plan_utime) next_command_seq = c.seq;
+      }
+      writer.write(ev->timestamp_us, ev->channel, bytes.data(), bytes.size());
+    }
+    writer.close();
+  }
+  ASSERT_GT(next_command_seq, 0);
+  const CommandResult r = run_command(kZimp + " replay " + late + " --json");
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  const nlohmann::json j = json_of(r);
+  ASSERT_TRUE(j["first_divergence"].is_object()) << r.out;
+  EXPECT_EQ(j["first_divergence"]["channel"], "ALIENGO_COMMAND");
+  EXPECT_EQ(j["first_divergence"]["seq"].get<std::int64_t>(), next_command_seq);
+  EXPECT_EQ(j["first_divergence"]["field"], "mode");
+  EXPECT_EQ(j["first_divergence"]["recorded"].get<int>(), int{aliengo_command_t::MODE_WALK});
+  EXPECT_EQ(j["first_divergence"]["replayed"].get<int>(), int{aliengo_command_t::MODE_HOLD});
 }
 
 // `--suite --update` rewrites a golden's outputs (here with a changed gain standing in for a

@@ -25,7 +25,9 @@ struct ReplayResult {
   Comparison comparison;
   long steps = 0;
   double wall_time_s = 0.0;     // the whole replay: reading, the node's run, the comparison
+  double feed_time_s = 0.0;     // reading the log and writing the feed
   double node_time_s = 0.0;     // the node process alone
+  double compare_time_s = 0.0;  // reading the node's outputs and comparing
   double log_duration_s = 0.0;  // first to last replayed tick, message time
   std::string damage;           // where the log's damage stopped the replay (empty: none)
   std::vector<Output> replayed; // the node's outputs
