@@ -6,6 +6,7 @@
 #include <string_view>
 
 #include "zimp/channels.hpp"
+#include "zimp/common/build_id.hpp"
 #include "zimp/common/error.hpp"
 #include "zimp/controller/node.hpp"
 #include "zimp/safe_decode.hpp"
@@ -44,6 +45,7 @@ std::string describe_io() {
   namespace ch = channel;
   nlohmann::json doc = {
       {"node", "zimp-controller"},
+      {"build", {{"version", project_version()}, {"git_commit", git_commit()}}},
       {"event_source", "zimp-controller"},
       {"tick", ch::kAliengoState},
       {"inputs",

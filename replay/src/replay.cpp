@@ -72,7 +72,22 @@ nlohmann::json value_json_text(const std::string& v) {
   return v;
 }
 
+// The build of the node that made the log, as the session event lists it (binary by file name).
+std::string recorded_build(const std::vector<std::uint8_t>& session_bytes, const std::string& node) {
+  session_t s;
+  if (session_bytes.empty() || !safe_decode(session_bytes.data(), session_bytes.size(), s)) return "unknown";
+  for (const build_id_t& b : s.builds) {
+    if (fs::path(b.binary).filename() == node) return b.version + " " + b.git_commit;
+  }
+  return "unknown";
+}
+
 }  // namespace
+
+std::string build_note(const ReplayResult& r) {
+  if (r.recorded_build == r.replay_build) return {};
+  return r.node + ": recorded by build " + r.recorded_build + ", replayed with build " + r.replay_build;
+}
 
 ReplayResult run_replay(const ReplayOptions& o) {
   const auto t0 = Clock::now();
@@ -100,6 +115,8 @@ ReplayResult run_replay(const ReplayOptions& o) {
   r.log = o.log;
   r.node = io.node;
   r.steps = rec.steps;
+  r.recorded_build = recorded_build(rec.session, io.node);
+  r.replay_build = io.build;
   r.damage = rec.damage;
   r.log_duration_s = 1e-6 * static_cast<double>(rec.last_tick_utime - rec.first_tick_utime);
   const auto t_compare = Clock::now();
@@ -109,6 +126,7 @@ ReplayResult run_replay(const ReplayOptions& o) {
     for (const std::string& f : io.machine_measurements) rules.push_back({f, true});
   }
   rules.insert(rules.end(), o.rules.begin(), o.rules.end());
+  if (const std::string note = build_note(r); !note.empty() && o.notes != nullptr) *o.notes << "zimp replay: note: " << note << "\n";
   r.comparison = compare_outputs(rec.outputs, r.replayed, rules);
   r.compare_time_s = since(t_compare);
   if (!o.out.empty()) write_replayed_log(o.out, rec.session, r);
@@ -133,6 +151,8 @@ nlohmann::json to_json(const ReplayResult& r) {
   j["log"] = r.log;
   j["node"] = r.node;
   j["steps"] = r.steps;
+  j["recorded_build"] = r.recorded_build;
+  j["replay_build"] = r.replay_build;
   j["feed_time_s"] = r.feed_time_s;
   j["node_time_s"] = r.node_time_s;
   j["compare_time_s"] = r.compare_time_s;

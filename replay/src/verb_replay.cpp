@@ -23,6 +23,7 @@ ReplayOptions options_for(const ReplayArgs& a, const std::string& log, const std
   o.config = a.config;
   o.out = a.out;
   o.compare_measurements = a.compare_measurements;
+  if (!a.json) o.notes = &std::cerr;  // in JSON: recorded_build, replay_build
   for (const std::string& t : a.tolerances) o.rules.push_back(parse_tolerance(t));
   for (const std::string& f : a.ignores) o.rules.push_back({f, true});
   return o;

@@ -45,6 +45,8 @@ void expect_suite_identical(const nlohmann::json& j) {
     EXPECT_EQ(s["differences"].get<int>(), 0) << s["log"];
     EXPECT_GE(s["compared"].get<int>(), 1500) << s["log"];  // every command of 3-4 s at 500 Hz, and plans
     EXPECT_TRUE(s["first_divergence"].is_null());
+    EXPECT_NE(s["recorded_build"].get<std::string>(), "unknown") << s["log"];  // the session event names it
+    EXPECT_FALSE(s["replay_build"].get<std::string>().empty());
   }
 }
 

@@ -17,6 +17,7 @@ struct NodeChannel {
 struct NodeIo {
   std::string node;                  // "zimp-controller"
   std::string binary;                // the path that ran
+  std::string build;                 // "VERSION GIT_COMMIT" of that binary
   std::string event_source;          // its ZIMP_EVENTs' source
   std::string tick;                  // the input channel each step answers
   std::string tick_output;           // the output published last in each step

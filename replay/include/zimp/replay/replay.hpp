@@ -2,6 +2,7 @@
 // `zimp replay`: a node binary over a recorded log in its replay mode (the feed, feed.hpp), its
 // outputs compared with the recorded ones (compare.hpp); and the golden suite over a folder.
 
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,7 @@ struct ReplayOptions {
   std::string out;      // the replayed log (empty: a temporary one, removed)
   std::vector<FieldRule> rules;  // --tolerance / --ignore, after the node's machine measurements
   bool compare_measurements = false;  // compare the fields the node lists as machine measurements
+  std::ostream* notes = nullptr;      // where a build difference is said before the comparison
 };
 
 struct ReplayResult {
@@ -29,6 +31,8 @@ struct ReplayResult {
   double node_time_s = 0.0;     // the node process alone
   double compare_time_s = 0.0;  // reading the node's outputs and comparing
   double log_duration_s = 0.0;  // first to last replayed tick, message time
+  std::string recorded_build;   // "VERSION GIT_COMMIT" of the node that made the log (ZIMP_SESSION), or "unknown"
+  std::string replay_build;     // of the node binary replayed
   std::string damage;           // where the log's damage stopped the replay (empty: none)
   std::vector<Output> replayed; // the node's outputs
   bool identical() const { return comparison.differences == 0; }
@@ -39,6 +43,8 @@ struct ReplayResult {
 ReplayResult run_replay(const ReplayOptions& options);
 
 nlohmann::json to_json(const ReplayResult& r);
+// "NODE: recorded by build A, replayed with build B" when they differ, else empty.
+std::string build_note(const ReplayResult& r);
 // "identical: 512 messages, 10.0 s of log in 0.41 s (24x)" or the first divergence and summary.
 std::string describe(const ReplayResult& r);
 
