@@ -25,19 +25,9 @@ fs::path common_root(const std::vector<fs::path>& paths) {
 
 }  // namespace
 
-std::vector<std::string> node_config_args(const std::vector<std::uint8_t>& session_bytes, const NodeIo& io,
-                                          const std::string& config_override, const std::string& dir,
-                                          const std::string& log) {
-  auto option = [&](const char* role) {
-    const auto it = io.config_options.find(role);
-    return it == io.config_options.end() ? std::string() : it->second;
-  };
+std::vector<std::string> write_recorded_configs(const std::vector<std::uint8_t>& session_bytes, const std::string& dir) {
   session_t s;
-  const bool have = !session_bytes.empty() && safe_decode(session_bytes.data(), session_bytes.size(), s) && s.n_configs > 0;
-  if (!have) {
-    if (config_override.empty()) throw InputError(log + ": no recorded configs in ZIMP_SESSION: give --config");
-    return {option("controller"), config_override};
-  }
+  if (session_bytes.empty() || !safe_decode(session_bytes.data(), session_bytes.size(), s) || s.n_configs == 0) return {};
   // The recorded files under DIR, their names made absolute against one virtual root.
   std::vector<fs::path> names;
   for (const config_file_t& c : s.configs) names.push_back((fs::path("/recorded") / c.name).lexically_normal());
@@ -48,6 +38,21 @@ std::vector<std::string> node_config_args(const std::vector<std::uint8_t>& sessi
     make_directories(out.parent_path().string());
     write_text_file(out.string(), s.configs[i].text);
     written.push_back(out.string());
+  }
+  return written;
+}
+
+std::vector<std::string> node_config_args(const std::vector<std::uint8_t>& session_bytes, const NodeIo& io,
+                                          const std::string& config_override, const std::string& dir,
+                                          const std::string& log) {
+  auto option = [&](const char* role) {
+    const auto it = io.config_options.find(role);
+    return it == io.config_options.end() ? std::string() : it->second;
+  };
+  const std::vector<std::string> written = write_recorded_configs(session_bytes, dir);
+  if (written.empty()) {
+    if (config_override.empty()) throw InputError(log + ": no recorded configs in ZIMP_SESSION: give --config");
+    return {option("controller"), config_override};
   }
   ScenarioFacts sc;
   try {

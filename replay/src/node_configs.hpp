@@ -12,6 +12,10 @@
 
 namespace zimp::replay {
 
+// The config texts of a ZIMP_SESSION written under DIR in their recorded layout (names made
+// relative to their common folder); the paths written, the scenario first. Empty without configs.
+std::vector<std::string> write_recorded_configs(const std::vector<std::uint8_t>& session_bytes, const std::string& dir);
+
 std::vector<std::string> node_config_args(const std::vector<std::uint8_t>& session_bytes, const NodeIo& io,
                                           const std::string& config_override, const std::string& dir,
                                           const std::string& log);

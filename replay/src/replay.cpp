@@ -13,6 +13,7 @@
 #include <set>
 
 #include "node_configs.hpp"
+#include "work_dir.hpp"
 #include "wire.hpp"
 #include "zimp/channels.hpp"
 #include "zimp/common/build_id.hpp"
@@ -29,23 +30,6 @@ namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
-// A private scratch folder, removed when the replay ends.
-struct WorkDir {
-  fs::path path;
-  WorkDir() {
-    static std::atomic<int> counter{0};
-    path = fs::temp_directory_path() / ("zimp-replay-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~WorkDir() {
-    if (std::getenv("ZIMP_REPLAY_KEEP") != nullptr) return;  // for a look at the feed (README)
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-  std::string operator/(const char* name) const { return (path / name).string(); }
-};
 
 // The replayed log: the recorded ZIMP_SESSION marked as a replay, then the node's outputs.
 void write_replayed_log(const std::string& path, const std::vector<std::uint8_t>& session_bytes, const ReplayResult& r) {

@@ -5,6 +5,7 @@
 #include "zimp/common/error.hpp"
 #include "zimp/common/json.hpp"
 #include "zimp/replay/replay.hpp"
+#include "zimp/replay/resim.hpp"
 #include "zimp/replay/verbs.hpp"
 
 namespace zimp::replay {
@@ -13,7 +14,8 @@ namespace {
 struct ReplayArgs {
   std::string log, node = "zimp-controller", config, out, suite;
   std::vector<std::string> tolerances, ignores;
-  bool json = false, update = false, compare_measurements = false;
+  bool json = false, update = false, compare_measurements = false, resim = false;
+  InProcessRunner in_process;
 };
 
 ReplayOptions options_for(const ReplayArgs& a, const std::string& log, const std::string& node) {
@@ -38,6 +40,21 @@ int run_one(const ReplayArgs& a) {
   }
   if (!r.damage.empty()) {
     throw InputError(a.log + ": " + r.damage + ": replayed the " + std::to_string(r.steps) + " steps before it");
+  }
+  return r.identical() ? kExitOk : kExitFailed;
+}
+
+int run_resim(const ReplayArgs& a) {
+  ResimOptions o;
+  o.log = a.log;
+  o.config = a.config;
+  o.out_dir = a.out;
+  o.in_process = a.in_process;
+  const ResimResult r = run_resim(o);
+  if (a.json) {
+    print_json(to_json(r));
+  } else {
+    std::cout << describe(r);
   }
   return r.identical() ? kExitOk : kExitFailed;
 }
@@ -71,8 +88,9 @@ int run_suite(const ReplayArgs& a) {
 
 }  // namespace
 
-void register_replay_verb(CLI::App& app, int& exit_code) {
+void register_replay_verb(CLI::App& app, int& exit_code, InProcessRunner in_process) {
   auto args = std::make_shared<ReplayArgs>();
+  args->in_process = std::move(in_process);
   CLI::App* sub = app.add_subcommand(
       "replay",
       "replay a log through a node binary (its replay mode: the inputs each recorded output names, time from the log) "
@@ -80,7 +98,10 @@ void register_replay_verb(CLI::App& app, int& exit_code) {
   sub->add_option("log", args->log, "the recorded log (.lcmlog or .lcmlog.zst)");
   sub->add_option("--node", args->node, "the node binary to replay (known: zimp-controller)")->capture_default_str();
   sub->add_option("--config", args->config, "replay with this controller config instead of the recorded one");
-  sub->add_option("--out", args->out, "write the replayed log here (.zst: compressed)");
+  sub->add_option("--out", args->out, "write the replayed log here (.zst: compressed); with --resim: the rerun session's folder");
+  sub->add_flag("--resim", args->resim,
+                "rerun LOG's simulated session closed loop (its recorded configs, --config replacing the controller's) and "
+                "print both logs' zimp check verdicts side by side; exit 1 when they differ");
   sub->add_option("--tolerance", args->tolerances, "FIELD=ABS[,REL]: equal within max(ABS, REL*max(|a|,|b|)) (repeatable)");
   sub->add_option("--ignore", args->ignores, "FIELD (CHANNEL.field or field): not compared (repeatable)");
   sub->add_flag("--compare-measurements", args->compare_measurements,
@@ -92,6 +113,10 @@ void register_replay_verb(CLI::App& app, int& exit_code) {
     exit_code = run_reporting_errors("zimp replay", [&] {
       if (args->suite.empty() == args->log.empty()) throw InputError("zimp replay: give either LOG or --suite DIR");
       if (args->update && args->suite.empty()) throw InputError("zimp replay: --update needs --suite");
+      if (args->resim) {
+        if (args->log.empty()) throw InputError("zimp replay: --resim needs LOG");
+        return run_resim(*args);
+      }
       if (!args->suite.empty()) {
         if (sub->count("--node") == 0) args->node.clear();  // every known node
         return run_suite(*args);

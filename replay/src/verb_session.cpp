@@ -55,7 +55,7 @@ int run_session_verb(SessionVerbOptions opt) {
 
 void register_verbs(CLI::App& app, int& exit_code, InProcessRunner in_process) {
   auto opt = std::make_shared<SessionVerbOptions>();
-  opt->session.in_process = std::move(in_process);
+  opt->session.in_process = in_process;
   CLI::App* sub = app.add_subcommand(
       "session", "Run one scenario: zimp-controller and zimp-sim on a private LCM URL with the recorder; one log and its manifest");
   sub->add_option("--scenario", opt->session.scenario_path, "scenario YAML (datasets/configs/scenarios/)")->required();
@@ -70,7 +70,7 @@ void register_verbs(CLI::App& app, int& exit_code, InProcessRunner in_process) {
       ->capture_default_str();
   sub->add_flag("--json", opt->json, "print one JSON document");
   sub->callback([opt, &exit_code] { exit_code = run_session_verb(*opt); });
-  register_replay_verb(app, exit_code);
+  register_replay_verb(app, exit_code, std::move(in_process));
 }
 
 }  // namespace zimp::replay

@@ -193,6 +193,29 @@ TEST(ReplaySuite, UpdateRewritesTheOutputsAndSaysWhatChanged) {
   EXPECT_NE(stock.out.find("kp["), std::string::npos) << stock.out;
 }
 
+// --resim reruns the golden's scenario from its recorded configs: this build reproduces the
+// verdicts exactly; a smaller ZMP margin in the MPC changes them, and the report says which.
+TEST(ReplayResim, SameBuildSameVerdictsAndAConfigChangeChangesThem) {
+  const CommandResult same = run_command(kZimp + " replay --resim " + kWalk + " --json");
+  EXPECT_EQ(same.exit_code, 0) << same.out << same.err;
+  const nlohmann::json a = json_of(same);
+  EXPECT_TRUE(a.value("identical", false));
+  ASSERT_GE(a["verdicts"].size(), 10u);
+  for (const auto& v : a["verdicts"]) EXPECT_FALSE(v["changed"].get<bool>()) << v.dump();
+
+  const std::string dir = scratch_dir("replay_resim");
+  const std::string margin = controller_config_with(dir, "    zmp_margin: 0.04 ", "    zmp_margin: 0.02 ");
+  const CommandResult changed = run_command(kZimp + " replay --resim " + kWalk + " --config " + margin + " --json");
+  EXPECT_EQ(changed.exit_code, 1) << changed.out << changed.err;
+  const nlohmann::json b = json_of(changed);
+  EXPECT_FALSE(b.value("identical", true));
+  bool violation_changed = false;
+  for (const auto& v : b["verdicts"]) {
+    if (v["name"] == "violation_percent") violation_changed = v["changed"].get<bool>();
+  }
+  EXPECT_TRUE(violation_changed) << b.dump();
+}
+
 // One line on stderr, exit 2.
 void expect_bad_input(const CommandResult& r, const std::string& says) {
   EXPECT_EQ(r.exit_code, 2) << r.out << r.err;

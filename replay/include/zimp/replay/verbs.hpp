@@ -14,6 +14,6 @@ namespace zimp::replay {
 // controller, gives it); without one, every session runs the node binaries.
 void register_verbs(CLI::App& app, int& exit_code, InProcessRunner in_process = {});
 // `zimp replay` (verb_replay.cpp); register_verbs calls it.
-void register_replay_verb(CLI::App& app, int& exit_code);
+void register_replay_verb(CLI::App& app, int& exit_code, InProcessRunner in_process = {});
 
 }  // namespace zimp::replay
