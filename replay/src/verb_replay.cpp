@@ -5,6 +5,7 @@
 #include "zimp/common/error.hpp"
 #include "zimp/common/json.hpp"
 #include "zimp/replay/replay.hpp"
+#include "zimp/replay/play.hpp"
 #include "zimp/replay/resim.hpp"
 #include "zimp/replay/verbs.hpp"
 
@@ -16,6 +17,8 @@ struct ReplayArgs {
   std::vector<std::string> tolerances, ignores;
   bool json = false, update = false, compare_measurements = false, resim = false;
   InProcessRunner in_process;
+  bool play = false;
+  PlayOptions play_options;
 };
 
 ReplayOptions options_for(const ReplayArgs& a, const std::string& log, const std::string& node) {
@@ -57,6 +60,19 @@ int run_resim(const ReplayArgs& a) {
     std::cout << describe(r);
   }
   return r.identical() ? kExitOk : kExitFailed;
+}
+
+int run_play(ReplayArgs& a) {
+  a.play_options.log = a.log;
+  const PlayResult r = play(a.play_options);
+  if (a.json) {
+    print_json({{"published", r.published}, {"log_span_s", r.log_span_s}, {"wall_time_s", r.wall_time_s},
+                {"stopped_by_signal", r.stopped_by}});
+  } else {
+    std::cout << "zimp replay --play: " << r.published << " messages, " << r.log_span_s << " s of log in " << r.wall_time_s
+              << " s\n";
+  }
+  return kExitOk;
 }
 
 int run_suite(const ReplayArgs& a) {
@@ -106,6 +122,13 @@ void register_replay_verb(CLI::App& app, int& exit_code, InProcessRunner in_proc
   sub->add_option("--ignore", args->ignores, "FIELD (CHANNEL.field or field): not compared (repeatable)");
   sub->add_flag("--compare-measurements", args->compare_measurements,
                 "compare the fields the node lists as machine measurements too (ZIMP_PLAN.solve_time_s)");
+  sub->add_flag("--play", args->play, "republish LOG on LCM paced by message utime (for lcm-spy or a live node)");
+  sub->add_option("--speed", args->play_options.speed, "with --play: message time per wall time")->capture_default_str();
+  sub->add_flag("--loop", args->play_options.loop, "with --play: start again at the end");
+  sub->add_option("--start", args->play_options.start_s, "with --play: from this many seconds after the first message");
+  sub->add_option("--end", args->play_options.end_s, "with --play: up to this many seconds after the first message");
+  sub->add_option("--channels", args->play_options.channels, "with --play: ECMAScript regex of the channels to publish");
+  sub->add_option("--lcm-url", args->play_options.lcm_url, "with --play: LCM URL (default: common's)");
   sub->add_option("--suite", args->suite, "replay every golden log in this folder through every known node");
   sub->add_flag("--update", args->update, "with --suite: rewrite each golden's outputs with this build's, saying what changed");
   sub->add_flag("--json", args->json, "one JSON document on stdout");
@@ -113,6 +136,10 @@ void register_replay_verb(CLI::App& app, int& exit_code, InProcessRunner in_proc
     exit_code = run_reporting_errors("zimp replay", [&] {
       if (args->suite.empty() == args->log.empty()) throw InputError("zimp replay: give either LOG or --suite DIR");
       if (args->update && args->suite.empty()) throw InputError("zimp replay: --update needs --suite");
+      if (args->play) {
+        if (args->log.empty()) throw InputError("zimp replay: --play needs LOG");
+        return run_play(*args);
+      }
       if (args->resim) {
         if (args->log.empty()) throw InputError("zimp replay: --resim needs LOG");
         return run_resim(*args);

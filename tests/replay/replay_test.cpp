@@ -11,9 +11,12 @@
 
 #include "../cli/run_command.hpp"
 #include "zimp/aliengo_command_t.hpp"
+#include "zimp/aliengo_state_t.hpp"
 #include "zimp/plan_t.hpp"
 #include "zimp/channels.hpp"
+#include "zimp/common/lcm_url.hpp"
 #include "zimp/common/process.hpp"
+#include <lcm/lcm-cpp.hpp>
 #include "zimp/recorder/log_reader.hpp"
 #include "zimp/recorder/log_writer.hpp"
 #include "zimp/safe_decode.hpp"
@@ -214,6 +217,47 @@ TEST(ReplayResim, SameBuildSameVerdictsAndAConfigChangeChangesThem) {
     if (v["name"] == "violation_percent") violation_changed = v["changed"].get<bool>();
   }
   EXPECT_TRUE(violation_changed) << b.dump();
+}
+
+// --play republishes the log on LCM in utime order, paced: the stand golden's 3 s at 10x take at
+// least 0.3 s (a lower bound only: a loaded machine may take longer), the states arrive in order,
+// and --channels selects.
+TEST(ReplayPlay, RepublishesTheSelectedChannelsPacedByUtime) {
+  const LcmPortReservation port = LcmPortReservation::reserve();
+  lcm::LCM lcm(port.url());
+  ASSERT_TRUE(lcm.good());
+  std::vector<std::int64_t> seqs;
+  long others = 0;
+  struct Counter {
+    std::vector<std::int64_t>* seqs;
+    long* others;
+    void on(const lcm::ReceiveBuffer* rb, const std::string& channel) {
+      if (channel != channel::kAliengoState) {
+        ++*others;
+        return;
+      }
+      aliengo_state_t s;
+      if (safe_decode(rb->data, rb->data_size, s)) seqs->push_back(s.seq);
+    }
+  } counter{&seqs, &others};
+  lcm.subscribe(".*", &Counter::on, &counter);
+  const std::string dir = scratch_dir("replay_play");
+  Process p = Process::start({"play",
+                              {kZimp, "replay", "--play", kGoldens + "/stand.lcmlog.zst", "--speed", "10", "--channels",
+                               "ALIENGO_STATE", "--lcm-url", port.url(), "--json"},
+                              dir + "/out", dir + "/err"});
+  while (p.running()) lcm.handleTimeout(20);
+  while (lcm.handleTimeout(200) > 0) {
+  }
+  const nlohmann::json j = nlohmann::json::parse(slurp(dir + "/out"));
+  EXPECT_EQ(j["published"].get<long>(), 1501) << slurp(dir + "/err");
+  EXPECT_GE(j["wall_time_s"].get<double>(), 0.29);
+  EXPECT_EQ(others, 0);
+  // UDP multicast may drop a packet on a loaded machine (seen: 1 to 29 of 1501 at 5 kHz): the
+  // player's own count is exact, what arrives is in order and nearly all of it.
+  ASSERT_FALSE(seqs.empty());
+  EXPECT_GE(seqs.size(), 1400u);
+  for (std::size_t i = 1; i < seqs.size(); ++i) EXPECT_GT(seqs[i], seqs[i - 1]);
 }
 
 // One line on stderr, exit 2.
