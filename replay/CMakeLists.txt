@@ -2,7 +2,7 @@
 # and `zimp session` over it (README.md). Links the recorder, never sim/: it knows the node
 # binaries only by their command lines (zimp-sim --describe tells it what a scenario names).
 add_library(zimp_replay src/harness.cpp src/session.cpp src/wire.cpp src/node_io.cpp src/feed.cpp src/compare.cpp
-  src/node_configs.cpp src/replay.cpp src/resim.cpp src/play.cpp)
+  src/node_configs.cpp src/replay.cpp src/resim.cpp src/play.cpp src/report.cpp)
 target_include_directories(zimp_replay PUBLIC include)
 target_link_libraries(zimp_replay PUBLIC zimp_recorder zimp_common zimp_lcmtypes zimp_lcm_schema PkgConfig::LCM)
 # Where `zimp session` finds the node binaries in the build tree (ZIMP_SIM_BIN /

@@ -106,6 +106,20 @@ FieldRule parse_tolerance(const std::string& text) {
   return r;
 }
 
+std::vector<std::pair<std::int64_t, double>> field_over_time(const std::vector<Output>& outputs, const std::string& channel,
+                                                             const std::string& column, std::int64_t from, std::int64_t to) {
+  std::vector<std::pair<std::int64_t, double>> out;
+  for (const Output& o : outputs) {
+    if (o.channel != channel || o.utime < from || o.utime >= to) continue;
+    for (const auto& [k, v] : columns_of(o)) {
+      if (k != column) continue;
+      if (const auto x = number(v)) out.emplace_back(o.utime, *x);
+      break;
+    }
+  }
+  return out;
+}
+
 Comparison compare_outputs(const std::vector<Output>& recorded, const std::vector<Output>& replayed,
                            const std::vector<FieldRule>& rules) {
   std::map<std::string, std::vector<const Output*>> by_channel;
@@ -139,6 +153,7 @@ Comparison compare_outputs(const std::vector<Output>& recorded, const std::vecto
       const std::string name = rec.channel + "." + without_indices(d.column);
       FieldSummary& f = fields[name];
       f.field = name;
+      if (f.first_column.empty()) f.first_column = d.column;
       if (!counted[name]) ++f.messages;
       counted[name] = true;
       f.max_abs = std::max(f.max_abs, d.abs);

@@ -113,6 +113,7 @@ ReplayResult run_replay(const ReplayOptions& o) {
   if (const std::string note = build_note(r); !note.empty() && o.notes != nullptr) *o.notes << "zimp replay: note: " << note << "\n";
   r.comparison = compare_outputs(rec.outputs, r.replayed, rules);
   r.compare_time_s = since(t_compare);
+  r.recorded = std::move(rec.outputs);
   if (!o.out.empty()) write_replayed_log(o.out, rec.session, r);
   r.wall_time_s = since(t0);
   return r;

@@ -13,7 +13,7 @@ namespace zimp::replay {
 namespace {
 
 struct ReplayArgs {
-  std::string log, node = "zimp-controller", config, out, suite;
+  std::string log, node = "zimp-controller", config, out, suite, report;
   std::vector<std::string> tolerances, ignores;
   bool json = false, update = false, compare_measurements = false, resim = false;
   InProcessRunner in_process;
@@ -36,6 +36,7 @@ ReplayOptions options_for(const ReplayArgs& a, const std::string& log, const std
 
 int run_one(const ReplayArgs& a) {
   const ReplayResult r = run_replay(options_for(a, a.log, a.node));
+  if (!a.report.empty()) write_report(r, a.report);
   if (a.json) {
     print_json(to_json(r));
   } else {
@@ -122,6 +123,8 @@ void register_replay_verb(CLI::App& app, int& exit_code, InProcessRunner in_proc
   sub->add_option("--ignore", args->ignores, "FIELD (CHANNEL.field or field): not compared (repeatable)");
   sub->add_flag("--compare-measurements", args->compare_measurements,
                 "compare the fields the node lists as machine measurements too (ZIMP_PLAN.solve_time_s)");
+  sub->add_option("--report", args->report,
+                  "write DIR/index.html: the first divergence, the summary, recorded and replayed values around it");
   sub->add_flag("--play", args->play, "republish LOG on LCM paced by message utime (for lcm-spy or a live node)");
   sub->add_option("--speed", args->play_options.speed, "with --play: message time per wall time")->capture_default_str();
   sub->add_flag("--loop", args->play_options.loop, "with --play: start again at the end");

@@ -133,6 +133,14 @@ TEST(ReplayConfig, ChangedGainDivergesAtTheFirstCommandItChangesNamingTheField) 
   EXPECT_EQ(run_command(kZimp + " replay " + kWalk + " --config " + changed + " --tolerance kp=1").exit_code, 0);
   EXPECT_EQ(run_command(kZimp + " replay " + kWalk + " --config " + changed + " --ignore ALIENGO_COMMAND.kp").exit_code, 0);
   EXPECT_EQ(run_command(kZimp + " replay " + kWalk + " --config " + changed + " --tolerance kp=0.5").exit_code, 1);
+  // --report: the page names the first divergence and draws the field around it.
+  EXPECT_EQ(run_command(kZimp + " replay " + kWalk + " --config " + changed + " --report " + dir + "/report").exit_code, 1);
+  const std::string page = slurp(dir + "/report/index.html");
+  EXPECT_NE(page.find("ALIENGO_COMMAND seq " + std::to_string(first_swing_seq)), std::string::npos) << page;
+  EXPECT_NE(page.find("<b>" + d["field"].get<std::string>() + "</b>"), std::string::npos) << page;
+  const std::string csv = slurp(dir + "/report/ALIENGO_COMMAND_" + d["field"].get<std::string>().replace(2, 1, "_").replace(4, 1, "_") + ".csv");
+  EXPECT_NE(csv.find("61"), std::string::npos) << csv;
+  EXPECT_TRUE(fs::exists(dir + "/report/ALIENGO_COMMAND_" + d["field"].get<std::string>().replace(2, 1, "_").replace(4, 1, "_") + ".png"));
 }
 
 // The deadline decision is data: a recorded solve time over safety.solve_deadline_s (0.02 s) in one

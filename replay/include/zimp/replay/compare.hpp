@@ -32,6 +32,7 @@ struct FieldSummary {
   std::string field;  // "ALIENGO_COMMAND.tau_ff"
   long messages = 0;  // messages where it differs
   double max_abs = 0.0, max_rel = 0.0;
+  std::string first_column;          // where it first differs ("tau_ff[3]"), for the report's figure
 };
 
 struct Comparison {
@@ -40,6 +41,10 @@ struct Comparison {
   std::optional<Divergence> first;  // in recorded order
   std::vector<FieldSummary> fields;
 };
+
+// The numeric value of COLUMN in each message of CHANNEL with utime in [from, to), as (utime, value).
+std::vector<std::pair<std::int64_t, double>> field_over_time(const std::vector<Output>& outputs, const std::string& channel,
+                                                             const std::string& column, std::int64_t from, std::int64_t to);
 
 Comparison compare_outputs(const std::vector<Output>& recorded, const std::vector<Output>& replayed,
                            const std::vector<FieldRule>& rules);

@@ -34,6 +34,7 @@ struct ReplayResult {
   std::string recorded_build;   // "VERSION GIT_COMMIT" of the node that made the log (ZIMP_SESSION), or "unknown"
   std::string replay_build;     // of the node binary replayed
   std::string damage;           // where the log's damage stopped the replay (empty: none)
+  std::vector<Output> recorded; // the node's recorded outputs of the steps replayed
   std::vector<Output> replayed; // the node's outputs
   bool identical() const { return comparison.differences == 0; }
 };
@@ -47,6 +48,12 @@ nlohmann::json to_json(const ReplayResult& r);
 std::string build_note(const ReplayResult& r);
 // "identical: 512 messages, 10.0 s of log in 0.41 s (24x)" or the first divergence and summary.
 std::string describe(const ReplayResult& r);
+
+// `--report DIR`: DIR/index.html with the first divergence, the per-field summary and, for the
+// first differing element of up to kReportFields fields, recorded and replayed values over time
+// from 0.5 s before the first divergence to 2 s after it (DIR/FIELD.png, .csv, .gp).
+inline constexpr std::size_t kReportFields = 6;
+void write_report(const ReplayResult& r, const std::string& dir);
 
 // Rewrites LOG with the replayed outputs in place of the recorded ones of the steps replayed
 // (the inputs and everything else as they were): what `--suite --update` does to a golden.
