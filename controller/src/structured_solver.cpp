@@ -188,12 +188,7 @@ bool predictor_corrector_step(Workspace& w, const Residuals& res, int it, const 
   // the friction bounds of a foot whose force is all but free (weight 1e-5).
   set_complementarity_rhs(w, std::max(centering * res.gap, target_floor), alpha_aff < 0.1 ? 0.0 : 1.0);
   solve_newton(w);
-  // The fraction to the boundary grows to 1 - 1e-6 as the gap closes (Ipopt's tau = max(tau_min,
-  // 1 - mu)): near the optimum a step held at 0.995 of the way leaves 0.5 % of every active
-  // product behind and costs an iteration. Measured on the walking problems (horizon 20): 8.37
-  // iterations on average at a fixed 0.995, 7.31 with this rule.
-  const double tau = std::clamp(1.0 - res.gap / (1.0 + w.data_scale), kFractionToBoundary, 0.999999);
-  const double alpha = std::min(1.0, tau * step_to_boundary(w, false));
+  const double alpha = std::min(1.0, kFractionToBoundary * step_to_boundary(w, false));
   if (options.print_level > 0) {
     std::fprintf(stderr,
                  "structured %2d: stat %9.2e dyn %9.2e ineq %9.2e gap %9.2e max %9.2e | aff %6.4f sigma %8.2e alpha %6.4f\n",
