@@ -110,8 +110,16 @@ controller::ControllerParams params_from_session(const session_t& s, const std::
     }
   }
   if (gait == nullptr) throw InputError(log + ": ZIMP_SESSION holds no gait config (pass --gait)");
+  // The arm file the controller config names (static_arm.arm_config), among the recorded ones.
+  const std::string arm_name =
+      std::filesystem::path(controller::parse_controller_config_files(ctl.text, ctl.name).arm_config).filename().string();
+  const config_file_t* arm = nullptr;
+  for (const config_file_t* a : configs_with_key(s, "arm")) {
+    if (std::filesystem::path(a->name).filename().string() == arm_name) arm = a;
+  }
+  if (arm == nullptr) throw InputError(log + ": ZIMP_SESSION holds no arm config " + arm_name + " (pass --config)");
   return controller::parse_controller_config(ctl.text, ctl.name, parse_robot_config(robot.text, robot.name),
-                                             parse_gait_config(gait->text, gait->name));
+                                             parse_gait_config(gait->text, gait->name), parse_arm_config(arm->text, arm->name));
 }
 
 // The latest messages of one channel by seq, old ones dropped: a command names recent inputs.
@@ -141,7 +149,6 @@ Replayed replay_controller(const std::string& path, const std::optional<controll
   Recent<aliengo_state_t> states;
   Recent<arm_state_t> arms;
   Recent<wrench_t> wrenches;
-  Recent<sim_truth_t> truths;
   Recent<teleop_t> teleops;
   Recent<terrain_t> terrains;
   std::optional<double> pending_solve_time;  // of the plan recorded at the last tick
@@ -165,9 +172,6 @@ Replayed replay_controller(const std::string& path, const std::optional<controll
     } else if (channel == channel::kWrench) {
       wrench_t m;
       if (decode(m)) wrenches.add(m);
-    } else if (channel == channel::kSimTruth) {
-      sim_truth_t m;
-      if (decode(m)) truths.add(m);
     } else if (channel == channel::kTeleop) {
       teleop_t m;
       if (decode(m)) teleops.add(m);
@@ -195,7 +199,6 @@ Replayed replay_controller(const std::string& path, const std::optional<controll
       for (const input_ref_t& r : cmd.inputs) {
         if (r.channel == channel::kArmState) in.arm = arms.find(r.seq);
         if (r.channel == channel::kWrench) in.wrench = wrenches.find(r.seq);
-        if (r.channel == channel::kSimTruth) in.truth = truths.find(r.seq);
         if (r.channel == channel::kTeleop) in.teleop = teleops.find(r.seq);
         if (r.channel == channel::kTerrain) in.terrain = terrains.find(r.seq);
       }

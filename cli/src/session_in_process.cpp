@@ -66,8 +66,7 @@ std::string run_session_in_process(const replay::InProcessRun& run) {
     }
     publish(channel::kArmState, out.arm);
     ctl.on_arm(out.arm);
-    publish(channel::kSimTruth, out.truth);
-    ctl.on_truth(out.truth);
+    publish(channel::kSimTruth, out.truth);  // for the checks: the controller never reads it
     publish(channel::kAliengoState, out.state);
     return out.state;
   };

@@ -34,7 +34,6 @@ class LcmShell {
     state_sub_ = subscribe<zimp::aliengo_state_t>(ch::kAliengoState, [this](const zimp::aliengo_state_t& m) { on_state(m); });
     arm_sub_ = subscribe<zimp::arm_state_t>(ch::kArmState, [this](const zimp::arm_state_t& m) { node_.on_arm(m); });
     wrench_sub_ = subscribe<zimp::wrench_t>(ch::kWrench, [this](const zimp::wrench_t& m) { node_.on_wrench(m); });
-    truth_sub_ = subscribe<zimp::sim_truth_t>(ch::kSimTruth, [this](const zimp::sim_truth_t& m) { node_.on_truth(m); });
     teleop_sub_ = subscribe<zimp::teleop_t>(ch::kTeleop, [this](const zimp::teleop_t& m) { node_.on_teleop(m); });
     terrain_sub_ = subscribe<zimp::terrain_t>(ch::kTerrain, [this](const zimp::terrain_t& m) { node_.on_terrain(m); });
   }
@@ -63,7 +62,6 @@ class LcmShell {
   std::unique_ptr<zimp::CheckedSubscription<zimp::aliengo_state_t>> state_sub_;
   std::unique_ptr<zimp::CheckedSubscription<zimp::arm_state_t>> arm_sub_;
   std::unique_ptr<zimp::CheckedSubscription<zimp::wrench_t>> wrench_sub_;
-  std::unique_ptr<zimp::CheckedSubscription<zimp::sim_truth_t>> truth_sub_;
   std::unique_ptr<zimp::CheckedSubscription<zimp::teleop_t>> teleop_sub_;
   std::unique_ptr<zimp::CheckedSubscription<zimp::terrain_t>> terrain_sub_;
 };

@@ -1,8 +1,11 @@
 #include "zimp/controller/controller_params.hpp"
 
 #include <cmath>
+#include <stdexcept>
 
+#include "zimp/core/arm_model.hpp"
 #include "zimp/core/config.hpp"
+#include "zimp/core/whole_body.hpp"
 
 namespace zimp::controller {
 namespace {
@@ -17,10 +20,10 @@ int positive_int(const ConfigReader& r, const std::string& key) {
 
 WrenchSource parse_wrench_source(const ConfigReader& r, const std::string& key) {
   const std::string s = r.text(key);
-  for (WrenchSource w : {WrenchSource::None, WrenchSource::SimTruth, WrenchSource::Observer}) {
+  for (WrenchSource w : {WrenchSource::None, WrenchSource::StaticArm, WrenchSource::Observer}) {
     if (s == to_string(w)) return w;
   }
-  r.fail(key, "unknown source '" + s + "' (expected none, sim_truth or observer)");
+  r.fail(key, "unknown source '" + s + "' (expected none, static_arm or observer)");
 }
 
 MpcSolverKind parse_solver(const ConfigReader& r, const std::string& key) {
@@ -44,7 +47,7 @@ const char* to_string(MpcSolverKind k) {
 const char* to_string(WrenchSource s) {
   switch (s) {
     case WrenchSource::None: return "none";
-    case WrenchSource::SimTruth: return "sim_truth";
+    case WrenchSource::StaticArm: return "static_arm";
     case WrenchSource::Observer: return "observer";
   }
   return "?";
@@ -52,11 +55,18 @@ const char* to_string(WrenchSource s) {
 
 ControllerConfigFiles parse_controller_config_files(const std::string& yaml_text, const std::string& source) {
   const ConfigReader r = ConfigReader(yaml_text, source).child("controller");
-  return {r.text("robot_config"), r.text("gait_config")};
+  return {r.text("robot_config"), r.text("gait_config"), r.child("static_arm").text("arm_config")};
+}
+
+StaticArmLoad static_arm_load(const ArmParams& arm, double payload_kg) {
+  const std::optional<Vec3> q = arm_nominal_configuration(arm);
+  if (!q) throw std::invalid_argument("the arm's nominal_ee is out of its reach");
+  const MassPoint m = arm_com_base(arm, payload_kg, *q);
+  return {m.mass, m.com};
 }
 
 ControllerParams parse_controller_config(const std::string& yaml_text, const std::string& source, const RobotParams& robot,
-                                         const GaitParams& gait) {
+                                         const GaitParams& gait, const ArmParams& arm) {
   const ConfigReader doc(yaml_text, source);
   const ConfigReader r = doc.child("controller");
   r.allow("robot_config");  // the files, read by parse_controller_config_files
@@ -128,8 +138,13 @@ ControllerParams parse_controller_config(const std::string& yaml_text, const std
   p.mpc.sway_extra_inset = mpc.non_negative("sway_extra_inset");
 
   p.wrench_source = parse_wrench_source(r, "wrench_source");
-  p.arm_and_payload_mass = r.non_negative("arm_and_payload_mass");
-  p.arm_mount = r.vec3("arm_mount");
+  const ConfigReader static_arm = r.child("static_arm");
+  static_arm.allow("arm_config");  // the file, read by parse_controller_config_files
+  try {
+    p.arm_load = static_arm_load(arm, static_arm.non_negative("payload"));
+  } catch (const std::invalid_argument& e) {
+    static_arm.fail("arm_config", e.what());
+  }
   doc.reject_unknown_keys();
   return p;
 }

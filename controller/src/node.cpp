@@ -21,7 +21,7 @@ ControllerNode::~ControllerNode() = default;
 
 NodeOutputs ControllerNode::on_state(const aliengo_state_t& msg) {
   last_state_utime_ = msg.utime;
-  const ControllerInputs in{&msg, ptr(arm_), ptr(wrench_), ptr(truth_), ptr(teleop_), ptr(terrain_), last_solve_time_s_};
+  const ControllerInputs in{&msg, ptr(arm_), ptr(wrench_), ptr(teleop_), ptr(terrain_), last_solve_time_s_};
   last_solve_time_s_.reset();  // each solve's time is given once, to the tick after it
   const auto t0 = std::chrono::steady_clock::now();
   ControllerOutputs out = step(params_, state_, in, *solver_);

@@ -16,7 +16,8 @@ ControllerParams load_controller_params(const std::string& config_path, const st
   const std::string gait_file = gait_path.empty() ? (dir / files.gait_config).string() : gait_path;
   const RobotParams robot = load_robot_config(robot_file);
   const GaitParams gait = load_gait_config(gait_file);
-  return parse_controller_config(text, config_path, robot, gait);
+  const ArmParams arm = load_arm_config((dir / files.arm_config).string());
+  return parse_controller_config(text, config_path, robot, gait, arm);
 }
 
 }  // namespace zimp::controller

@@ -30,7 +30,7 @@ double smoothstep(double x) {
 void fill_stand_command(const ControllerParams& p, const ControllerState& state, const BodyState& body, double t,
                         aliengo_command_t& c) {
   const double a = p.stand.ramp_s > 0 ? smoothstep((t - seconds(state.first_utime)) / p.stand.ramp_s) : 1.0;
-  const double weight = (p.mpc.mass + (p.wrench_source == WrenchSource::None ? 0.0 : p.arm_and_payload_mass)) * kGravity;
+  const double weight = (p.mpc.mass + (p.wrench_source == WrenchSource::None ? 0.0 : p.arm_load.mass)) * kGravity;
   const Vec3 foot_force_base = body.rotation.transpose() * Vec3(0, 0, weight / kNumLegs);
   c.mode = aliengo_command_t::MODE_STAND;
   for (int l = 0; l < kNumLegs; ++l) {
@@ -159,8 +159,7 @@ ControllerOutputs step(const ControllerParams& p, ControllerState& state, const 
   if (state.mode == Mode::Stand) {
     fill_stand_command(p, state, body, t, c);
   } else if (state.mode == Mode::Walk || state.mode == Mode::Hold) {
-    const WalkInputs walk_in{fresh(in.arm, s, p.safety), fresh(in.wrench, s, p.safety), fresh(in.truth, s, p.safety),
-                             in.last_solve_time_s};
+    const WalkInputs walk_in{fresh(in.arm, s, p.safety), fresh(in.wrench, s, p.safety), in.last_solve_time_s};
     walk_tick(p, state, body, s, walk_in, solver, t, out, refs);
   }
   if (state.mode == Mode::Damping) fill_damping_command(p.safety, s, c);

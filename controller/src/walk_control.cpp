@@ -167,22 +167,27 @@ SrbdState srbd_state_from(const ControllerParams& p, const BodyState& body) {
   return {body.position + body.rotation * p.mpc.com_offset, body.rpy, body.velocity, body.omega};
 }
 
-Disturbance disturbance_from(const ControllerParams& p, const BodyState& body, const WalkInputs& in, input_ref_t& used) {
-  Disturbance d;
+Disturbance static_arm_wrench(const ControllerParams& p, const BodyState& body) {
+  if (p.wrench_source == WrenchSource::None) return {};
   const Vec3 com = body.position + body.rotation * p.mpc.com_offset;
-  if (p.wrench_source == WrenchSource::SimTruth && in.truth != nullptr) {
-    const sim_truth_t& s = *in.truth;
-    d.force = Vec3(s.arm_base_force[0], s.arm_base_force[1], s.arm_base_force[2]);
-    const Vec3 mount = body.position + body.rotation * p.arm_mount;
-    d.torque = Vec3(s.arm_base_torque[0], s.arm_base_torque[1], s.arm_base_torque[2]) + (mount - com).cross(d.force);
-    used = ref(channel::kSimTruth, s.seq, s.utime);
-  } else if (p.wrench_source == WrenchSource::Observer && in.wrench != nullptr) {
-    // The observer gives the end-effector wrench; the arm and payload's weight is added at the
-    // same point (a quasi-static approximation: the arm's own CoM sits nearer the mount).
+  const Vec3 arm_com = body.position + body.rotation * p.arm_load.com;
+  Disturbance d;
+  d.force = Vec3(0, 0, -p.arm_load.mass * kGravity);
+  d.torque = (arm_com - com).cross(d.force);
+  return d;
+}
+
+Disturbance disturbance_from(const ControllerParams& p, const BodyState& body, const WalkInputs& in, input_ref_t& used) {
+  Disturbance d = static_arm_wrench(p, body);
+  if (p.wrench_source == WrenchSource::Observer && in.wrench != nullptr) {
+    // The observer's end-effector wrench on top of the arm's static weight (world, its torque
+    // about its point).
     const wrench_t& w = *in.wrench;
+    const Vec3 com = body.position + body.rotation * p.mpc.com_offset;
     const Vec3 point(w.point[0], w.point[1], w.point[2]);
-    d.force = Vec3(w.force[0], w.force[1], w.force[2]) + Vec3(0, 0, -p.arm_and_payload_mass * kGravity);
-    d.torque = Vec3(w.torque[0], w.torque[1], w.torque[2]) + (point - com).cross(d.force);
+    const Vec3 f(w.force[0], w.force[1], w.force[2]);
+    d.force += f;
+    d.torque += Vec3(w.torque[0], w.torque[1], w.torque[2]) + (point - com).cross(f);
     used = ref(channel::kWrench, w.seq, w.utime);
   }
   if (!d.force.allFinite() || !d.torque.allFinite()) {

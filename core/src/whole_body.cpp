@@ -17,6 +17,7 @@ Vec3 leg_joints(const LegJoints& q, int leg) { return q.segment<3>(3 * leg); }
 
 void add(MassPoint& total, double mass, const Vec3& com) {
   const double m = total.mass + mass;
+  if (m <= 0) return;
   total.com = (total.com * total.mass + com * mass) / m;
   total.mass = m;
 }
@@ -81,6 +82,16 @@ MassPoint whole_body_com(const RobotParams& robot, const ArmParams& arm, double 
   add(total, arm.link2_mass, pose.elbow + pose.link2_rotation * Vec3(0.5 * arm.link2_length, 0, 0));
   if (payload_kg > 0) add(total, payload_kg, pose.end_effector);
   return to_world(total, base);
+}
+
+// The same three points as whole_body_com adds (kept apart there: the checks' figures stay bit for bit).
+MassPoint arm_com_base(const ArmParams& arm, double payload_kg, const Vec3& q_arm) {
+  MassPoint total;
+  const ArmPose pose = arm_forward_kinematics(arm, q_arm);
+  add(total, arm.link1_mass, arm.mount + pose.link1_rotation * Vec3(0.5 * arm.link1_length, 0, 0));
+  add(total, arm.link2_mass, pose.elbow + pose.link2_rotation * Vec3(0.5 * arm.link2_length, 0, 0));
+  if (payload_kg > 0) add(total, payload_kg, pose.end_effector);
+  return total;
 }
 
 Vec3 roll_pitch_yaw(const Quat& q) {

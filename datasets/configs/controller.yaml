@@ -12,7 +12,7 @@ controller:
 
   safety:                        # a fall: the robot config's fall limits (aliengo.yaml)
     stale_after_s: 0.02          # gap between ALIENGO_STATE utimes (10 ticks at 500 Hz)
-    aux_stale_after_s: 0.05      # older ARM_STATE / ZIMP_WRENCH / SIM_TRUTH are not used
+    aux_stale_after_s: 0.05      # older ARM_STATE / ZIMP_WRENCH are not used
     quaternion_tolerance: 1.0e-3
     damping_kd: [4, 4, 4]
     max_solver_failures: 5       # consecutive failed (or late) solves held on the last plan, then damping
@@ -67,6 +67,10 @@ controller:
       slack_linear: 1.0e3        # per metre of ZMP slack per node
       slack_quadratic: 1.0e5
 
-  wrench_source: sim_truth       # none | sim_truth (SIM_TRUTH arm_base_force/torque) | observer (ZIMP_WRENCH)
-  arm_and_payload_mass: 3.5      # kg the arm adds: its weight for wrench_source observer and the stand feed-forward
-  arm_mount: [0.25, 0.0, 0.06]   # base frame, the point SIM_TRUTH.arm_base_torque is taken about (arm.yaml mount)
+  # The paper's nominal: the arm and payload are a fixed external wrench, their weight at their
+  # static pose. none | static_arm | observer (ZIMP_WRENCH's end-effector wrench on top of it).
+  # The controller never reads SIM_TRUTH (the plant's truth is for the checks).
+  wrench_source: static_arm
+  static_arm:
+    arm_config: arm.yaml         # the arm model; its nominal_ee pose is where the weight sits
+    payload: 2.0                 # kg at the end-effector, as the operator loaded it

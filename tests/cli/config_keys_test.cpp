@@ -25,10 +25,10 @@ std::string stock_with(const std::string& dir, const std::string& name, const st
   const std::size_t at = text.find(from);
   EXPECT_NE(at, std::string::npos) << from << " in " << name;
   if (at != std::string::npos) text.replace(at, from.size(), to);
-  // A folder of its own: a copied controller.yaml finds the stock robot and gait beside it.
+  // A folder of its own: a copied controller.yaml finds the stock robot, gaits and arm beside it.
   const std::string folder = dir + "/" + std::to_string(++copies_made);
   std::filesystem::create_directories(folder);
-  for (const char* other : {"aliengo.yaml", "gait_back_diagonal_crawl_df07.yaml"}) {
+  for (const char* other : {"aliengo.yaml", "arm.yaml", "gait_back_diagonal_crawl_df07.yaml", "gait_back_diagonal_crawl_df08.yaml"}) {
     if (name != other) write_file(folder + "/" + other, slurp(kConfigs + "/" + other));
   }
   const std::string path = folder + "/" + name;

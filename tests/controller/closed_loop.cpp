@@ -54,31 +54,6 @@ aliengo_state_t read_state(const Plant& plant, const PlantState& ps, int64_t seq
   return s;
 }
 
-// SIM_TRUTH's arm wrench: MuJoCo's interaction force of the arm's first body with the trunk,
-// turned into the force the arm exerts on the trunk and its moment about the mount.
-sim_truth_t read_truth(const Plant& plant, PlantState& ps, int64_t seq, int64_t utime, const Vec3& mount_base) {
-  const mjModel& m = plant.model();
-  mjData* d = ps.data.get();
-  mj_rnePostConstraint(&m, d);
-  const int arm_body = m.dof_bodyid[plant.arm_dof[0]];
-  const mjtNum* c = d->cfrc_int + 6 * arm_body;  // (torque, force) on the arm from the trunk, at subtree_com[root]
-  const Vec3 ref(d->subtree_com + 3 * m.body_rootid[arm_body]);
-  const Vec3 force = -Vec3(c[3], c[4], c[5]);
-  const Vec3 torque_ref = -Vec3(c[0], c[1], c[2]);
-  const Vec3 mount = sim::base_position(plant, ps) + sim::base_orientation(plant, ps) * mount_base;
-  const Vec3 torque_mount = torque_ref + (ref - mount).cross(force);
-  sim_truth_t t{};
-  t.utime = utime;
-  t.seq = seq;
-  for (int i = 0; i < 3; ++i) {
-    t.arm_base_force[i] = force[i];
-    t.arm_base_torque[i] = torque_mount[i];
-  }
-  t.total_mass = plant.total_mass();
-  t.n_inputs = 0;
-  return t;
-}
-
 double contact_margin(const sim::FootContacts& fc) {
   std::array<Vec3, kNumLegs> pts{};
   std::array<bool, kNumLegs> on{};
@@ -93,7 +68,10 @@ double contact_margin(const sim::FootContacts& fc) {
 
 }  // namespace
 
-WalkResult run_walk(const controller::ControllerParams& params, const WalkRun& run) {
+WalkResult run_walk(const controller::ControllerParams& given, const WalkRun& run) {
+  // The operator tells the controller the payload it carries: the static arm wrench's.
+  controller::ControllerParams params = given;
+  params.arm_load = controller::static_arm_load(stock_arm(), run.payload_kg);
   const Plant plant(sim::make_plant_config(params.robot, stock_arm(), run.payload_kg, run.regime, run.terrain));
   // The map zimp-sim publishes on ZIMP_TERRAIN (same resolution and flat extent), given once.
   terrain_t terrain{};
@@ -122,8 +100,7 @@ WalkResult run_walk(const controller::ControllerParams& params, const WalkRun& r
   for (int k = 0; k < ticks; ++k) {
     const int64_t utime = 1'000'000 + 2000LL * k;
     aliengo_state_t s = read_state(plant, ps, k, utime);
-    sim_truth_t truth = read_truth(plant, ps, k, utime, params.arm_mount);
-    controller::ControllerInputs in{&s, nullptr, nullptr, &truth, k >= ticks_stand ? &start : nullptr, k == 0 ? &terrain : nullptr, std::nullopt};
+    controller::ControllerInputs in{&s, nullptr, nullptr, k >= ticks_stand ? &start : nullptr, k == 0 ? &terrain : nullptr, std::nullopt};
     const controller::ControllerOutputs out = controller::step(params, cs, in, solver);
     for (const event_t& e : out.events) {
       if (e.kind == "safe_mode" && r.safe_mode.empty()) r.safe_mode = e.text;

@@ -1,6 +1,7 @@
 // The controller config: the stock file loads; a bad field is named.
 #include <gtest/gtest.h>
 
+#include "../core/test_configs.hpp"
 #include "controller_fixtures.hpp"
 #include "zimp/common/error.hpp"
 #include "zimp/core/config.hpp"
@@ -19,9 +20,8 @@ const std::string kMinimal = R"(controller:
         mu: 0.5, fz_min: 5, fz_max: 250, zmp_margin: 0.04, base_height: 0.35, max_position_lead: 0.1, sway_gain: 1, sway_lead_s: 0.3, max_sway_onto_segment: 0.25, sway_time_constant_s: 0.15, sway_centering: 0.5, sway_extra_inset: 0.01,
         weights: {rpy: [1, 1, 1], position: [1, 1, 1], angular_velocity: [1, 1, 1], linear_velocity: [1, 1, 1],
                   force: 1.0e-5, slack_linear: 1, slack_quadratic: 1}}
-  wrench_source: sim_truth
-  arm_and_payload_mass: 3.5
-  arm_mount: [0.25, 0, 0.06]
+  wrench_source: static_arm
+  static_arm: {arm_config: arm.yaml, payload: 2.0}
 )";
 
 TEST(ControllerConfig, StockFileLoads) {
@@ -30,7 +30,7 @@ TEST(ControllerConfig, StockFileLoads) {
   EXPECT_DOUBLE_EQ(p.gait.duty_factor, 0.8);
   EXPECT_DOUBLE_EQ(p.mpc.zmp_margin, 0.04);
   EXPECT_EQ(p.mpc.horizon, 20);
-  EXPECT_EQ(p.wrench_source, WrenchSource::SimTruth);
+  EXPECT_EQ(p.wrench_source, WrenchSource::StaticArm);
   EXPECT_EQ(p.mpc.solver, MpcSolverKind::Structured);
   EXPECT_NEAR(p.robot.fall.max_tilt_rad, 40 * M_PI / 180, 1e-12);  // the robot config's fall, the controller's too
 }
@@ -38,20 +38,23 @@ TEST(ControllerConfig, StockFileLoads) {
 TEST(ControllerConfig, BadFieldIsNamed) {
   const RobotParams robot;
   const GaitParams gait;
-  EXPECT_NO_THROW(parse_controller_config(kMinimal, "c.yaml", robot, gait));
+  const ArmParams arm = test::stock_arm();
+  EXPECT_NO_THROW(parse_controller_config(kMinimal, "c.yaml", robot, gait, arm));
   auto message = [&](const std::string& from, const std::string& to) {
     std::string text = kMinimal;
     text.replace(text.find(from), from.size(), to);
     try {
-      parse_controller_config(text, "c.yaml", robot, gait);
+      parse_controller_config(text, "c.yaml", robot, gait, arm);
     } catch (const ConfigError& e) {
       return std::string(e.what());
     }
     return std::string("no error");
   };
   EXPECT_EQ(message("horizon: 20", "horizon: 2.5"), "c.yaml: controller.mpc.horizon: must be a positive integer");
-  EXPECT_EQ(message("wrench_source: sim_truth", "wrench_source: magic"),
-            "c.yaml: controller.wrench_source: unknown source 'magic' (expected none, sim_truth or observer)");
+  EXPECT_EQ(message("wrench_source: static_arm", "wrench_source: sim_truth"),
+            "c.yaml: controller.wrench_source: unknown source 'sim_truth' (expected none, static_arm or observer)");
+  EXPECT_EQ(message("payload: 2.0", "payload: -1"), "c.yaml: controller.static_arm.payload: must be >= 0 (got -1)");
+  EXPECT_NE(message("payload: 2.0}", "payload: 2.0, mass: 3}").find("controller.static_arm.mass: unknown key"), std::string::npos);
   EXPECT_EQ(message("fz_max: 250", "fz_max: 1"), "c.yaml: controller.mpc.fz_max: must be above fz_min");
   EXPECT_NE(message("mu: 0.5,", "").find("controller.mpc.mu: missing"), std::string::npos);
   EXPECT_EQ(message("solver: structured", "solver: qpoases"),

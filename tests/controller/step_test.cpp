@@ -104,9 +104,9 @@ TEST_F(StepTest, StandsTowardTheStandingPoseAndNamesTheState) {
 TEST_F(StepTest, CommandsStayWithinTheRobotsLimits) {
   // zimp-sim, like the Unitree low level, refuses a feed-forward far beyond the torque limit and
   // keeps the previous command: a stance spike must be clamped, never sent.
-  p.arm_and_payload_mass = 400.0;  // a weight no leg can carry
+  p.arm_load.mass = 400.0;  // a weight no leg can carry
   p.stand.ramp_s = 0.0;
-  if (p.wrench_source == WrenchSource::None) p.wrench_source = WrenchSource::SimTruth;
+  if (p.wrench_source == WrenchSource::None) p.wrench_source = WrenchSource::StaticArm;
   const ControllerOutputs out = tick(next());
   bool saturated = false;
   for (int i = 0; i < 12; ++i) {
@@ -250,19 +250,14 @@ TEST_F(StepTest, LateSolvesHoldThenGoToDamping) {
   expect_ends_damped_by(slow, "late_solve");
 }
 
-TEST_F(StepTest, WalkingStartsTheMpcAndNamesPlanAndTruth) {
+TEST_F(StepTest, WalkingStartsTheMpcAndNamesPlan) {
   teleop_t t{};
   t.seq = 1;
   t.command = teleop_t::COMMAND_START;
   t.base_velocity[0] = 0.1;
-  sim_truth_t truth{};
-  truth.arm_base_force[2] = -34.3;
   ControllerInputs in;
   in.teleop = &t;
-  in.truth = &truth;
   aliengo_state_t s = next();
-  truth.utime = s.utime;
-  truth.seq = 77;
   const ControllerOutputs out = tick(s, in);
   EXPECT_TRUE(has_event(out, "walk_start"));
   ASSERT_TRUE(out.plan.has_value());
@@ -270,23 +265,22 @@ TEST_F(StepTest, WalkingStartsTheMpcAndNamesPlanAndTruth) {
   EXPECT_EQ(out.plan->n_nodes, p.mpc.horizon);
   EXPECT_TRUE(out.solved);
   EXPECT_EQ(out.command.mode, int8_t{aliengo_command_t::MODE_WALK});
-  EXPECT_TRUE(names_input(out.command, channel::kSimTruth, 77));
   EXPECT_TRUE(names_input(out.command, channel::kPlan, out.plan->seq));
+  for (const input_ref_t& r : out.command.inputs) EXPECT_NE(r.channel, channel::kSimTruth);
   // The plan carries the robot's weight plus the arm's: over the horizon the vertical forces
   // average to it (node 0 lifts the base the 1.3 cm from the standing pose to the reference height).
   double fz = 0;
   for (int k = 0; k < out.plan->n_nodes; ++k) {
     for (int i = 0; i < 4; ++i) fz += out.plan->grf[static_cast<std::size_t>(k)][3 * i + 2] / out.plan->n_nodes;
   }
-  EXPECT_NEAR(fz, p.mpc.mass * kGravity + 34.3, 10.0);
+  ASSERT_EQ(p.wrench_source, WrenchSource::StaticArm);
+  EXPECT_NEAR(fz, (p.mpc.mass + p.arm_load.mass) * kGravity, 10.0);
   // The next 24 ticks reuse the plan; the 25th solves again.
   for (int k = 1; k < p.mpc.update_every; ++k) {
     s = next();
-    truth.utime = s.utime;
     EXPECT_FALSE(tick(s, in).plan.has_value()) << k;
   }
   s = next();
-  truth.utime = s.utime;
   EXPECT_TRUE(tick(s, in).plan.has_value());
 }
 
@@ -294,14 +288,15 @@ TEST_F(StepTest, StaleAuxiliaryInputIsNotUsed) {
   teleop_t t{};
   t.seq = 1;
   t.command = teleop_t::COMMAND_START;
-  sim_truth_t truth{};
-  truth.seq = 5;
-  truth.utime = 0;  // a second older than the state
+  p.wrench_source = WrenchSource::Observer;
+  wrench_t w{};
+  w.seq = 5;
+  w.utime = 0;  // a second older than the state
   ControllerInputs in;
   in.teleop = &t;
-  in.truth = &truth;
+  in.wrench = &w;
   const ControllerOutputs out = tick(next(), in);
-  EXPECT_FALSE(names_input(out.command, channel::kSimTruth, 5));
+  EXPECT_FALSE(names_input(out.command, channel::kWrench, 5));
 }
 
 }  // namespace

@@ -26,7 +26,7 @@ struct StandParams {
 // config's (robot.fall, core/fall.hpp), the same for the plant and the checks.
 struct SafetyParams {
   double stale_after_s{};  // ALIENGO_STATE utime gap above this: stale
-  double aux_stale_after_s{};  // ARM_STATE / ZIMP_WRENCH / SIM_TRUTH older than this: not used
+  double aux_stale_after_s{};  // ARM_STATE / ZIMP_WRENCH older than this: not used
   double quaternion_tolerance{};  // | |q| - 1 | above this: bad orientation
   Vec3 damping_kd = Vec3::Zero();  // joint damping in damping mode
   int max_solver_failures{};  // consecutive failed (or late) MPC solves held before damping
@@ -36,8 +36,18 @@ struct SafetyParams {
   double solve_deadline_s{};
 };
 
-// Where the disturbance wrench of the nominal MPC comes from.
-enum class WrenchSource { None, SimTruth, Observer };
+// Where the disturbance wrench of the nominal MPC comes from: none; the arm and payload's weight
+// at their static pose (the paper's nominal: a fixed external wrench); or that plus the
+// end-effector wrench the observer estimates (ZIMP_WRENCH, the ARMPC's input). Never the plant's
+// truth: a robot has no SIM_TRUTH.
+enum class WrenchSource { None, StaticArm, Observer };
+
+// The arm and payload as the nominal MPC knows them: their mass and its centre in the base frame
+// at the arm's nominal carrying pose (arm config's nominal_ee), whatever the arm does.
+struct StaticArmLoad {
+  double mass{};  // kg, arm and payload
+  Vec3 com = Vec3::Zero();  // base frame
+};
 
 struct WalkParams {
   double autostart_after_s{};  // walk this long after the first state; < 0: wait for ZIMP_TELEOP
@@ -102,20 +112,24 @@ struct ControllerParams {
   StanceParams stance;
   MpcParams mpc;
   WrenchSource wrench_source{};
-  double arm_and_payload_mass{};  // kg: the weight the arm adds (observer source; stand feed-forward)
-  Vec3 arm_mount = Vec3::Zero();  // base frame: where SIM_TRUTH's arm_base_torque is taken
+  StaticArmLoad arm_load;  // static_arm.arm_config at its nominal pose with static_arm.payload
 };
 
 // The controller section of a YAML file (key `controller`); robot and gait come from their own
 // files (core/config.hpp). Throws zimp::ConfigError naming the field.
 ControllerParams parse_controller_config(const std::string& yaml_text, const std::string& source,
-                                         const RobotParams& robot, const GaitParams& gait);
+                                         const RobotParams& robot, const GaitParams& gait, const ArmParams& arm);
 
 // File names a controller config refers to (relative to its folder), before they are loaded.
 struct ControllerConfigFiles {
   std::string robot_config;
   std::string gait_config;
+  std::string arm_config;  // static_arm.arm_config
 };
+
+// The arm's mass with the payload and its centre at the nominal carrying pose (base frame).
+// Throws std::invalid_argument when the nominal pose is out of the arm's reach.
+StaticArmLoad static_arm_load(const ArmParams& arm, double payload_kg);
 ControllerConfigFiles parse_controller_config_files(const std::string& yaml_text, const std::string& source);
 
 const char* to_string(WrenchSource s);

@@ -34,7 +34,6 @@ class ControllerNode {
   // The auxiliary inputs: the latest of each is what the next state's step sees.
   void on_arm(const arm_state_t& m) { arm_ = m; }
   void on_wrench(const wrench_t& m) { wrench_ = m; }
-  void on_truth(const sim_truth_t& m) { truth_ = m; }
   void on_teleop(const teleop_t& m) { teleop_ = m; }
   void on_terrain(const terrain_t& m) { terrain_ = m; }
 
@@ -52,7 +51,6 @@ class ControllerNode {
   std::unique_ptr<MpcSolver> solver_;  // the one mpc.solver names
   std::optional<arm_state_t> arm_;
   std::optional<wrench_t> wrench_;
-  std::optional<sim_truth_t> truth_;
   std::optional<teleop_t> teleop_;
   std::optional<terrain_t> terrain_;
   std::int64_t last_state_utime_ = 0;

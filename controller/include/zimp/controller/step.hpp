@@ -16,7 +16,6 @@
 #include "zimp/event_t.hpp"
 #include "zimp/gait_t.hpp"
 #include "zimp/plan_t.hpp"
-#include "zimp/sim_truth_t.hpp"
 #include "zimp/teleop_t.hpp"
 #include "zimp/wrench_t.hpp"
 
@@ -29,7 +28,6 @@ struct ControllerInputs {
   const aliengo_state_t* state = nullptr;  // required: the tick
   const arm_state_t* arm = nullptr;
   const wrench_t* wrench = nullptr;
-  const sim_truth_t* truth = nullptr;
   const teleop_t* teleop = nullptr;
   const terrain_t* terrain = nullptr;
   // How long the last MPC solve took, measured by the shell, on the first tick after it (what

@@ -13,7 +13,6 @@ namespace zimp::controller {
 struct WalkInputs {
   const arm_state_t* arm = nullptr;
   const wrench_t* wrench = nullptr;
-  const sim_truth_t* truth = nullptr;
   std::optional<double> last_solve_time_s;  // see ControllerInputs
 };
 
@@ -31,8 +30,12 @@ void enter_damping(ControllerState& state, ControllerOutputs& out, const aliengo
 // Ground height under the stance feet: mean foot-centre height minus the foot radius.
 double ground_estimate(const RobotParams& robot, const BodyState& body, const Contacts& contact);
 
-// The disturbance wrench of the nominal MPC from the configured source (zero when it is absent),
-// and the input it came from (channel empty when none).
+// The arm and payload's weight at their static pose (p.arm_load), world, torque about the CoM:
+// the nominal MPC's fixed external wrench (zero for wrench_source none).
+Disturbance static_arm_wrench(const ControllerParams& p, const BodyState& body);
+
+// The disturbance wrench of the nominal MPC from the configured source, and the input it came
+// from (channel empty when none: the static arm wrench needs no message).
 Disturbance disturbance_from(const ControllerParams& p, const BodyState& body, const WalkInputs& in, input_ref_t& used);
 
 // The CoM-level state the MPC starts from.

@@ -40,6 +40,9 @@ struct MassPoint {
 // The whole system: trunk, 12 leg links, the arm's two rods and the payload at the end-effector.
 MassPoint whole_body_com(const RobotParams& robot, const ArmParams& arm, double payload_kg, const BasePose& base,
                          const LegJoints& q_legs, const Vec3& q_arm);
+// The arm's two rods and the payload at the end-effector, base frame (the arm's share of
+// whole_body_com; the nominal MPC's fixed arm wrench is this weight at its static pose).
+MassPoint arm_com_base(const ArmParams& arm, double payload_kg, const Vec3& q_arm);
 // Robot only (trunk and legs), for models that take the arm and load as an external force.
 MassPoint robot_com(const RobotParams& robot, const BasePose& base, const LegJoints& q_legs);
 
