@@ -7,7 +7,7 @@ campaign:
   set:
     scenario.name: damping
     scenario.controller: ../configs/controller.yaml
-    scenario.gait: ../configs/gait_back_diagonal_crawl_df07.yaml
+    scenario.gait: ../configs/gait_back_diagonal_crawl_df08.yaml
     scenario.forward_speed: 0.1
     scenario.duration: 20.0           # s of walking after the start; 18 sessions take ~15 min on 2 cores
     checks: {window_start_s: 3.0}   # after the stand-up and the start of walking

@@ -8,7 +8,7 @@ campaign:
     scenario.name: table1_demo
     scenario.payload: 2.0
     scenario.regime: cd
-    scenario.gait: ../configs/gait_back_diagonal_crawl_df07.yaml
+    scenario.gait: ../configs/gait_back_diagonal_crawl_df08.yaml
     scenario.forward_speed: 0.1
     scenario.duration: 12.0           # reduced: 10 s of walking (5 of the 8 impulses)
     checks: {window_start_s: 2.0}

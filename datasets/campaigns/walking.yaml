@@ -1,4 +1,4 @@
-# Issue 5's acceptance walk as one command: both crawls (0.5 Hz, duty factor 0.7, the paper's)
+# Issue 5's acceptance walk as one command: both crawls (0.5 Hz, duty factor 0.8, the lab's)
 # with 2 and 5 kg on the CD arm, 0.1 m/s, 60 s on flat ground, each through `zimp session`.
 # Each run's session.json has mean_forward_speed_mps; its verdict.json the fall and the margins.
 #   zimp campaign datasets/campaigns/walking.yaml [--jobs N]     (4 sessions, ~10 min on 2 cores)
@@ -14,7 +14,7 @@ campaign:
   axes:
     - name: gait
       key: scenario.gait
-      values: [../configs/gait_back_diagonal_crawl_df07.yaml, ../configs/gait_circular_crawl_df07.yaml]
+      values: [../configs/gait_back_diagonal_crawl_df08.yaml, ../configs/gait_circular_crawl_df08.yaml]
       labels: [back_diagonal, circular]
     - {name: payload, key: scenario.payload, values: [2.0, 5.0]}
     - {name: seed, key: scenario.noise.seed, values: [1]}

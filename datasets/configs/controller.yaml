@@ -2,7 +2,7 @@
 # gaits, stand and safe mode. Every field: controller/README.md. Paths are relative to this file.
 controller:
   robot_config: aliengo.yaml
-  gait_config: gait_back_diagonal_crawl_df07.yaml
+  gait_config: gait_back_diagonal_crawl_df08.yaml
 
   stand:                         # PD toward robot.standing.joints
     kp: [250, 250, 250]

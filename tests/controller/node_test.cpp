@@ -34,6 +34,7 @@ TEST(ControllerNode, BadInputIsOneLineAndExitTwo) {
   std::string text = zimp::test::slurp(kConfig);
   text.replace(text.find("horizon: 20"), 11, "horizon: -3");
   zimp::test::write_file(dir + "/controller.yaml", text);
+  zimp::test::write_file(dir + "/arm.yaml", zimp::test::slurp(ZIMP_SOURCE_DIR "/datasets/configs/arm.yaml"));  // static_arm.arm_config
   const auto bad = zimp::test::run_command(kController + " --config " + dir + "/controller.yaml --robot " +
                                            ZIMP_SOURCE_DIR "/datasets/configs/aliengo.yaml --gait " + ZIMP_SOURCE_DIR
                                            "/datasets/configs/gait_circular_crawl_df07.yaml");
@@ -92,6 +93,7 @@ TEST(ControllerNode, SurvivesDamagedPacketsOnEveryChannel) {
   std::vector<std::uint8_t> bytes(static_cast<std::size_t>(s.getEncodedSize()));
   s.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
   for (std::size_t i = bytes.size() - 4; i < bytes.size(); ++i) bytes[i] = 0x5a;  // n_inputs = 1.5 G
+  // SIM_TRUTH too: the controller does not subscribe it (truth is for the checks), so nothing is refused there.
   for (const char* channel : {zimp::channel::kAliengoState, zimp::channel::kArmState, zimp::channel::kWrench,
                               zimp::channel::kSimTruth, zimp::channel::kTeleop, zimp::channel::kTerrain}) {
     node.lcm.publish(channel, bytes.data(), static_cast<unsigned>(bytes.size()));
@@ -107,7 +109,8 @@ TEST(ControllerNode, SurvivesDamagedPacketsOnEveryChannel) {
   EXPECT_EQ(col.commands[0].utime, 1'000'000);
   const auto refused = std::count_if(col.events.begin(), col.events.end(),
                                      [](const zimp::event_t& e) { return e.kind == "message_refused"; });
-  EXPECT_EQ(refused, 6);  // one per damaged packet, each channel named in its text
+  EXPECT_EQ(refused, 5);  // one per damaged packet on a subscribed channel, each channel named in its text
+  for (const zimp::event_t& e : col.events) EXPECT_EQ(e.text.find(zimp::channel::kSimTruth), std::string::npos) << e.text;
 }
 
 TEST(ControllerNode, AnswersEachStateWithOneCommandNamingIt) {

@@ -1,4 +1,4 @@
-# Walk the back-diagonal crawl (0.5 Hz, duty factor 0.7) at 0.1 m/s with the CD arm and 2 kg on
+# Walk the back-diagonal crawl (0.5 Hz, duty factor 0.8, the lab's) at 0.1 m/s with the CD arm and 2 kg on
 # flat ground for 20 s: Table I's flat case, and the base scenario the campaigns vary (a campaign's
 # set: and axis keys must name keys that are here, so every key a campaign varies is written out).
 scenario:
@@ -8,7 +8,7 @@ scenario:
   payload: 2.0
   regime: cd
   controller: ../controller.yaml
-  gait: ../gait_back_diagonal_crawl_df07.yaml
+  gait: ../gait_back_diagonal_crawl_df08.yaml
   forward_speed: 0.1
   walk_start: 1.0
   terrain: {type: flat}
