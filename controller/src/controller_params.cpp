@@ -34,7 +34,49 @@ MpcSolverKind parse_solver(const ConfigReader& r, const std::string& key) {
   r.fail(key, "unknown solver '" + s + "' (expected structured or ipopt)");
 }
 
+// A vector, or the word `model` for the value the robot model gives.
+Vec3 vec3_or_model(const ConfigReader& r, const std::string& key, const Vec3& model) {
+  if (r.has(key)) {
+    try {
+      if (r.text(key) == "model") return model;
+    } catch (const ConfigError&) {  // not text: a vector
+      return r.vec3(key);
+    }
+  }
+  return r.vec3(key);  // missing, or other text: the reader's error
+}
+
 }  // namespace
+
+RigidBodyModel rigid_body_from_model(const RobotParams& robot) {
+  struct Part {
+    double mass;
+    Vec3 com;
+    Mat3 inertia;  // about its own CoM, base axes
+  };
+  std::vector<Part> parts{{robot.trunk.mass, robot.trunk.com, Mat3(robot.trunk.inertia.asDiagonal())}};
+  for (int i = 0; i < kNumLegs; ++i) {
+    const Leg leg = static_cast<Leg>(i);
+    for (LegLink link : {LegLink::Hip, LegLink::Thigh, LegLink::Calf}) {
+      const RigidLink l = mirrored_leg_link(robot, leg, link);
+      const Frame f = leg_link_frame(robot, leg, link, robot.standing_joints);
+      parts.push_back({l.mass, f.origin + f.rotation * l.com, f.rotation * l.inertia.asDiagonal() * f.rotation.transpose()});
+    }
+  }
+  RigidBodyModel m;
+  for (const Part& p : parts) {
+    m.mass += p.mass;
+    m.com += p.mass * p.com;
+  }
+  m.com /= m.mass;
+  Mat3 inertia = Mat3::Zero();
+  for (const Part& p : parts) {
+    const Vec3 r = p.com - m.com;
+    inertia += p.inertia + p.mass * (r.squaredNorm() * Mat3::Identity() - r * r.transpose());
+  }
+  m.inertia = inertia.diagonal();
+  return m;
+}
 
 const char* to_string(MpcSolverKind k) {
   switch (k) {
@@ -111,13 +153,16 @@ ControllerParams parse_controller_config(const std::string& yaml_text, const std
   p.mpc.horizon = positive_int(mpc, "horizon");
   p.mpc.update_every = positive_int(mpc, "update_every");
   p.mpc.mass = mpc.positive("mass");
-  p.mpc.inertia = mpc.positive_vec3("inertia");
-  p.mpc.com_offset = mpc.vec3("com_offset");
+  const RigidBodyModel body = rigid_body_from_model(robot);
+  p.mpc.inertia = vec3_or_model(mpc, "inertia", body.inertia);
+  if (!(p.mpc.inertia.array() > 0).all()) mpc.fail("inertia", "must be positive (or model)");
+  p.mpc.com_offset = vec3_or_model(mpc, "com_offset", body.com);
   p.mpc.mu = mpc.positive("mu");
   p.mpc.fz_min = mpc.non_negative("fz_min");
   p.mpc.fz_max = mpc.positive("fz_max");
   if (!(p.mpc.fz_max > p.mpc.fz_min)) mpc.fail("fz_max", "must be above fz_min");
   p.mpc.zmp_margin = mpc.non_negative("zmp_margin");
+  p.mpc.zmp_backoff = mpc.non_negative("zmp_backoff");
   p.mpc.base_height = mpc.positive("base_height");
   const ConfigReader w = mpc.child("weights");
   p.mpc.w_rpy = w.non_negative_vec3("rpy");

@@ -88,7 +88,7 @@ LinearRows srbd_zmp_rows(const MpcParams& mpc, const Contacts& contact, const Fe
     for (int i = 0; i < kNumLegs; ++i) {
       if (!contact[static_cast<std::size_t>(i)]) continue;
       const Vec2 p = feet[static_cast<std::size_t>(i)].head<2>();
-      rows.cu(r, 3 * i + 2) = (dir.dot(p - a) - mpc.zmp_margin) / normal_force;
+      rows.cu(r, 3 * i + 2) = (dir.dot(p - a) - mpc.zmp_margin - mpc.zmp_backoff) / normal_force;
     }
   }
   return rows;

@@ -44,12 +44,13 @@ controller:
     horizon: 20                  # nodes: 1.0 s, sees the next two lift-offs
     update_every: 10             # ALIENGO_STATE ticks between solves (20 ms at 500 Hz)
     mass: 24.64                  # kg, robot without arm; arm and payload enter as the disturbance wrench
-    inertia: [0.2, 0.9, 0.9]     # kg m^2, trunk with legs lumped, base axes
-    com_offset: [0.008, 0.004, 0.0]
+    inertia: model               # kg m^2 about the CoM, base axes: trunk and legs in the standing pose (0.241, 0.895, 0.912)
+    com_offset: model            # base frame: their CoM (-0.0026, 0.0021, -0.0142); or a vector
     mu: 0.6                      # friction cone; the MPC's pyramid is inscribed (mu / sqrt 2 per axis)
     fz_min: 5.0                  # N per stance foot
     fz_max: 250.0
-    zmp_margin: 0.04             # m (paper)
+    zmp_margin: 0.04             # m (paper): what the checks test and the sway aims past
+    zmp_backoff: 0.01            # m the ZMP rows keep beyond zmp_margin (the plan's own back-off from the checked margin)
     base_height: 0.35
     max_position_lead: 0.25      # m the position reference may run ahead of the CoM (sway included)
     sway_gain: 1.0               # 0..1: how far the reference moves the static ZMP into the coming support
@@ -60,7 +61,7 @@ controller:
     sway_extra_inset: 0.01       # m: aim the static ZMP this much deeper inside the support than zmp_margin
     weights:
       rpy: [300, 300, 50]
-      position: [200, 200, 1000]
+      position: [70, 70, 1000]   # horizontal position loosely held: less horizontal GRF (Table I)
       angular_velocity: [2, 2, 2]
       linear_velocity: [2, 2, 20]
       force: 1.0e-5

@@ -17,7 +17,7 @@ const std::string kMinimal = R"(controller:
   swing: {kp: [1, 1, 1], kd: [1, 1, 1], foothold_velocity_gain: 0.05, foothold_lateral_offset: 0, touchdown_depth: 0, foothold_zmp_shift: 0.5, max_reach: 0.15}
   stance: {kp: [0, 0, 0], kd: [1, 1, 1]}
   mpc: {solver: structured, dt: 0.05, horizon: 20, update_every: 25, mass: 24.64, inertia: [0.2, 0.9, 0.9], com_offset: [0, 0, 0],
-        mu: 0.5, fz_min: 5, fz_max: 250, zmp_margin: 0.04, base_height: 0.35, max_position_lead: 0.1, sway_gain: 1, sway_lead_s: 0.3, max_sway_onto_segment: 0.25, sway_time_constant_s: 0.15, sway_centering: 0.5, sway_extra_inset: 0.01,
+        mu: 0.5, fz_min: 5, fz_max: 250, zmp_margin: 0.04, zmp_backoff: 0.01, base_height: 0.35, max_position_lead: 0.1, sway_gain: 1, sway_lead_s: 0.3, max_sway_onto_segment: 0.25, sway_time_constant_s: 0.15, sway_centering: 0.5, sway_extra_inset: 0.01,
         weights: {rpy: [1, 1, 1], position: [1, 1, 1], angular_velocity: [1, 1, 1], linear_velocity: [1, 1, 1],
                   force: 1.0e-5, slack_linear: 1, slack_quadratic: 1}}
   wrench_source: static_arm
@@ -59,6 +59,31 @@ TEST(ControllerConfig, BadFieldIsNamed) {
   EXPECT_NE(message("mu: 0.5,", "").find("controller.mpc.mu: missing"), std::string::npos);
   EXPECT_EQ(message("solver: structured", "solver: qpoases"),
             "c.yaml: controller.mpc.solver: unknown solver 'qpoases' (expected structured or ipopt)");
+}
+
+// The trunk and legs in the standing pose as one body: the values an independent sum of the
+// 13 links of aliengo.yaml gives (parallel axes about the common CoM; computed by hand in Python).
+TEST(ControllerConfig, InertiaAndComFromTheModel) {
+  const RigidBodyModel m = rigid_body_from_model(test::stock_robot());
+  EXPECT_NEAR(m.mass, 24.638, 1e-9);
+  EXPECT_NEAR(m.com.x(), -0.0026, 1e-4);
+  EXPECT_NEAR(m.com.y(), 0.0021, 1e-4);
+  EXPECT_NEAR(m.com.z(), -0.0142, 1e-4);
+  EXPECT_NEAR(m.inertia.x(), 0.2412, 1e-4);
+  EXPECT_NEAR(m.inertia.y(), 0.8946, 1e-4);
+  EXPECT_NEAR(m.inertia.z(), 0.9115, 1e-4);
+  // The stock config asks for the model's values.
+  const ControllerParams p = test::stock_controller();
+  EXPECT_EQ(p.mpc.inertia, m.inertia);
+  EXPECT_EQ(p.mpc.com_offset, m.com);
+  // A vector still gives itself; other text is an error naming the key.
+  const RobotParams robot = test::stock_robot();
+  const GaitParams gait;
+  const ArmParams arm = test::stock_arm();
+  std::string text = kMinimal;
+  EXPECT_EQ(parse_controller_config(text, "c.yaml", robot, gait, arm).mpc.inertia, Vec3(0.2, 0.9, 0.9));
+  text.replace(text.find("inertia: [0.2, 0.9, 0.9]"), 24, "inertia: modle");
+  EXPECT_THROW(parse_controller_config(text, "c.yaml", robot, gait, arm), ConfigError);
 }
 
 TEST(ControllerConfig, MissingReferencedFileIsAnInputError) {

@@ -80,6 +80,30 @@ TEST(SrbdRows, ZmpRowsOfATriangleAreTheMarginMinusTheRequiredMargin) {
   EXPECT_NEAR(zmp.x(), 0.2 * 0.24 - 0.8 * 0.24, 1e-12);
 }
 
+// The rows' own back-off: the plan keeps the ZMP zmp_margin + zmp_backoff inside, so the rows
+// of the same forces are the back-off lower, and a ZMP exactly at the checked margin is infeasible.
+TEST(SrbdRows, BackoffMovesEveryZmpRowInward) {
+  MpcParams m = params();
+  const Contacts contact{true, false, true, true};
+  const double fz_total = m.mass * kGravity;
+  const Eigen::VectorXd spread = vertical({0.2 * fz_total, 0, 0.5 * fz_total, 0.3 * fz_total});
+  const Eigen::VectorXd without = srbd_zmp_rows(m, contact, rectangle(), fz_total).cu * spread;
+  m.zmp_backoff = 0.015;
+  const LinearRows rows = srbd_zmp_rows(m, contact, rectangle(), fz_total);
+  const Eigen::VectorXd with = rows.cu * spread;
+  ASSERT_EQ(with.size(), 3);
+  for (int r = 0; r < 3; ++r) EXPECT_NEAR(with[r], without[r] - 0.015, 1e-12);
+  const Vec2 zmp = center_of_pressure(spread, contact, rectangle());
+  EXPECT_NEAR(with.minCoeff(), zmp_margin(zmp, contact, rectangle()) - 0.04 - 0.015, 1e-12);
+  // All the weight on RR (margin 0 at that corner): every row through it is short by both.
+  std::vector<double> corner;
+  const Eigen::VectorXd on_rr = rows.cu * vertical({0, 0, fz_total, 0});
+  for (int r = 0; r < 3; ++r) corner.push_back(on_rr[r]);
+  std::sort(corner.begin(), corner.end());
+  EXPECT_NEAR(corner[0], -0.055, 1e-12);
+  EXPECT_NEAR(corner[1], -0.055, 1e-12);
+}
+
 TEST(SrbdRows, TwoFootSupportKeepsTheZmpAwayFromTheSegmentEnds) {
   const MpcParams m = params();
   const Contacts contact{true, false, false, true};  // duty 0.7 overlap: FR and RL carry

@@ -81,12 +81,15 @@ struct MpcParams {
   int horizon{};  // nodes
   int update_every{};  // ALIENGO_STATE ticks between solves (lockstep)
   double mass{};  // kg, the robot without the arm (arm and payload: disturbance wrench)
-  Vec3 inertia = Vec3::Zero();  // body-frame inertia of trunk + legs lumped, kg m^2
-  Vec3 com_offset = Vec3::Zero();  // CoM in the base frame, m
+  Vec3 inertia = Vec3::Zero();  // body-frame inertia of trunk + legs lumped, kg m^2 (`model`: rigid_body_from_model)
+  Vec3 com_offset = Vec3::Zero();  // CoM in the base frame, m (`model`: rigid_body_from_model)
   double mu{};  // friction cone coefficient (the MPC uses the inscribed pyramid)
   double fz_min{};  // N, per stance foot
   double fz_max{};
-  double zmp_margin{};  // m (paper)
+  double zmp_margin{};  // m (paper): the margin the sway aims past and the checks test
+  // m the ZMP rows keep beyond zmp_margin: the plan's own back-off, so that execution errors of
+  // a few mm do not land half the ticks under the checked margin (the rows' margin is the sum).
+  double zmp_backoff{};
   double base_height{};  // m above the ground, reference
   // Diagonal weights on (rpy, position, angular velocity, linear velocity) errors and on forces.
   Vec3 w_rpy = Vec3::Zero(), w_pos = Vec3::Zero(), w_omega = Vec3::Zero(), w_vel = Vec3::Zero();
@@ -126,6 +129,16 @@ struct ControllerConfigFiles {
   std::string gait_config;
   std::string arm_config;  // static_arm.arm_config
 };
+
+// Trunk and legs as one rigid body in the standing pose (robot.standing.joints): mass, CoM in the
+// base frame, and the diagonal of the inertia about that CoM in base axes (its off-diagonal terms,
+// under 2 % of the diagonal for the Aliengo, are left out as the SRBD's diagonal inertia does).
+struct RigidBodyModel {
+  double mass{};
+  Vec3 com = Vec3::Zero();
+  Vec3 inertia = Vec3::Zero();
+};
+RigidBodyModel rigid_body_from_model(const RobotParams& robot);
 
 // The arm's mass with the payload and its centre at the nominal carrying pose (base frame).
 // Throws std::invalid_argument when the nominal pose is out of the arm's reach.

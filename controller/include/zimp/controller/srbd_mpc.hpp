@@ -10,7 +10,8 @@
 // disturbance wrench (f_d, tau_d about the CoM), held over the whole horizon.
 //
 // ZMP rows: on flat ground the ZMP is the centre of pressure of the ground forces,
-// p_zmp = sum fz_i p_i / sum fz_i. Keeping it margin m inside edge e (point a, inward normal n):
+// p_zmp = sum fz_i p_i / sum fz_i. Keeping it m = zmp_margin + zmp_backoff (the plan's own
+// back-off beyond the checked margin) inside edge e (point a, inward normal n):
 //   sum_i fz_i (n . (p_i - a) - m) >= 0, linear in the forces. Divided by the expected total normal
 // force Fz = m g - f_d,z so that the slack s (one per node) is in metres:
 //   sum_i fz_i (n . (p_i - a) - m) / Fz + s >= 0.
