@@ -240,15 +240,20 @@ void SessionChecker::evaluate(const aliengo_state_t& s) {
   // Stability over the window.
   ++m_.state_ticks;
   if (stance.size() == 2) ++two_foot_ticks_;
+  if (stance.size() >= 3) ++m_.three_four_feet_ticks;
   if (std::isfinite(margin)) {
     ++m_.zmp_ticks;
     margin_sum_ += margin;
     m_.min_margin_m = std::min(m_.min_margin_m, margin);
-    if (margin < th.violation_margin_m) ++m_.violation_ticks;
+    if (margin < th.violation_margin_m) {
+      ++m_.violation_ticks;
+      if (stance.size() >= 3) ++m_.three_four_feet_violation_ticks;
+    }
   } else {
     ++m_.no_support_ticks;
     ++m_.violation_ticks;
   }
+  track_pulses(t, truth ? truth->force.norm() : 0.0, base.roll, base.pitch);
   const double pitch = base.pitch * kRadToDeg, roll = base.roll * kRadToDeg;
   pitch_sq_ += pitch * pitch;
   roll_sq_ += roll * roll;
@@ -274,6 +279,23 @@ void SessionChecker::evaluate(const aliengo_state_t& s) {
       last_polygon_t_ = t;
     }
     last_contact_ = contact;
+  }
+}
+
+void SessionChecker::track_pulses(double t, double ee_force, double roll, double pitch) {
+  const bool pushing = ee_force > kPulseForce_n;
+  if (pushing && std::isnan(pulse_start_t_)) pulse_start_t_ = t;
+  if (!pushing && !std::isnan(pulse_start_t_)) {
+    if (t - pulse_start_t_ <= kMaxPulse_s + 1e-9) {  // a pulse, not a sinusoid's half wave or a pull
+      m_.pulse_end_s.push_back(t);
+      m_.pulse_recovery_s.push_back(std::numeric_limits<double>::quiet_NaN());
+      unrecovered_pulses_.push_back(m_.pulse_recovery_s.size() - 1);
+    }
+    pulse_start_t_ = std::numeric_limits<double>::quiet_NaN();
+  }
+  if (std::abs(roll) < kRecoveredTilt_rad && std::abs(pitch) < kRecoveredTilt_rad) {
+    for (std::size_t i : unrecovered_pulses_) m_.pulse_recovery_s[i] = t - m_.pulse_end_s[i];
+    unrecovered_pulses_.clear();
   }
 }
 
@@ -316,6 +338,16 @@ Verdict SessionChecker::finish() {
   m.rms_pitch_deg = attitude_ticks_ ? std::sqrt(pitch_sq_ / static_cast<double>(attitude_ticks_)) : none;
   m.rms_roll_deg = attitude_ticks_ ? std::sqrt(roll_sq_ / static_cast<double>(attitude_ticks_)) : none;
   if (!m.state_ticks) m.two_foot_support_percent = none;
+  if (m.three_four_feet_ticks) {
+    m.violation_percent_three_four_feet = 100.0 * static_cast<double>(m.three_four_feet_violation_ticks) /
+                                          static_cast<double>(m.three_four_feet_ticks);
+  }
+  for (double r : m.pulse_recovery_s) {
+    // One pulse not back by the end (NaN) makes the largest recovery unknown too.
+    m.max_pulse_recovery_s = std::isnan(r) || (m.max_pulse_recovery_s && std::isnan(*m.max_pulse_recovery_s))
+                                 ? std::numeric_limits<double>::quiet_NaN()
+                                 : std::max(m.max_pulse_recovery_s.value_or(0.0), r);
+  }
   if (grf_ticks_) m.grf_effort_n = grf_sum_ / static_cast<double>(grf_ticks_);
   if (m.plans) {
     m.deadline_miss_percent = 100.0 * static_cast<double>(m.deadline_misses) / static_cast<double>(m.plans);

@@ -10,6 +10,11 @@ namespace {
 // JSON has no NaN or infinity: such values are null ("not measured").
 nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 nlohmann::json number(const std::optional<double>& v) { return v ? number(*v) : nlohmann::json(nullptr); }
+nlohmann::json numbers(const std::vector<double>& v) {
+  nlohmann::json a = nlohmann::json::array();
+  for (double x : v) a.push_back(number(x));
+  return a;
+}
 
 }  // namespace
 
@@ -22,6 +27,11 @@ nlohmann::json to_json(const Verdict& v) {
       {"violation_ticks", m.violation_ticks},
       {"no_support_ticks", m.no_support_ticks},
       {"violation_percent", number(m.violation_percent)},
+      {"three_four_feet_ticks", m.three_four_feet_ticks},
+      {"violation_percent_three_four_feet", number(m.violation_percent_three_four_feet)},
+      {"pulse_end_s", numbers(m.pulse_end_s)},
+      {"pulse_recovery_s", numbers(m.pulse_recovery_s)},
+      {"max_pulse_recovery_s", number(m.max_pulse_recovery_s)},
       {"min_margin_m", number(m.min_margin_m)},
       {"mean_margin_m", number(m.mean_margin_m)},
       {"two_foot_support_s", number(m.two_foot_support_s)},
@@ -79,6 +89,14 @@ std::string to_text(const Verdict& v) {
   out << "ZMP from " << m.zmp_source << ", f_ext from " << m.force_source << "; " << m.state_ticks << " state ticks over "
       << m.duration_s << " s, mean margin " << m.mean_margin_m << " m, two-foot support " << m.two_foot_support_percent
       << " % of ticks\n";
+  out << "violations " << m.violation_percent << " % of all ticks, "
+      << (m.violation_percent_three_four_feet ? std::to_string(*m.violation_percent_three_four_feet) + " %" : std::string("-"))
+      << " of the " << m.three_four_feet_ticks << " three- and four-foot ticks\n";
+  if (!m.pulse_end_s.empty()) {
+    out << m.pulse_end_s.size() << " disturbance pulses, recovery (roll and pitch under 0.05 rad) after each:";
+    for (double r : m.pulse_recovery_s) out << " " << (std::isnan(r) ? std::string("never") : std::to_string(r) + " s");
+    out << "\n";
+  }
   out << (v.pass ? "PASS" : "FAIL") << "\n";
   return out.str();
 }

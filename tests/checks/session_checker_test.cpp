@@ -93,6 +93,60 @@ TEST(SessionChecker, ExternalForceMovesTheZmp) {
   EXPECT_NEAR(v.metrics.min_margin_m, 0.10 - h * 30.0 / (30.0 * kGravity), 1e-9);
 }
 
+// Violations over all ticks and over three- and four-foot support only: the same walk toward the
+// front edge, with one foot (RR, away from that edge) up on ticks 0-19 and two feet (RR, RL) on ticks
+// 80-99, so that the two-foot ticks (all violations: the ZMP off a segment) count in the first share only.
+TEST(SessionChecker, ViolationShareOverThreeAndFourFeet) {
+  CheckParams p = params();
+  SessionChecker c(p);
+  const double front = test::standing_front_x(p.robot);
+  for (int k = 0; k < 100; ++k) {
+    aliengo_state_t s = standing_state(p.robot, k);
+    if (k < 20) s.foot_contact[2] = 0;
+    if (k >= 80) s.foot_contact[2] = s.foot_contact[3] = 0;
+    c.consume(s);
+    c.consume(still_truth(s.utime, k, front - 0.10 + 0.001 * k));
+  }
+  const Verdict v = c.finish();
+  EXPECT_EQ(v.metrics.three_four_feet_ticks, 80);
+  ASSERT_TRUE(v.metrics.violation_percent_three_four_feet);
+  // Ticks 61-79 are under 0.04 m with three or four feet (the triangle FR, FL, RL keeps the front
+  // edge); ticks 80-99 stand on the front pair with the ZMP behind it: violations in the first share.
+  EXPECT_NEAR(*v.metrics.violation_percent_three_four_feet, 100.0 * 19 / 80, 1e-9);
+  EXPECT_NEAR(v.metrics.violation_percent, 39.0, 1e-9);
+}
+
+// Two 0.2 s pulses of 30 N at the end-effector and a 0.5 s push that is no pulse: the base is rolled
+// 0.1 rad during the first and 50 ticks after it, during the second only.
+TEST(SessionChecker, RecoveryTimeAfterEachPulse) {
+  CheckParams p = params();
+  SessionChecker c(p);
+  const double front = test::standing_front_x(p.robot);
+  const auto in = [](int k, int from, int ticks) { return k >= from && k < from + ticks; };
+  for (int k = 0; k < 1200; ++k) {
+    aliengo_state_t s = standing_state(p.robot, k);
+    const bool rolled = in(k, 50, 150) || in(k, 400, 100);  // 0.1 rad, ticks 50-199 and 400-499
+    if (rolled) {
+      s.base_orientation[0] = std::cos(0.05);
+      s.base_orientation[1] = std::sin(0.05);
+    }
+    sim_truth_t t = still_truth(s.utime, k, front - 0.15);
+    if (in(k, 50, 100) || in(k, 400, 100) || in(k, 700, 250)) t.ee_force[0] = 30.0;
+    c.consume(t);
+    c.consume(s);
+  }
+  const Verdict v = c.finish();
+  // Pulses end at ticks 150 and 500; the push of 250 ticks (0.5 s) is not one.
+  ASSERT_EQ(v.metrics.pulse_end_s.size(), 2u);
+  EXPECT_NEAR(v.metrics.pulse_end_s[0], 150 * 0.002, 1e-9);
+  EXPECT_NEAR(v.metrics.pulse_end_s[1], 500 * 0.002, 1e-9);
+  ASSERT_EQ(v.metrics.pulse_recovery_s.size(), 2u);
+  EXPECT_NEAR(v.metrics.pulse_recovery_s[0], 50 * 0.002, 1e-9);  // level again at tick 200
+  EXPECT_NEAR(v.metrics.pulse_recovery_s[1], 0.0, 1e-9);         // level at tick 500 already
+  ASSERT_TRUE(v.metrics.max_pulse_recovery_s);
+  EXPECT_NEAR(*v.metrics.max_pulse_recovery_s, 0.1, 1e-9);
+}
+
 TEST(SessionChecker, KnownFallByTilt) {
   CheckParams p = params();
   SessionChecker c(p);

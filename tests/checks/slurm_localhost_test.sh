@@ -15,7 +15,7 @@ mkdir -p "$work"
 # 20 ms would hold the plan in one backend's run and not the other's), beside a copy of the
 # campaign that uses it.
 configs=$(realpath "$here/../../datasets/configs")
-sed -e "s|robot_config: |robot_config: $configs/|" -e "s|gait_config: |gait_config: $configs/|" \
+sed -e "s|robot_config: |robot_config: $configs/|" -e "s|gait_config: |gait_config: $configs/|" -e "s|arm_config: |arm_config: $configs/|" \
     -e "s|solve_deadline_s: [0-9.]*|solve_deadline_s: 0|" "$configs/controller.yaml" >"$work/controller.yaml"
 sed -e "s|base_scenario: ../../datasets|base_scenario: $configs/..|" -e "s|: ../../datasets/configs/|: $configs/|" \
     "$here/slurm_campaign.yaml" >"$work/campaign.yaml"

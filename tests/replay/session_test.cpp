@@ -108,7 +108,7 @@ TEST(Session, TwoLockstepRunsAtOnceGiveIdenticalLogs) {
 // (a replay reads the recorded solve times instead: replay/).
 std::string controller_without_deadline(const std::string& dir) {
   std::string text = slurp(kConfigs + "/controller.yaml");
-  for (const std::string file : {"robot_config: ", "gait_config: "}) {
+  for (const std::string file : {"robot_config: ", "gait_config: ", "arm_config: "}) {
     const std::size_t at = text.find(file) + file.size();
     text.insert(at, kConfigs + "/");
   }

@@ -12,6 +12,7 @@
 // The support polygon comes from ALIENGO_STATE's contact flags and the feet's forward kinematics.
 
 #include <deque>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -96,6 +97,7 @@ class SessionChecker {
   void evaluate(const aliengo_state_t& s);
   void check_integrity(const aliengo_state_t& s);
   void resolve_plan_comparisons(bool final);
+  void track_pulses(double t, double ee_force, double roll, double pitch);
 
   CheckParams p_;
   SessionSeries series_;
@@ -127,6 +129,9 @@ class SessionChecker {
   double grf_sum_ = 0.0;
   long grf_ticks_ = 0;
   long two_foot_ticks_ = 0;
+  // Disturbance pulses: the one under way (start time, or NaN) and those ended, not yet recovered.
+  double pulse_start_t_ = std::numeric_limits<double>::quiet_NaN();
+  std::deque<std::size_t> unrecovered_pulses_;  // indices into m_.pulse_recovery_s
   double observer_sq_ = 0.0;
   long observer_ticks_ = 0;
   double disagreement_sum_ = 0.0;

@@ -27,6 +27,17 @@ struct Metrics {
   long violation_ticks = 0;     // margin below violation_margin_m (or no foot in contact)
   long no_support_ticks = 0;    // no foot in contact: counted as violations
   double violation_percent = 0.0;
+  // The same share over the ticks with three or four feet down only (the paper's controller
+  // constrains the ZMP there; two-foot segments cannot satisfy a margin); absent without such ticks.
+  long three_four_feet_ticks = 0;
+  long three_four_feet_violation_ticks = 0;
+  std::optional<double> violation_percent_three_four_feet;
+  // Disturbance pulses (SIM_TRUTH's end-effector force above kPulseForce_n for at most
+  // kMaxPulse_s) and, for each, the time from its end until roll and pitch are both back under
+  // kRecoveredTilt_rad (0 when they never left; NaN: not back by the end or a fall).
+  std::vector<double> pulse_end_s;
+  std::vector<double> pulse_recovery_s;
+  std::optional<double> max_pulse_recovery_s;
   double min_margin_m = 0.0;
   double mean_margin_m = 0.0;
   double two_foot_support_s = 0.0;
@@ -57,6 +68,10 @@ struct Metrics {
   std::string zmp_source;    // "sim_truth" or "kinematics+imu"
   std::string force_source;  // "sim_truth", "observer" or "none"
 };
+
+inline constexpr double kPulseForce_n = 1.0;
+inline constexpr double kMaxPulse_s = 0.3;
+inline constexpr double kRecoveredTilt_rad = 0.05;
 
 struct Verdict {
   bool pass = true;
