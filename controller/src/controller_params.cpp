@@ -135,6 +135,8 @@ ControllerParams parse_controller_config(const std::string& yaml_text, const std
   p.walk.velocity = walk.vec3("velocity");
   p.walk.max_acceleration = walk.positive("max_acceleration");
   p.walk.start_delay_s = walk.non_negative("start_delay_s");
+  p.walk.velocity_trim_gain = walk.non_negative("velocity_trim_gain");
+  p.walk.velocity_trim_limit = walk.non_negative("velocity_trim_limit");
 
   const ConfigReader swing = r.child("swing");
   p.swing.gains = parse_gains(swing);
@@ -173,6 +175,7 @@ ControllerParams parse_controller_config(const std::string& yaml_text, const std
   p.mpc.slack_linear = w.non_negative("slack_linear");
   p.mpc.slack_quadratic = w.positive("slack_quadratic");
   p.mpc.max_position_lead = mpc.positive("max_position_lead");
+  p.mpc.max_yaw_lead = mpc.positive("max_yaw_lead");
   p.mpc.sway_gain = mpc.non_negative("sway_gain");
   if (p.mpc.sway_gain > 1.0) mpc.fail("sway_gain", "must be within [0, 1]");
   p.mpc.sway_lead_s = mpc.non_negative("sway_lead_s");

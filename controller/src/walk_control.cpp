@@ -41,17 +41,31 @@ void publish_gait(const ControllerParams& p, ControllerState& state, const BodyS
   out.gait = g;
 }
 
-// Commanded velocity ramped toward the target (smooth start and stop); the position reference
+// Commanded velocity ramped toward the target (smooth start and stop), plus the heading-frame
+// trim that removes the steady-state error of the measured velocity; the position reference
 // integrates it but never runs far from the CoM (no wind-up).
-void advance_reference(const ControllerParams& p, WalkState& w, const SrbdState& x_now, double dt_tick) {
-  const Vec3 dv = w.velocity_target - w.velocity_command;
+void advance_reference(const ControllerParams& p, WalkState& w, const SrbdState& x_now, double t, double dt_tick) {
+  const Vec3 dv = w.velocity_target - w.velocity_ramped;
   const double max_step = p.walk.max_acceleration * dt_tick;
-  w.velocity_command += dv.norm() > max_step ? Vec3(dv * (max_step / dv.norm())) : dv;
+  w.velocity_ramped += dv.norm() > max_step ? Vec3(dv * (max_step / dv.norm())) : dv;
+  // Only while stepping: in the four-foot start the body cannot follow, and the integral would wind up.
+  if (t >= w.clock.start_time) {
+    w.velocity_trim = velocity_trim(p.walk, w.velocity_target, w.velocity_ramped, w.velocity_trim, x_now, dt_tick);
+  }
+  if (w.velocity_target.isZero()) w.velocity_trim.setZero();
+  w.velocity_command = w.velocity_ramped;
+  w.velocity_command.head<2>() += w.velocity_trim;
   w.reference_position.head<2>() += world_velocity(w.velocity_command, w.reference_position.z()) * dt_tick;
   w.reference_position.z() += w.velocity_command.z() * dt_tick;
   const Vec2 lead = w.reference_position.head<2>() - x_now.position.head<2>();
   if (lead.norm() > p.mpc.max_position_lead) {
     w.reference_position.head<2>() = x_now.position.head<2>() + lead * (p.mpc.max_position_lead / lead.norm());
+  }
+  // The same for yaw: a turn the body lags must not wind the reference (and the footholds, which
+  // take its yaw) up beyond the measured yaw.
+  const double yaw_lead = std::remainder(w.reference_position.z() - x_now.rpy.z(), 2 * M_PI);
+  if (std::abs(yaw_lead) > p.mpc.max_yaw_lead) {
+    w.reference_position.z() -= yaw_lead - std::copysign(p.mpc.max_yaw_lead, yaw_lead);
   }
 }
 
@@ -224,13 +238,22 @@ void start_walking(const ControllerParams& p, ControllerState& state, const Body
                                   {state_ref(s)}, velocity.x()));
 }
 
+Vec2 velocity_trim(const WalkParams& p, const Vec3& target, const Vec3& ramped, const Vec2& trim, const SrbdState& x_now,
+                   double dt) {
+  if (target.isZero()) return Vec2::Zero();
+  // The measured velocity in the heading frame (the measured yaw's).
+  const Vec2 measured = Eigen::Rotation2Dd(-x_now.rpy.z()) * x_now.velocity.head<2>();
+  const Vec2 next = trim + p.velocity_trim_gain * (ramped.head<2>() - measured) * dt;
+  return next.cwiseMax(-p.velocity_trim_limit).cwiseMin(p.velocity_trim_limit);
+}
+
 void stop_walking(const ControllerParams& p, ControllerState& state, double t, ControllerOutputs& out,
                   const aliengo_state_t& s) {
   if (state.mode != Mode::Walk && state.mode != Mode::Hold) return;
   WalkState& w = state.walk;
   w.velocity_target = Vec3::Zero();
   // Ramp the velocity down first; swings already started finish, no new ones start after that.
-  w.clock.stop_time = t + w.velocity_command.head<2>().norm() / p.walk.max_acceleration;
+  w.clock.stop_time = t + w.velocity_ramped.head<2>().norm() / p.walk.max_acceleration;
   out.events.push_back(make_event(state.event_seq++, s.utime, "walk_stop", "stopping at t = " + std::to_string(w.clock.stop_time),
                                   {state_ref(s)}));
 }
@@ -242,7 +265,7 @@ void walk_tick(const ControllerParams& p, ControllerState& state, const BodyStat
   const double dt_tick = std::max(0.0, t - w.last_time);
   w.last_time = t;
   const SrbdState x_now = srbd_state_from(p, body);
-  advance_reference(p, w, x_now, dt_tick);
+  advance_reference(p, w, x_now, t, dt_tick);
 
   input_ref_t wrench_used;
   const Disturbance d = disturbance_from(p, body, in, wrench_used);

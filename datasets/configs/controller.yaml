@@ -24,6 +24,9 @@ controller:
     velocity: [0.1, 0.0, 0.0]    # for autostart: forward, lateral m/s, yaw rad/s (base frame)
     max_acceleration: 0.1        # m/s^2, velocity ramp on start and stop
     start_delay_s: 1.0           # four feet down after the start before the first lift-off
+    velocity_trim_gain: 0.3      # 1/s: heading-frame trim, integral of commanded minus measured velocity (1.0 raised
+                                 # Table I's sinusoid GRF effort to 24.8 N and impulse violations to 5.5 %)
+    velocity_trim_limit: 0.15    # m/s per axis (lab's); reset whenever the command is zero
 
   swing:
     kp: [60, 60, 60]
@@ -53,6 +56,7 @@ controller:
     zmp_backoff: 0.01            # m the ZMP rows keep beyond zmp_margin (the plan's own back-off from the checked margin)
     base_height: 0.35
     max_position_lead: 0.25      # m the position reference may run ahead of the CoM (sway included)
+    max_yaw_lead: 0.1            # rad the yaw reference may run ahead of the measured yaw (turns)
     sway_gain: 1.0               # 0..1: how far the reference moves the static ZMP into the coming support
     sway_lead_s: 0.2             # s: that support is the feet that stay down this long
     max_sway_onto_segment: 0.34  # m: a two-leg segment nearer the static ZMP is aimed at; a farther one: the middle of the supports around it

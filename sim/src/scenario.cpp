@@ -144,6 +144,16 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source,
   }
   sc.forward_speed = s.number_or("forward_speed", 0.0);
   sc.walk_start = s.has("walk_start") ? s.non_negative("walk_start") : 1.0;
+  if (s.has("commands")) {
+    if (sc.forward_speed != 0.0) s.fail("commands", "give either commands or forward_speed, not both");
+    for (const ConfigReader& c : s.child("commands").items()) {
+      VelocityCommand vc{c.non_negative("start"), c.vec3("velocity")};
+      if (!sc.commands.empty() && vc.start < sc.commands.back().start) c.fail("start", "commands must be in time order");
+      sc.commands.push_back(vc);
+    }
+  } else if (sc.forward_speed != 0.0) {
+    sc.commands.push_back({sc.walk_start, Vec3(sc.forward_speed, 0, 0)});
+  }
   sc.terrain = parse_terrain(s, base_dir, sc.other_files);
   if (s.has("disturbances")) {
     for (const ConfigReader& d : s.child("disturbances").items()) sc.disturbances.push_back(parse_disturbance(d));
@@ -172,6 +182,22 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source,
   }
   doc.reject_unknown_keys();
   return sc;
+}
+
+std::vector<teleop_t> scheduled_teleop(const std::vector<VelocityCommand>& commands, std::size_t& next, double now,
+                                       std::int64_t utime, std::int64_t& seq) {
+  std::vector<teleop_t> out;
+  while (next < commands.size() && commands[next].start <= now + 1e-9) {
+    const VelocityCommand& c = commands[next++];
+    teleop_t t{};
+    t.utime = utime;
+    t.seq = seq++;
+    t.command = c.velocity.isZero() ? teleop_t::COMMAND_STOP : teleop_t::COMMAND_START;
+    for (int i = 0; i < 3; ++i) t.base_velocity[i] = c.velocity[i];
+    t.ee_reference_active = false;
+    out.push_back(t);
+  }
+  return out;
 }
 
 Scenario load_scenario(const std::string& path) {

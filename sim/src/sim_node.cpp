@@ -92,15 +92,8 @@ SimOutputs sim_node_observe(const SimNode& node, SimNodeState& s) {
     s.fell = true;
     out.events.push_back(make_event(node, s, "fall", "base low or tilted (the robot config's fall limits)", base_position(p, ps).z()));
   }
-  if (!s.teleop_sent && node.scenario.forward_speed != 0.0 && now >= node.scenario.walk_start - 1e-9) {
-    teleop_t t{};
-    t.utime = utime;
-    t.seq = s.seq_teleop++;
-    t.command = teleop_t::COMMAND_START;
-    t.base_velocity[0] = node.scenario.forward_speed;
-    t.ee_reference_active = false;
-    out.teleop.push_back(t);
-    s.teleop_sent = true;
+  for (teleop_t& t : scheduled_teleop(node.scenario.commands, s.next_command, now, utime, s.seq_teleop)) {
+    out.teleop.push_back(std::move(t));
   }
 
   const Vec3 arm_q = arm_positions(p, ps), arm_dq = arm_velocities(p, ps);

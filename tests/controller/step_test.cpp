@@ -8,6 +8,7 @@
 #include "zimp/channels.hpp"
 #include "zimp/controller/ipopt_solver.hpp"
 #include "zimp/controller/step.hpp"
+#include "zimp/controller/walk_control.hpp"
 
 namespace zimp::controller {
 namespace {
@@ -297,6 +298,27 @@ TEST_F(StepTest, StaleAuxiliaryInputIsNotUsed) {
   in.wrench = &w;
   const ControllerOutputs out = tick(next(), in);
   EXPECT_FALSE(names_input(out.command, channel::kWrench, 5));
+}
+
+// The heading-frame velocity trim: integral of commanded minus measured, clipped, reset at zero.
+TEST(VelocityTrim, IntegratesTheErrorInTheHeadingFrameClipsAndResetsAtZero) {
+  WalkParams w;
+  w.velocity_trim_gain = 1.0;
+  w.velocity_trim_limit = 0.15;
+  SrbdState x;
+  x.rpy.z() = M_PI / 2;                  // heading along world y
+  x.velocity = Vec3(0.0, 0.08, 0.0);     // 0.08 m/s forward in the heading frame
+  const Vec3 target(0.1, 0.0, 0.0);
+  Vec2 trim = velocity_trim(w, target, target, Vec2::Zero(), x, 0.5);
+  EXPECT_NEAR(trim.x(), 0.5 * 0.02, 1e-12);  // 0.02 m/s short for 0.5 s
+  EXPECT_NEAR(trim.y(), 0.0, 1e-12);
+  for (int k = 0; k < 100; ++k) trim = velocity_trim(w, target, target, trim, x, 0.5);
+  EXPECT_NEAR(trim.x(), 0.15, 1e-12);  // clipped
+  x.velocity = Vec3(-0.3, 0.1, 0.0);  // world: 0.1 forward and 0.3 to the left in the heading frame
+  const Vec2 side = velocity_trim(w, target, target, Vec2::Zero(), x, 0.1);
+  EXPECT_NEAR(side.x(), 0.1 * (0.1 - 0.1), 1e-12);
+  EXPECT_NEAR(side.y(), 0.1 * -0.3, 1e-12);  // drifting left: the trim asks to the right
+  EXPECT_EQ(velocity_trim(w, Vec3::Zero(), target, trim, x, 0.5), Vec2::Zero());  // zero command: reset
 }
 
 }  // namespace

@@ -47,6 +47,54 @@ TEST(Scenario, StockScenariosLoad) {
   EXPECT_EQ(impulse.plant_config().arm_setup.payload_kg, 2.0);
 }
 
+// The velocity schedule: each command at its start, START with its velocity, STOP for zero; the
+// old forward_speed / walk_start is one command.
+TEST(Scenario, CommandScheduleAsksEachVelocityAtItsStart) {
+  const Scenario s = parse_scenario(scenario_text("  commands:\n    - {start: 2, velocity: [0.1, 0, 0]}\n"
+                                                  "    - {start: 14, velocity: [0, 0, 0.2]}\n"
+                                                  "    - {start: 22, velocity: [-0.1, 0, 0]}\n"
+                                                  "    - {start: 30, velocity: [0, 0, 0]}\n"),
+                                    "s.yaml", kConfigs);
+  ASSERT_EQ(s.commands.size(), 4u);
+  std::size_t next = 0;
+  std::int64_t seq = 0;
+  EXPECT_TRUE(scheduled_teleop(s.commands, next, 1.998, 1'998'000, seq).empty());
+  auto first = scheduled_teleop(s.commands, next, 2.0, 2'000'000, seq);
+  ASSERT_EQ(first.size(), 1u);
+  EXPECT_EQ(first[0].command, int8_t{teleop_t::COMMAND_START});
+  EXPECT_DOUBLE_EQ(first[0].base_velocity[0], 0.1);
+  EXPECT_EQ(first[0].utime, 2'000'000);
+  EXPECT_EQ(first[0].seq, 0);
+  EXPECT_TRUE(scheduled_teleop(s.commands, next, 2.002, 2'002'000, seq).empty());  // once
+  auto turn = scheduled_teleop(s.commands, next, 14.0, 14'000'000, seq);
+  ASSERT_EQ(turn.size(), 1u);
+  EXPECT_EQ(turn[0].command, int8_t{teleop_t::COMMAND_START});
+  EXPECT_DOUBLE_EQ(turn[0].base_velocity[0], 0.0);
+  EXPECT_DOUBLE_EQ(turn[0].base_velocity[2], 0.2);
+  // A late caller gets everything due, in order.
+  auto rest = scheduled_teleop(s.commands, next, 31.0, 31'000'000, seq);
+  ASSERT_EQ(rest.size(), 2u);
+  EXPECT_DOUBLE_EQ(rest[0].base_velocity[0], -0.1);
+  EXPECT_EQ(rest[1].command, int8_t{teleop_t::COMMAND_STOP});
+  EXPECT_EQ(rest[1].seq, 3);
+  EXPECT_EQ(next, 4u);
+
+  const Scenario old = parse_scenario(scenario_text("  forward_speed: 0.1\n  walk_start: 1.5\n"), "s.yaml", kConfigs);
+  ASSERT_EQ(old.commands.size(), 1u);
+  EXPECT_DOUBLE_EQ(old.commands[0].start, 1.5);
+  EXPECT_EQ(old.commands[0].velocity, Vec3(0.1, 0, 0));
+  EXPECT_TRUE(parse_scenario(scenario_text(""), "s.yaml", kConfigs).commands.empty());  // stand
+
+  EXPECT_NE(error_of(scenario_text("  commands:\n    - {start: 5, velocity: [0.1, 0, 0]}\n    - {start: 2, velocity: [0, 0, 0]}\n"))
+                .find("scenario.commands[1].start: commands must be in time order"),
+            std::string::npos);
+  EXPECT_NE(error_of(scenario_text("  forward_speed: 0.1\n  commands:\n    - {start: 5, velocity: [0.1, 0, 0]}\n"))
+                .find("scenario.commands: give either commands or forward_speed"),
+            std::string::npos);
+  EXPECT_NE(error_of(scenario_text("  commands:\n    - {start: 5, speed: [0.1, 0, 0]}\n")).find("scenario.commands[0]"),
+            std::string::npos);
+}
+
 TEST(Scenario, BadInputNamesTheField) {
   EXPECT_NE(error_of(scenario_text("  disturbances:\n    - {type: shove, start: 1}\n")).find("s.yaml: scenario.disturbances[0].type: unknown disturbance type 'shove'"),
             std::string::npos)

@@ -54,6 +54,10 @@ struct WalkParams {
   Vec3 velocity = Vec3::Zero();  // forward, lateral (m/s), yaw rate (rad/s), base frame, for autostart
   double max_acceleration{};  // m/s^2 ramp of the commanded velocity (smooth start and stop)
   double start_delay_s{};  // four-leg stance after the start before the first lift-off
+  // Heading-frame velocity trim: the integral (gain 1/s) of commanded minus measured horizontal
+  // velocity, each axis clipped to +-limit, reset whenever the command is zero.
+  double velocity_trim_gain{};
+  double velocity_trim_limit{};
 };
 
 struct SwingParams {
@@ -97,6 +101,7 @@ struct MpcParams {
   double slack_linear{};  // cost per metre of ZMP slack per node
   double slack_quadratic{};
   double max_position_lead{};  // m: the position reference never runs further ahead than this
+  double max_yaw_lead{};  // rad: nor the yaw reference further from the measured yaw
   double sway_gain{};  // 0..1: how far the position reference moves the static ZMP into the support
   double sway_time_constant_s{};  // s: lag of the sway reference along the horizon
   double sway_lead_s{};

@@ -28,7 +28,9 @@ struct CurrentPlan {
 struct WalkState {
   GaitClock clock;
   Vec3 velocity_target = Vec3::Zero();   // forward, lateral, yaw rate (base frame)
-  Vec3 velocity_command = Vec3::Zero();  // the ramped value the MPC tracks
+  Vec3 velocity_ramped = Vec3::Zero();   // the target through the acceleration ramp
+  Vec2 velocity_trim = Vec2::Zero();     // heading frame: integral of ramped minus measured (xy)
+  Vec3 velocity_command = Vec3::Zero();  // what the MPC tracks: ramped plus the trim
   Vec3 reference_position = Vec3::Zero();  // world, integrates the command (CoM xy, yaw in z)
   std::array<SwingLeg, kNumLegs> legs{};
   Contacts contacts{true, true, true, true};  // of the previous tick

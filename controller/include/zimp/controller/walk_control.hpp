@@ -38,6 +38,11 @@ Disturbance static_arm_wrench(const ControllerParams& p, const BodyState& body);
 // from (channel empty when none: the static arm wrench needs no message).
 Disturbance disturbance_from(const ControllerParams& p, const BodyState& body, const WalkInputs& in, input_ref_t& used);
 
+// The velocity trim after one tick of dt: trim + gain (ramped - measured) dt, measured in the
+// heading frame, each axis clipped to +-limit; zero whenever the target is zero.
+Vec2 velocity_trim(const WalkParams& p, const Vec3& target, const Vec3& ramped, const Vec2& trim, const SrbdState& x_now,
+                   double dt);
+
 // The CoM-level state the MPC starts from.
 SrbdState srbd_state_from(const ControllerParams& p, const BodyState& body);
 

@@ -11,6 +11,7 @@
 #include "zimp/sim/disturbance.hpp"
 #include "zimp/sim/model.hpp"
 #include "zimp/sim/terrain.hpp"
+#include "zimp/teleop_t.hpp"
 
 namespace zimp::sim {
 
@@ -27,6 +28,13 @@ struct NoiseSpec {
   bool any() const { return joint_position > 0 || joint_velocity > 0 || gyro > 0 || accelerometer > 0; }
 };
 
+// One entry of the scenario's velocity schedule: from `start` s of sim time the controller is
+// asked for `velocity` (forward, lateral m/s, yaw rate rad/s, base frame); zero = stand still.
+struct VelocityCommand {
+  double start = 0.0;
+  Vec3 velocity = Vec3::Zero();
+};
+
 struct Scenario {
   std::string name;
   ConfigFile file;                 // the scenario itself
@@ -40,6 +48,9 @@ struct Scenario {
   std::string gait_config;           // resolved path, empty when none
   double forward_speed = 0.0;        // m/s asked of the controller (ZIMP_TELEOP START), 0 = stand
   double walk_start = 1.0;           // s of sim time when it is asked
+  // What the sim asks of the controller on ZIMP_TELEOP, in time order: `commands:` in the file,
+  // else forward_speed at walk_start (one entry; none when it is 0).
+  std::vector<VelocityCommand> commands;
   TerrainSpec terrain;
   std::vector<Disturbance> disturbances;
   double duration = 10.0;  // s of sim time
@@ -54,6 +65,11 @@ struct Scenario {
 // Reads FILE and the config files it names (relative paths are relative to FILE's folder).
 // Throws InputError (the file cannot be read) or ConfigError naming the file and field.
 Scenario load_scenario(const std::string& path);
+
+// The ZIMP_TELEOP messages the schedule asks for up to `now` s, from entry `next` on (advanced
+// past them): START with the velocity for a non-zero one, STOP for zero.
+std::vector<teleop_t> scheduled_teleop(const std::vector<VelocityCommand>& commands, std::size_t& next, double now,
+                                       std::int64_t utime, std::int64_t& seq);
 // The same from text (for tests); `source` names it in errors, `base_dir` resolves paths.
 Scenario parse_scenario(const std::string& yaml_text, const std::string& source, const std::string& base_dir);
 

@@ -38,7 +38,7 @@ struct SimNodeState {
   std::int64_t tick = 0;
   std::int64_t seq_state = 0, seq_arm = 0, seq_truth = 0, seq_event = 0, seq_teleop = 0, seq_terrain = 0;
   std::size_t next_edge = 0;
-  bool teleop_sent = false;
+  std::size_t next_command = 0;  // the scenario's next velocity command
   bool terrain_sent = false;
   bool fell = false;
   std::int64_t commands_accepted = 0;
@@ -51,7 +51,7 @@ SimNodeState make_node_state(const SimNode& node);
 struct SimOutputs {
   std::vector<terrain_t> terrain;  // once, at the first observation
   std::vector<event_t> events;     // disturbance edges crossed, fall, rejected commands
-  std::vector<teleop_t> teleop;    // the scenario's walk request, once
+  std::vector<teleop_t> teleop;    // the scenario's velocity commands, each at its start
   arm_state_t arm;
   sim_truth_t truth;
   aliengo_state_t state;  // publish last: in lockstep it is what the controller answers
