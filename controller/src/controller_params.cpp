@@ -1,8 +1,11 @@
 #include "zimp/controller/controller_params.hpp"
 
 #include <cmath>
+#include <stdexcept>
 
+#include "zimp/core/arm_model.hpp"
 #include "zimp/core/config.hpp"
+#include "zimp/core/whole_body.hpp"
 
 namespace zimp::controller {
 namespace {
@@ -17,10 +20,10 @@ int positive_int(const ConfigReader& r, const std::string& key) {
 
 WrenchSource parse_wrench_source(const ConfigReader& r, const std::string& key) {
   const std::string s = r.text(key);
-  for (WrenchSource w : {WrenchSource::None, WrenchSource::SimTruth, WrenchSource::Observer}) {
+  for (WrenchSource w : {WrenchSource::None, WrenchSource::StaticArm, WrenchSource::Observer}) {
     if (s == to_string(w)) return w;
   }
-  r.fail(key, "unknown source '" + s + "' (expected none, sim_truth or observer)");
+  r.fail(key, "unknown source '" + s + "' (expected none, static_arm or observer)");
 }
 
 MpcSolverKind parse_solver(const ConfigReader& r, const std::string& key) {
@@ -31,7 +34,49 @@ MpcSolverKind parse_solver(const ConfigReader& r, const std::string& key) {
   r.fail(key, "unknown solver '" + s + "' (expected structured or ipopt)");
 }
 
+// A vector, or the word `model` for the value the robot model gives.
+Vec3 vec3_or_model(const ConfigReader& r, const std::string& key, const Vec3& model) {
+  if (r.has(key)) {
+    try {
+      if (r.text(key) == "model") return model;
+    } catch (const ConfigError&) {  // not text: a vector
+      return r.vec3(key);
+    }
+  }
+  return r.vec3(key);  // missing, or other text: the reader's error
+}
+
 }  // namespace
+
+RigidBodyModel rigid_body_from_model(const RobotParams& robot) {
+  struct Part {
+    double mass;
+    Vec3 com;
+    Mat3 inertia;  // about its own CoM, base axes
+  };
+  std::vector<Part> parts{{robot.trunk.mass, robot.trunk.com, Mat3(robot.trunk.inertia.asDiagonal())}};
+  for (int i = 0; i < kNumLegs; ++i) {
+    const Leg leg = static_cast<Leg>(i);
+    for (LegLink link : {LegLink::Hip, LegLink::Thigh, LegLink::Calf}) {
+      const RigidLink l = mirrored_leg_link(robot, leg, link);
+      const Frame f = leg_link_frame(robot, leg, link, robot.standing_joints);
+      parts.push_back({l.mass, f.origin + f.rotation * l.com, f.rotation * l.inertia.asDiagonal() * f.rotation.transpose()});
+    }
+  }
+  RigidBodyModel m;
+  for (const Part& p : parts) {
+    m.mass += p.mass;
+    m.com += p.mass * p.com;
+  }
+  m.com /= m.mass;
+  Mat3 inertia = Mat3::Zero();
+  for (const Part& p : parts) {
+    const Vec3 r = p.com - m.com;
+    inertia += p.inertia + p.mass * (r.squaredNorm() * Mat3::Identity() - r * r.transpose());
+  }
+  m.inertia = inertia.diagonal();
+  return m;
+}
 
 const char* to_string(MpcSolverKind k) {
   switch (k) {
@@ -44,7 +89,7 @@ const char* to_string(MpcSolverKind k) {
 const char* to_string(WrenchSource s) {
   switch (s) {
     case WrenchSource::None: return "none";
-    case WrenchSource::SimTruth: return "sim_truth";
+    case WrenchSource::StaticArm: return "static_arm";
     case WrenchSource::Observer: return "observer";
   }
   return "?";
@@ -52,11 +97,18 @@ const char* to_string(WrenchSource s) {
 
 ControllerConfigFiles parse_controller_config_files(const std::string& yaml_text, const std::string& source) {
   const ConfigReader r = ConfigReader(yaml_text, source).child("controller");
-  return {r.text("robot_config"), r.text("gait_config")};
+  return {r.text("robot_config"), r.text("gait_config"), r.child("static_arm").text("arm_config")};
+}
+
+StaticArmLoad static_arm_load(const ArmParams& arm, double payload_kg) {
+  const std::optional<Vec3> q = arm_nominal_configuration(arm);
+  if (!q) throw std::invalid_argument("the arm's nominal_ee is out of its reach");
+  const MassPoint m = arm_com_base(arm, payload_kg, *q);
+  return {m.mass, m.com};
 }
 
 ControllerParams parse_controller_config(const std::string& yaml_text, const std::string& source, const RobotParams& robot,
-                                         const GaitParams& gait) {
+                                         const GaitParams& gait, const ArmParams& arm) {
   const ConfigReader doc(yaml_text, source);
   const ConfigReader r = doc.child("controller");
   r.allow("robot_config");  // the files, read by parse_controller_config_files
@@ -83,6 +135,8 @@ ControllerParams parse_controller_config(const std::string& yaml_text, const std
   p.walk.velocity = walk.vec3("velocity");
   p.walk.max_acceleration = walk.positive("max_acceleration");
   p.walk.start_delay_s = walk.non_negative("start_delay_s");
+  p.walk.velocity_trim_gain = walk.non_negative("velocity_trim_gain");
+  p.walk.velocity_trim_limit = walk.non_negative("velocity_trim_limit");
 
   const ConfigReader swing = r.child("swing");
   p.swing.gains = parse_gains(swing);
@@ -101,13 +155,16 @@ ControllerParams parse_controller_config(const std::string& yaml_text, const std
   p.mpc.horizon = positive_int(mpc, "horizon");
   p.mpc.update_every = positive_int(mpc, "update_every");
   p.mpc.mass = mpc.positive("mass");
-  p.mpc.inertia = mpc.positive_vec3("inertia");
-  p.mpc.com_offset = mpc.vec3("com_offset");
+  const RigidBodyModel body = rigid_body_from_model(robot);
+  p.mpc.inertia = vec3_or_model(mpc, "inertia", body.inertia);
+  if (!(p.mpc.inertia.array() > 0).all()) mpc.fail("inertia", "must be positive (or model)");
+  p.mpc.com_offset = vec3_or_model(mpc, "com_offset", body.com);
   p.mpc.mu = mpc.positive("mu");
   p.mpc.fz_min = mpc.non_negative("fz_min");
   p.mpc.fz_max = mpc.positive("fz_max");
   if (!(p.mpc.fz_max > p.mpc.fz_min)) mpc.fail("fz_max", "must be above fz_min");
   p.mpc.zmp_margin = mpc.non_negative("zmp_margin");
+  p.mpc.zmp_backoff = mpc.non_negative("zmp_backoff");
   p.mpc.base_height = mpc.positive("base_height");
   const ConfigReader w = mpc.child("weights");
   p.mpc.w_rpy = w.non_negative_vec3("rpy");
@@ -118,6 +175,7 @@ ControllerParams parse_controller_config(const std::string& yaml_text, const std
   p.mpc.slack_linear = w.non_negative("slack_linear");
   p.mpc.slack_quadratic = w.positive("slack_quadratic");
   p.mpc.max_position_lead = mpc.positive("max_position_lead");
+  p.mpc.max_yaw_lead = mpc.positive("max_yaw_lead");
   p.mpc.sway_gain = mpc.non_negative("sway_gain");
   if (p.mpc.sway_gain > 1.0) mpc.fail("sway_gain", "must be within [0, 1]");
   p.mpc.sway_lead_s = mpc.non_negative("sway_lead_s");
@@ -128,8 +186,13 @@ ControllerParams parse_controller_config(const std::string& yaml_text, const std
   p.mpc.sway_extra_inset = mpc.non_negative("sway_extra_inset");
 
   p.wrench_source = parse_wrench_source(r, "wrench_source");
-  p.arm_and_payload_mass = r.non_negative("arm_and_payload_mass");
-  p.arm_mount = r.vec3("arm_mount");
+  const ConfigReader static_arm = r.child("static_arm");
+  static_arm.allow("arm_config");  // the file, read by parse_controller_config_files
+  try {
+    p.arm_load = static_arm_load(arm, static_arm.non_negative("payload"));
+  } catch (const std::invalid_argument& e) {
+    static_arm.fail("arm_config", e.what());
+  }
   doc.reject_unknown_keys();
   return p;
 }

@@ -2,7 +2,7 @@
 # gaits, stand and safe mode. Every field: controller/README.md. Paths are relative to this file.
 controller:
   robot_config: aliengo.yaml
-  gait_config: gait_back_diagonal_crawl_df07.yaml
+  gait_config: gait_back_diagonal_crawl_df08.yaml
 
   stand:                         # PD toward robot.standing.joints
     kp: [250, 250, 250]
@@ -12,7 +12,7 @@ controller:
 
   safety:                        # a fall: the robot config's fall limits (aliengo.yaml)
     stale_after_s: 0.02          # gap between ALIENGO_STATE utimes (10 ticks at 500 Hz)
-    aux_stale_after_s: 0.05      # older ARM_STATE / ZIMP_WRENCH / SIM_TRUTH are not used
+    aux_stale_after_s: 0.05      # older ARM_STATE / ZIMP_WRENCH are not used
     quaternion_tolerance: 1.0e-3
     damping_kd: [4, 4, 4]
     max_solver_failures: 5       # consecutive failed (or late) solves held on the last plan, then damping
@@ -24,6 +24,9 @@ controller:
     velocity: [0.1, 0.0, 0.0]    # for autostart: forward, lateral m/s, yaw rad/s (base frame)
     max_acceleration: 0.1        # m/s^2, velocity ramp on start and stop
     start_delay_s: 1.0           # four feet down after the start before the first lift-off
+    velocity_trim_gain: 0.3      # 1/s: heading-frame trim, integral of commanded minus measured velocity (1.0 raised
+                                 # Table I's sinusoid GRF effort to 24.8 N and impulse violations to 5.5 %)
+    velocity_trim_limit: 0.15    # m/s per axis (lab's); reset whenever the command is zero
 
   swing:
     kp: [60, 60, 60]
@@ -44,14 +47,16 @@ controller:
     horizon: 20                  # nodes: 1.0 s, sees the next two lift-offs
     update_every: 10             # ALIENGO_STATE ticks between solves (20 ms at 500 Hz)
     mass: 24.64                  # kg, robot without arm; arm and payload enter as the disturbance wrench
-    inertia: [0.2, 0.9, 0.9]     # kg m^2, trunk with legs lumped, base axes
-    com_offset: [0.008, 0.004, 0.0]
+    inertia: model               # kg m^2 about the CoM, base axes: trunk and legs in the standing pose (0.241, 0.895, 0.912)
+    com_offset: model            # base frame: their CoM (-0.0026, 0.0021, -0.0142); or a vector
     mu: 0.6                      # friction cone; the MPC's pyramid is inscribed (mu / sqrt 2 per axis)
     fz_min: 5.0                  # N per stance foot
     fz_max: 250.0
-    zmp_margin: 0.04             # m (paper)
+    zmp_margin: 0.04             # m (paper): what the checks test and the sway aims past
+    zmp_backoff: 0.01            # m the ZMP rows keep beyond zmp_margin (the plan's own back-off from the checked margin)
     base_height: 0.35
     max_position_lead: 0.25      # m the position reference may run ahead of the CoM (sway included)
+    max_yaw_lead: 0.1            # rad the yaw reference may run ahead of the measured yaw (turns)
     sway_gain: 1.0               # 0..1: how far the reference moves the static ZMP into the coming support
     sway_lead_s: 0.2             # s: that support is the feet that stay down this long
     max_sway_onto_segment: 0.34  # m: a two-leg segment nearer the static ZMP is aimed at; a farther one: the middle of the supports around it
@@ -60,13 +65,17 @@ controller:
     sway_extra_inset: 0.01       # m: aim the static ZMP this much deeper inside the support than zmp_margin
     weights:
       rpy: [300, 300, 50]
-      position: [200, 200, 1000]
+      position: [70, 70, 1000]   # horizontal position loosely held: less horizontal GRF (Table I)
       angular_velocity: [2, 2, 2]
       linear_velocity: [2, 2, 20]
       force: 1.0e-5
       slack_linear: 1.0e3        # per metre of ZMP slack per node
       slack_quadratic: 1.0e5
 
-  wrench_source: sim_truth       # none | sim_truth (SIM_TRUTH arm_base_force/torque) | observer (ZIMP_WRENCH)
-  arm_and_payload_mass: 3.5      # kg the arm adds: its weight for wrench_source observer and the stand feed-forward
-  arm_mount: [0.25, 0.0, 0.06]   # base frame, the point SIM_TRUTH.arm_base_torque is taken about (arm.yaml mount)
+  # The paper's nominal: the arm and payload are a fixed external wrench, their weight at their
+  # static pose. none | static_arm | observer (ZIMP_WRENCH's end-effector wrench on top of it).
+  # The controller never reads SIM_TRUTH (the plant's truth is for the checks).
+  wrench_source: static_arm
+  static_arm:
+    arm_config: arm.yaml         # the arm model; its nominal_ee pose is where the weight sits
+    payload: 2.0                 # kg at the end-effector, as the operator loaded it

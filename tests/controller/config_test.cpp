@@ -1,6 +1,7 @@
 // The controller config: the stock file loads; a bad field is named.
 #include <gtest/gtest.h>
 
+#include "../core/test_configs.hpp"
 #include "controller_fixtures.hpp"
 #include "zimp/common/error.hpp"
 #include "zimp/core/config.hpp"
@@ -12,16 +13,15 @@ const std::string kMinimal = R"(controller:
   stand: {kp: [1, 1, 1], kd: [1, 1, 1], ramp_s: 1}
   safety: {stale_after_s: 0.02, aux_stale_after_s: 0.05, quaternion_tolerance: 0.001,
            damping_kd: [4, 4, 4], max_solver_failures: 5}
-  walk: {autostart_after_s: -1, velocity: [0.1, 0, 0], max_acceleration: 0.1, start_delay_s: 0.5}
+  walk: {autostart_after_s: -1, velocity: [0.1, 0, 0], max_acceleration: 0.1, start_delay_s: 0.5, velocity_trim_gain: 1, velocity_trim_limit: 0.15}
   swing: {kp: [1, 1, 1], kd: [1, 1, 1], foothold_velocity_gain: 0.05, foothold_lateral_offset: 0, touchdown_depth: 0, foothold_zmp_shift: 0.5, max_reach: 0.15}
   stance: {kp: [0, 0, 0], kd: [1, 1, 1]}
   mpc: {solver: structured, dt: 0.05, horizon: 20, update_every: 25, mass: 24.64, inertia: [0.2, 0.9, 0.9], com_offset: [0, 0, 0],
-        mu: 0.5, fz_min: 5, fz_max: 250, zmp_margin: 0.04, base_height: 0.35, max_position_lead: 0.1, sway_gain: 1, sway_lead_s: 0.3, max_sway_onto_segment: 0.25, sway_time_constant_s: 0.15, sway_centering: 0.5, sway_extra_inset: 0.01,
+        mu: 0.5, fz_min: 5, fz_max: 250, zmp_margin: 0.04, zmp_backoff: 0.01, base_height: 0.35, max_position_lead: 0.1, max_yaw_lead: 0.1, sway_gain: 1, sway_lead_s: 0.3, max_sway_onto_segment: 0.25, sway_time_constant_s: 0.15, sway_centering: 0.5, sway_extra_inset: 0.01,
         weights: {rpy: [1, 1, 1], position: [1, 1, 1], angular_velocity: [1, 1, 1], linear_velocity: [1, 1, 1],
                   force: 1.0e-5, slack_linear: 1, slack_quadratic: 1}}
-  wrench_source: sim_truth
-  arm_and_payload_mass: 3.5
-  arm_mount: [0.25, 0, 0.06]
+  wrench_source: static_arm
+  static_arm: {arm_config: arm.yaml, payload: 2.0}
 )";
 
 TEST(ControllerConfig, StockFileLoads) {
@@ -30,7 +30,7 @@ TEST(ControllerConfig, StockFileLoads) {
   EXPECT_DOUBLE_EQ(p.gait.duty_factor, 0.8);
   EXPECT_DOUBLE_EQ(p.mpc.zmp_margin, 0.04);
   EXPECT_EQ(p.mpc.horizon, 20);
-  EXPECT_EQ(p.wrench_source, WrenchSource::SimTruth);
+  EXPECT_EQ(p.wrench_source, WrenchSource::StaticArm);
   EXPECT_EQ(p.mpc.solver, MpcSolverKind::Structured);
   EXPECT_NEAR(p.robot.fall.max_tilt_rad, 40 * M_PI / 180, 1e-12);  // the robot config's fall, the controller's too
 }
@@ -38,24 +38,52 @@ TEST(ControllerConfig, StockFileLoads) {
 TEST(ControllerConfig, BadFieldIsNamed) {
   const RobotParams robot;
   const GaitParams gait;
-  EXPECT_NO_THROW(parse_controller_config(kMinimal, "c.yaml", robot, gait));
+  const ArmParams arm = test::stock_arm();
+  EXPECT_NO_THROW(parse_controller_config(kMinimal, "c.yaml", robot, gait, arm));
   auto message = [&](const std::string& from, const std::string& to) {
     std::string text = kMinimal;
     text.replace(text.find(from), from.size(), to);
     try {
-      parse_controller_config(text, "c.yaml", robot, gait);
+      parse_controller_config(text, "c.yaml", robot, gait, arm);
     } catch (const ConfigError& e) {
       return std::string(e.what());
     }
     return std::string("no error");
   };
   EXPECT_EQ(message("horizon: 20", "horizon: 2.5"), "c.yaml: controller.mpc.horizon: must be a positive integer");
-  EXPECT_EQ(message("wrench_source: sim_truth", "wrench_source: magic"),
-            "c.yaml: controller.wrench_source: unknown source 'magic' (expected none, sim_truth or observer)");
+  EXPECT_EQ(message("wrench_source: static_arm", "wrench_source: sim_truth"),
+            "c.yaml: controller.wrench_source: unknown source 'sim_truth' (expected none, static_arm or observer)");
+  EXPECT_EQ(message("payload: 2.0", "payload: -1"), "c.yaml: controller.static_arm.payload: must be >= 0 (got -1)");
+  EXPECT_NE(message("payload: 2.0}", "payload: 2.0, mass: 3}").find("controller.static_arm.mass: unknown key"), std::string::npos);
   EXPECT_EQ(message("fz_max: 250", "fz_max: 1"), "c.yaml: controller.mpc.fz_max: must be above fz_min");
   EXPECT_NE(message("mu: 0.5,", "").find("controller.mpc.mu: missing"), std::string::npos);
   EXPECT_EQ(message("solver: structured", "solver: qpoases"),
             "c.yaml: controller.mpc.solver: unknown solver 'qpoases' (expected structured or ipopt)");
+}
+
+// The trunk and legs in the standing pose as one body: the values an independent sum of the
+// 13 links of aliengo.yaml gives (parallel axes about the common CoM; computed by hand in Python).
+TEST(ControllerConfig, InertiaAndComFromTheModel) {
+  const RigidBodyModel m = rigid_body_from_model(test::stock_robot());
+  EXPECT_NEAR(m.mass, 24.638, 1e-9);
+  EXPECT_NEAR(m.com.x(), -0.0026, 1e-4);
+  EXPECT_NEAR(m.com.y(), 0.0021, 1e-4);
+  EXPECT_NEAR(m.com.z(), -0.0142, 1e-4);
+  EXPECT_NEAR(m.inertia.x(), 0.2412, 1e-4);
+  EXPECT_NEAR(m.inertia.y(), 0.8946, 1e-4);
+  EXPECT_NEAR(m.inertia.z(), 0.9115, 1e-4);
+  // The stock config asks for the model's values.
+  const ControllerParams p = test::stock_controller();
+  EXPECT_EQ(p.mpc.inertia, m.inertia);
+  EXPECT_EQ(p.mpc.com_offset, m.com);
+  // A vector still gives itself; other text is an error naming the key.
+  const RobotParams robot = test::stock_robot();
+  const GaitParams gait;
+  const ArmParams arm = test::stock_arm();
+  std::string text = kMinimal;
+  EXPECT_EQ(parse_controller_config(text, "c.yaml", robot, gait, arm).mpc.inertia, Vec3(0.2, 0.9, 0.9));
+  text.replace(text.find("inertia: [0.2, 0.9, 0.9]"), 24, "inertia: modle");
+  EXPECT_THROW(parse_controller_config(text, "c.yaml", robot, gait, arm), ConfigError);
 }
 
 TEST(ControllerConfig, MissingReferencedFileIsAnInputError) {

@@ -26,7 +26,7 @@ struct StandParams {
 // config's (robot.fall, core/fall.hpp), the same for the plant and the checks.
 struct SafetyParams {
   double stale_after_s{};  // ALIENGO_STATE utime gap above this: stale
-  double aux_stale_after_s{};  // ARM_STATE / ZIMP_WRENCH / SIM_TRUTH older than this: not used
+  double aux_stale_after_s{};  // ARM_STATE / ZIMP_WRENCH older than this: not used
   double quaternion_tolerance{};  // | |q| - 1 | above this: bad orientation
   Vec3 damping_kd = Vec3::Zero();  // joint damping in damping mode
   int max_solver_failures{};  // consecutive failed (or late) MPC solves held before damping
@@ -36,14 +36,28 @@ struct SafetyParams {
   double solve_deadline_s{};
 };
 
-// Where the disturbance wrench of the nominal MPC comes from.
-enum class WrenchSource { None, SimTruth, Observer };
+// Where the disturbance wrench of the nominal MPC comes from: none; the arm and payload's weight
+// at their static pose (the paper's nominal: a fixed external wrench); or that plus the
+// end-effector wrench the observer estimates (ZIMP_WRENCH, the ARMPC's input). Never the plant's
+// truth: a robot has no SIM_TRUTH.
+enum class WrenchSource { None, StaticArm, Observer };
+
+// The arm and payload as the nominal MPC knows them: their mass and its centre in the base frame
+// at the arm's nominal carrying pose (arm config's nominal_ee), whatever the arm does.
+struct StaticArmLoad {
+  double mass{};  // kg, arm and payload
+  Vec3 com = Vec3::Zero();  // base frame
+};
 
 struct WalkParams {
   double autostart_after_s{};  // walk this long after the first state; < 0: wait for ZIMP_TELEOP
   Vec3 velocity = Vec3::Zero();  // forward, lateral (m/s), yaw rate (rad/s), base frame, for autostart
   double max_acceleration{};  // m/s^2 ramp of the commanded velocity (smooth start and stop)
   double start_delay_s{};  // four-leg stance after the start before the first lift-off
+  // Heading-frame velocity trim: the integral (gain 1/s) of commanded minus measured horizontal
+  // velocity, each axis clipped to +-limit, reset whenever the command is zero.
+  double velocity_trim_gain{};
+  double velocity_trim_limit{};
 };
 
 struct SwingParams {
@@ -71,12 +85,15 @@ struct MpcParams {
   int horizon{};  // nodes
   int update_every{};  // ALIENGO_STATE ticks between solves (lockstep)
   double mass{};  // kg, the robot without the arm (arm and payload: disturbance wrench)
-  Vec3 inertia = Vec3::Zero();  // body-frame inertia of trunk + legs lumped, kg m^2
-  Vec3 com_offset = Vec3::Zero();  // CoM in the base frame, m
+  Vec3 inertia = Vec3::Zero();  // body-frame inertia of trunk + legs lumped, kg m^2 (`model`: rigid_body_from_model)
+  Vec3 com_offset = Vec3::Zero();  // CoM in the base frame, m (`model`: rigid_body_from_model)
   double mu{};  // friction cone coefficient (the MPC uses the inscribed pyramid)
   double fz_min{};  // N, per stance foot
   double fz_max{};
-  double zmp_margin{};  // m (paper)
+  double zmp_margin{};  // m (paper): the margin the sway aims past and the checks test
+  // m the ZMP rows keep beyond zmp_margin: the plan's own back-off, so that execution errors of
+  // a few mm do not land half the ticks under the checked margin (the rows' margin is the sum).
+  double zmp_backoff{};
   double base_height{};  // m above the ground, reference
   // Diagonal weights on (rpy, position, angular velocity, linear velocity) errors and on forces.
   Vec3 w_rpy = Vec3::Zero(), w_pos = Vec3::Zero(), w_omega = Vec3::Zero(), w_vel = Vec3::Zero();
@@ -84,6 +101,7 @@ struct MpcParams {
   double slack_linear{};  // cost per metre of ZMP slack per node
   double slack_quadratic{};
   double max_position_lead{};  // m: the position reference never runs further ahead than this
+  double max_yaw_lead{};  // rad: nor the yaw reference further from the measured yaw
   double sway_gain{};  // 0..1: how far the position reference moves the static ZMP into the support
   double sway_time_constant_s{};  // s: lag of the sway reference along the horizon
   double sway_lead_s{};
@@ -102,20 +120,34 @@ struct ControllerParams {
   StanceParams stance;
   MpcParams mpc;
   WrenchSource wrench_source{};
-  double arm_and_payload_mass{};  // kg: the weight the arm adds (observer source; stand feed-forward)
-  Vec3 arm_mount = Vec3::Zero();  // base frame: where SIM_TRUTH's arm_base_torque is taken
+  StaticArmLoad arm_load;  // static_arm.arm_config at its nominal pose with static_arm.payload
 };
 
 // The controller section of a YAML file (key `controller`); robot and gait come from their own
 // files (core/config.hpp). Throws zimp::ConfigError naming the field.
 ControllerParams parse_controller_config(const std::string& yaml_text, const std::string& source,
-                                         const RobotParams& robot, const GaitParams& gait);
+                                         const RobotParams& robot, const GaitParams& gait, const ArmParams& arm);
 
 // File names a controller config refers to (relative to its folder), before they are loaded.
 struct ControllerConfigFiles {
   std::string robot_config;
   std::string gait_config;
+  std::string arm_config;  // static_arm.arm_config
 };
+
+// Trunk and legs as one rigid body in the standing pose (robot.standing.joints): mass, CoM in the
+// base frame, and the diagonal of the inertia about that CoM in base axes (its off-diagonal terms,
+// under 2 % of the diagonal for the Aliengo, are left out as the SRBD's diagonal inertia does).
+struct RigidBodyModel {
+  double mass{};
+  Vec3 com = Vec3::Zero();
+  Vec3 inertia = Vec3::Zero();
+};
+RigidBodyModel rigid_body_from_model(const RobotParams& robot);
+
+// The arm's mass with the payload and its centre at the nominal carrying pose (base frame).
+// Throws std::invalid_argument when the nominal pose is out of the arm's reach.
+StaticArmLoad static_arm_load(const ArmParams& arm, double payload_kg);
 ControllerConfigFiles parse_controller_config_files(const std::string& yaml_text, const std::string& source);
 
 const char* to_string(WrenchSource s);
