@@ -50,7 +50,7 @@ std::string describe_io() {
       {"tick", ch::kAliengoState},
       {"inputs",
        {channel_json<aliengo_state_t>(ch::kAliengoState), channel_json<arm_state_t>(ch::kArmState),
-        channel_json<wrench_t>(ch::kWrench), channel_json<sim_truth_t>(ch::kSimTruth),
+        channel_json<wrench_t>(ch::kWrench),
         channel_json<teleop_t>(ch::kTeleop), channel_json<terrain_t>(ch::kTerrain)}},
       {"outputs",
        {channel_json<event_t>(ch::kEvent), channel_json<gait_t>(ch::kGait), channel_json<plan_t>(ch::kPlan),
@@ -104,8 +104,6 @@ void replay_feed(ControllerParams params, const std::string& feed_path, const st
       feed_one(c, ev->data, ev->datalen, [&](const arm_state_t& m) { node.on_arm(m); }, std::type_identity<arm_state_t>{});
     } else if (c == ch::kWrench) {
       feed_one(c, ev->data, ev->datalen, [&](const wrench_t& m) { node.on_wrench(m); }, std::type_identity<wrench_t>{});
-    } else if (c == ch::kSimTruth) {
-      feed_one(c, ev->data, ev->datalen, [&](const sim_truth_t& m) { node.on_truth(m); }, std::type_identity<sim_truth_t>{});
     } else if (c == ch::kTeleop) {
       feed_one(c, ev->data, ev->datalen, [&](const teleop_t& m) { node.on_teleop(m); }, std::type_identity<teleop_t>{});
     } else if (c == ch::kTerrain) {
