@@ -63,6 +63,7 @@ std::string controller_config_with(const std::string& dir, const std::string& fr
   };
   replace("robot_config: aliengo.yaml", "robot_config: " + kSource + "/datasets/configs/aliengo.yaml");
   replace("gait_config: gait_", "gait_config: " + kSource + "/datasets/configs/gait_");
+  replace("arm_config: arm.yaml", "arm_config: " + kSource + "/datasets/configs/arm.yaml");
   if (!from.empty()) replace(from, to);
   const std::string path = dir + "/controller.yaml";
   write_file(path, text);

@@ -6,7 +6,7 @@ scenario:
   payload: 2.0
   regime: cd
   controller: ../../configs/controller.yaml
-  gait: ../../configs/gait_back_diagonal_crawl_df07.yaml
+  gait: ../../configs/gait_back_diagonal_crawl_df08.yaml
   forward_speed: 0.1
   walk_start: 0.5
   terrain: {type: rough, seed: 3, amplitude: 0.03, wavelength: 0.4}

@@ -1,4 +1,4 @@
-# Golden: walking as golden_walk under 5 N (10 N from 1.5 s falls within 2 s with the stock controller) at 1 Hz along x at the end-effector.
+# Golden: walking as golden_walk under the 20 N 1 Hz sinusoid of Table I along x at the end-effector.
 scenario:
   name: golden_sinusoid
   robot: ../../configs/aliengo.yaml
@@ -6,11 +6,11 @@ scenario:
   payload: 2.0
   regime: cd
   controller: ../../configs/controller.yaml
-  gait: ../../configs/gait_back_diagonal_crawl_df07.yaml
+  gait: ../../configs/gait_back_diagonal_crawl_df08.yaml
   forward_speed: 0.1
   walk_start: 0.5
   terrain: {type: flat}
   disturbances:
-    - {type: sinusoid, start: 1.5, amplitude: 5.0, frequency: 1.0, duration: 2.5}
+    - {type: sinusoid, start: 1.5, amplitude: 20.0, frequency: 1.0, duration: 2.5}
   duration: 4.0
   timing: lockstep

@@ -6,7 +6,7 @@ scenario:
   payload: 2.5
   regime: cd
   controller: ../../configs/controller.yaml
-  gait: ../../configs/gait_back_diagonal_crawl_df07.yaml  # the controller's (recorded, so that a replay finds it)
+  gait: ../../configs/gait_back_diagonal_crawl_df08.yaml  # the controller's (recorded, so that a replay finds it)
   terrain: {type: flat}
   duration: 3.0
   timing: lockstep
