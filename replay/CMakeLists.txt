@@ -18,3 +18,8 @@ zimp_defaults(zimp_replay)
 add_library(zimp_replay_verbs src/verb_session.cpp src/verb_replay.cpp)
 target_link_libraries(zimp_replay_verbs PUBLIC zimp_replay CLI11::CLI11)
 zimp_defaults(zimp_replay_verbs)
+
+# GCC 12 reports -Wmaybe-uninitialized inside <regex> (the std::function in the compiled
+# automaton's states) when the sanitizer build changes inlining: a false positive in the library
+# header, not in play.cpp, the one file here that compiles a regex.
+set_source_files_properties(src/play.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
