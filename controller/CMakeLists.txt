@@ -1,6 +1,7 @@
 # Gait, footholds and swing, the nominal SRBD MPC and its solvers, leg torque mapping, the safety
 # supervisor, and the zimp-controller node (README.md). Never includes MuJoCo.
 add_library(zimp_controller
+  src/armpc_model.cpp
   src/body_state.cpp
   src/controller_params.cpp
   src/gait.cpp

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "zimp/core/arm_model.hpp"
+#include "zimp/core/arm_modes.hpp"
 #include "zimp/core/config.hpp"
 #include "zimp/core/whole_body.hpp"
 
@@ -24,6 +25,15 @@ WrenchSource parse_wrench_source(const ConfigReader& r, const std::string& key) 
     if (s == to_string(w)) return w;
   }
   r.fail(key, "unknown source '" + s + "' (expected none, static_arm or observer)");
+}
+
+MpcModel parse_model(const ConfigReader& r, const std::string& key) {
+  if (!r.has(key)) return MpcModel::Srbd;
+  const std::string s = r.text(key);
+  for (MpcModel m : {MpcModel::Srbd, MpcModel::Armpc}) {
+    if (s == to_string(m)) return m;
+  }
+  r.fail(key, "unknown model '" + s + "' (expected srbd or armpc)");
 }
 
 MpcSolverKind parse_solver(const ConfigReader& r, const std::string& key) {
@@ -82,6 +92,14 @@ const char* to_string(MpcSolverKind k) {
   switch (k) {
     case MpcSolverKind::Structured: return "structured";
     case MpcSolverKind::Ipopt: return "ipopt";
+  }
+  return "?";
+}
+
+const char* to_string(MpcModel m) {
+  switch (m) {
+    case MpcModel::Srbd: return "srbd";
+    case MpcModel::Armpc: return "armpc";
   }
   return "?";
 }
@@ -150,6 +168,7 @@ ControllerParams parse_controller_config(const std::string& yaml_text, const std
   p.stance.gains = parse_gains(r.child("stance"));
 
   const ConfigReader mpc = r.child("mpc");
+  p.mpc.model = parse_model(mpc, "model");
   p.mpc.solver = parse_solver(mpc, "solver");
   p.mpc.dt = mpc.positive("dt");
   p.mpc.horizon = positive_int(mpc, "horizon");
@@ -188,10 +207,29 @@ ControllerParams parse_controller_config(const std::string& yaml_text, const std
   p.wrench_source = parse_wrench_source(r, "wrench_source");
   const ConfigReader static_arm = r.child("static_arm");
   static_arm.allow("arm_config");  // the file, read by parse_controller_config_files
+  const double payload = static_arm.non_negative("payload");
   try {
-    p.arm_load = static_arm_load(arm, static_arm.non_negative("payload"));
+    p.arm_load = static_arm_load(arm, payload);
   } catch (const std::invalid_argument& e) {
     static_arm.fail("arm_config", e.what());
+  }
+  if (p.mpc.model == MpcModel::Armpc) {
+    const ConfigReader a = r.child("armpc");
+    p.armpc.arm = arm;
+    p.armpc.payload_kg = payload;
+    const ArmRegime regime = parse_regime(a.text("regime"), source, a.path("regime"));
+    try {
+      const ArmSetup setup = make_arm_setup(arm, payload, regime);
+      p.armpc.springs = setup.springs;
+      p.armpc.rest_pose = setup.q_nominal;
+    } catch (const std::invalid_argument& e) {
+      a.fail("regime", e.what());
+    }
+    const ConfigReader aw = a.child("weights");
+    p.armpc.w_joint = aw.non_negative_vec3("joint_position");
+    p.armpc.w_joint_rate = aw.non_negative_vec3("joint_velocity");
+  } else if (r.has("armpc")) {
+    r.fail("armpc", "only with mpc.model armpc");
   }
   doc.reject_unknown_keys();
   return p;

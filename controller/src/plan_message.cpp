@@ -33,6 +33,7 @@ plan_t make_plan_message(const MpcParams& mpc, const std::string& solver, const 
       grf[static_cast<std::size_t>(i)] = u[i];
       base[static_cast<std::size_t>(i)] = x[i];
     }
+    for (int i = 0; i < 6 && 12 + i < x.size(); ++i) arm[static_cast<std::size_t>(i)] = x[12 + i];  // the ARMPC's
     const Vec2 p = center_of_pressure(u, stages[kk].contact, stages[kk].feet);
     const double margin = zmp_margin(p, stages[kk].contact, stages[kk].feet);
     // NaN never goes on the wire: an unloaded node reports ZMP and margin 0.

@@ -94,37 +94,40 @@ LinearRows srbd_zmp_rows(const MpcParams& mpc, const Contacts& contact, const Fe
   return rows;
 }
 
+ContinuousModel srbd_continuous_model(const MpcParams& mpc, const SrbdStage& st, const Disturbance& disturbance) {
+  const Mat3 rz = yaw_rotation(st.reference.rpy.z());
+  const Mat3 inertia_body = mpc.inertia.asDiagonal();
+  const Mat3 inertia_inv = (rz * inertia_body * rz.transpose()).inverse();
+  ContinuousModel m{Eigen::MatrixXd::Zero(kSrbdStates, kSrbdStates), Eigen::MatrixXd::Zero(kSrbdStates, kSrbdInputs),
+                    Eigen::VectorXd::Zero(kSrbdStates)};
+  m.a.block<3, 3>(0, 6) = Mat3::Identity();
+  m.a.block<3, 3>(3, 9) = rz.transpose();
+  for (int i = 0; i < kNumLegs; ++i) {
+    if (!st.contact[static_cast<std::size_t>(i)]) continue;
+    m.b.block<3, 3>(6, 3 * i) = Mat3::Identity() / mpc.mass;
+    m.b.block<3, 3>(9, 3 * i) = inertia_inv * skew(st.feet[static_cast<std::size_t>(i)] - st.com_linearisation);
+  }
+  m.c.segment<3>(6) = Vec3(0, 0, -kGravity) + disturbance.force / mpc.mass;
+  m.c.segment<3>(9) = inertia_inv * disturbance.torque;
+  return m;
+}
+
 MpcProblem build_srbd_problem(const MpcParams& mpc, const SrbdState& x0, const std::vector<SrbdStage>& stages,
                               const Disturbance& disturbance) {
   MpcProblem prob;
   prob.x0 = x0.vector();
   const double dt = mpc.dt;
-  const Mat3 inertia_body = mpc.inertia.asDiagonal();
   const double fz_nominal = expected_normal_force(mpc, disturbance);
   Eigen::VectorXd q_diag(kSrbdStates);
   q_diag << mpc.w_pos, mpc.w_rpy, mpc.w_vel, mpc.w_omega;
 
   for (const SrbdStage& st : stages) {
-    const Mat3 rz = yaw_rotation(st.reference.rpy.z());
-    const Mat3 inertia_inv = (rz * inertia_body * rz.transpose()).inverse();
-    Eigen::MatrixXd ac = Eigen::MatrixXd::Zero(kSrbdStates, kSrbdStates);
-    ac.block<3, 3>(0, 6) = Mat3::Identity();
-    ac.block<3, 3>(3, 9) = rz.transpose();
-    Eigen::MatrixXd bc = Eigen::MatrixXd::Zero(kSrbdStates, kSrbdInputs);
-    for (int i = 0; i < kNumLegs; ++i) {
-      if (!st.contact[static_cast<std::size_t>(i)]) continue;
-      bc.block<3, 3>(6, 3 * i) = Mat3::Identity() / mpc.mass;
-      bc.block<3, 3>(9, 3 * i) = inertia_inv * skew(st.feet[static_cast<std::size_t>(i)] - st.com_linearisation);
-    }
-    Eigen::VectorXd cc = Eigen::VectorXd::Zero(kSrbdStates);
-    cc.segment<3>(6) = Vec3(0, 0, -kGravity) + disturbance.force / mpc.mass;
-    cc.segment<3>(9) = inertia_inv * disturbance.torque;
-
+    const ContinuousModel m = srbd_continuous_model(mpc, st, disturbance);
     MpcStage s;
     // A_c^2 = 0, so the exact zero-order-hold discretisation is a second-order Taylor series.
-    s.a = Eigen::MatrixXd::Identity(kSrbdStates, kSrbdStates) + ac * dt;
-    s.b = bc * dt + ac * bc * (dt * dt / 2);
-    s.c = cc * dt + ac * cc * (dt * dt / 2);
+    s.a = Eigen::MatrixXd::Identity(kSrbdStates, kSrbdStates) + m.a * dt;
+    s.b = m.b * dt + m.a * m.b * (dt * dt / 2);
+    s.c = m.c * dt + m.a * m.c * (dt * dt / 2);
     s.q_diag = q_diag;
     s.x_ref = st.reference.vector();
     s.r_diag = Eigen::VectorXd::Constant(kSrbdInputs, mpc.w_force);

@@ -10,6 +10,7 @@
 #include "walk_horizon.hpp"
 #include "walk_legs.hpp"
 #include "zimp/channels.hpp"
+#include "zimp/controller/armpc_model.hpp"
 #include "zimp/controller/messages.hpp"
 #include "zimp/controller/plan_message.hpp"
 #include "zimp/core/config.hpp"
@@ -95,9 +96,27 @@ bool check_solve_deadline(const ControllerParams& p, ControllerState& state, con
 
 // One MPC solve over the horizon from the state now; a good plan replaces the current one, a
 // failed one holds it (and too many in a row go to damping).
+// The nominal's problem, or the ARMPC's from the arm's encoders (at rest when there are none
+// fresh) and the observer's end-effector force (when it is the wrench source).
+MpcProblem build_problem(const ControllerParams& p, const SrbdState& x0, const Horizon& h, const Disturbance& d,
+                         const WalkInputs& in) {
+  if (p.mpc.model == MpcModel::Srbd) return build_srbd_problem(p.mpc, x0, h.stages, d);
+  ArmJointState arm{p.armpc.rest_pose, Vec3::Zero()};
+  if (in.arm != nullptr) {
+    const ArmJointState measured{Vec3(in.arm->q[0], in.arm->q[1], in.arm->q[2]), Vec3(in.arm->dq[0], in.arm->dq[1], in.arm->dq[2])};
+    if (measured.q.allFinite() && measured.dq.allFinite()) arm = measured;
+  }
+  Vec3 ee_force = Vec3::Zero();
+  if (p.wrench_source == WrenchSource::Observer && in.wrench != nullptr) {
+    const Vec3 f(in.wrench->force[0], in.wrench->force[1], in.wrench->force[2]);
+    if (f.allFinite()) ee_force = f;
+  }
+  return build_armpc_problem(p.mpc, p.armpc, x0, arm, h.stages, ee_force);
+}
+
 void update_plan(const ControllerParams& p, ControllerState& state, const BodyState& body, const aliengo_state_t& s,
-                 const SrbdState& x_now, const Disturbance& d, const MpcSolver& solver, double t, ControllerOutputs& out,
-                 const std::vector<input_ref_t>& refs) {
+                 const SrbdState& x_now, const Disturbance& d, const WalkInputs& in, const MpcSolver& solver, double t,
+                 ControllerOutputs& out, const std::vector<input_ref_t>& refs) {
   WalkState& w = state.walk;
   w.force_solve = false;
   w.ticks_since_solve = 0;
@@ -105,12 +124,15 @@ void update_plan(const ControllerParams& p, ControllerState& state, const BodySt
   // Unwrap the measured yaw next to the reference yaw.
   x0.rpy.z() = w.reference_position.z() + std::remainder(x0.rpy.z() - w.reference_position.z(), 2 * M_PI);
   const Horizon h = plan_horizon(p, state, body, x0, d, t);
-  const MpcProblem prob = build_srbd_problem(p.mpc, x0, h.stages, d);
+  const MpcProblem prob = build_problem(p, x0, h, d, in);
   const SolveResult result = solver.solve(prob, w.plan.valid ? shift_solution(w.plan.trajectory, t - w.plan.time, p.mpc.dt) : WarmStart{});
   out.solved = true;
   const bool ok = result.status == SolveStatus::Ok && !result.solution.empty();
   plan_t msg = make_plan_message(p.mpc, solver.name(), x0, h.stages, result, s.utime, state.plan_seq++);
   set_inputs(msg, refs);
+  if (!msg.arm_state.empty() && prob.x0.size() == kArmpcStates) {  // node 0: the measured arm
+    for (int i = 0; i < 6; ++i) msg.arm_state[0][static_cast<std::size_t>(i)] = prob.x0[kSrbdStates + i];
+  }
   if (ok) {
     w.plan.valid = true;
     w.plan.time = t;
@@ -281,7 +303,7 @@ void walk_tick(const ControllerParams& p, ControllerState& state, const BodyStat
   if (!wrench_used.channel.empty()) refs.push_back(wrench_used);
   if (in.arm != nullptr) refs.push_back(ref(channel::kArmState, in.arm->seq, in.arm->utime));
   if (changed || w.force_solve || w.ticks_since_solve + 1 >= p.mpc.update_every || !w.plan.valid) {
-    update_plan(p, state, body, s, x_now, d, solver, t, out, refs);
+    update_plan(p, state, body, s, x_now, d, in, solver, t, out, refs);
   } else {
     ++w.ticks_since_solve;
   }

@@ -78,8 +78,15 @@ struct StanceParams {
 enum class MpcSolverKind { Structured, Ipopt };
 const char* to_string(MpcSolverKind k);
 
+// What the MPC predicts (mpc.model): the single rigid body with the arm as a fixed wrench (the
+// paper's nominal, srbd_mpc.hpp), or with the arm's joints and spring-dampers in its state (the
+// ARMPC, armpc_model.hpp).
+enum class MpcModel { Srbd, Armpc };
+const char* to_string(MpcModel m);
+
 // The single-rigid-body model and the nominal MPC (paper's PACC baseline).
 struct MpcParams {
+  MpcModel model{};  // srbd or armpc (mpc.model; srbd when absent)
   MpcSolverKind solver{};  // structured or ipopt (mpc.solver)
   double dt{};  // s between horizon nodes
   int horizon{};  // nodes
@@ -110,6 +117,17 @@ struct MpcParams {
   double sway_extra_inset{};  // m: the sway aims the static ZMP this much deeper inside the support than zmp_margin
 };
 
+// The arm as the ARMPC predicts it: static_arm's arm model and payload, the springs and dampers of
+// armpc.regime (preloaded so that the arm's nominal pose is the equilibrium with this payload),
+// and the weights on the joints' deviation from that rest pose and on their rates.
+struct ArmpcParams {
+  ArmParams arm;
+  double payload_kg{};
+  ArmJointSprings springs;
+  Vec3 rest_pose = Vec3::Zero();
+  Vec3 w_joint = Vec3::Zero(), w_joint_rate = Vec3::Zero();
+};
+
 struct ControllerParams {
   RobotParams robot;
   GaitParams gait;
@@ -121,6 +139,7 @@ struct ControllerParams {
   MpcParams mpc;
   WrenchSource wrench_source{};
   StaticArmLoad arm_load;  // static_arm.arm_config at its nominal pose with static_arm.payload
+  ArmpcParams armpc;       // mpc.model armpc only
 };
 
 // The controller section of a YAML file (key `controller`); robot and gait come from their own

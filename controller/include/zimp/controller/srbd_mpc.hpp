@@ -55,6 +55,13 @@ struct SrbdStage {
   Vec3 com_linearisation = Vec3::Zero();  // CoM position the moment arms are taken from
 };
 
+// One stage's continuous model x' = A_c x + B_c u + c_c (the ARMPC grows it by the arm).
+struct ContinuousModel {
+  Eigen::MatrixXd a, b;
+  Eigen::VectorXd c;
+};
+ContinuousModel srbd_continuous_model(const MpcParams& mpc, const SrbdStage& st, const Disturbance& disturbance);
+
 MpcProblem build_srbd_problem(const MpcParams& mpc, const SrbdState& x0, const std::vector<SrbdStage>& stages,
                               const Disturbance& disturbance);
 

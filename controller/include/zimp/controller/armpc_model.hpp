@@ -1,0 +1,53 @@
+#pragma once
+// The ARMPC's prediction model (the paper's section V, its augmented dynamics): the single rigid
+// body of srbd_mpc.hpp with the passive arm's three joints and their rates added to the state,
+// 12 + 6 = 18, inputs still the twelve ground forces.
+//
+// The arm is three point masses (its rods at their centres, the payload at the end-effector; a
+// uniform rod's gravity torque is its centre's), l_i the lever from the robot's CoM (world, yaw
+// of the node, small roll and pitch). With a_i = v' + w' x l_i + R J_i q'' each mass's
+// acceleration, linearised at the measured joints q_bar (velocity products dropped):
+//   linear:  m_t v' - sum m_i [l_i]x w' + R H' q''            = sum f + m_t g + f_e
+//   angular: sum m_i [l_i]x v' + (I_w + sum m_i [l_i]x [l_i]x') w' + sum m_i [l_i]x R J_i q''
+//                                       = sum (p_j - c) x f_j + sum l_i x m_i g + l_e x f_e
+//   arm:     H R' v' - sum m_i J_i' R' [l_i]x w' + M_a q''      = -K (q - q0) - C q' + tau_g + J_e' R' f_e
+// with m_t the robot, arm and payload, H = sum m_i J_i' (so tau_g = H g), tau_g linearised in q,
+// and f_e the estimated end-effector force (the observer's, or none). Its inverse mass matrix
+// turns this into x' = A_c x + B_c u + c_c, discretised exactly for inputs held over a node
+// (A_c is no longer nilpotent): [Phi Gamma] from exp([A_c I; 0 0] dt), B = Gamma B_c, c = Gamma c_c.
+//
+// Costs: the SRBD's on the base, plus the joints' deviation from their rest pose (the static
+// equilibrium with this payload) and their rates. Rows: the SRBD's friction and ZMP rows, the
+// ZMP's expected normal force the whole weight minus f_e,z.
+
+#include <vector>
+
+#include "zimp/controller/srbd_mpc.hpp"
+
+namespace zimp::controller {
+
+inline constexpr int kArmpcStates = kSrbdStates + 6;
+
+struct ArmJointState {
+  Vec3 q = Vec3::Zero();
+  Vec3 dq = Vec3::Zero();
+};
+
+// The continuous model of one node, linearised at the joints q_bar.
+ContinuousModel armpc_continuous_model(const MpcParams& mpc, const ArmpcParams& arm, const SrbdStage& st, const Vec3& q_bar,
+                                       const Vec3& ee_force);
+
+// The ARMPC's problem from the measured base and arm, linearised at the measured joints.
+MpcProblem build_armpc_problem(const MpcParams& mpc, const ArmpcParams& arm, const SrbdState& x0, const ArmJointState& arm0,
+                               const std::vector<SrbdStage>& stages, const Vec3& ee_force);
+
+// The arm's total mass, its three points' masses, base-frame positions and Jacobians (exposed
+// for tests: sum m_i J_i' g must be core's gravity torque).
+struct ArmMassPoints {
+  std::array<double, 3> mass{};
+  std::array<Vec3, 3> position{};
+  std::array<Mat3, 3> jacobian{};
+};
+ArmMassPoints arm_mass_points(const ArmParams& arm, double payload_kg, const Vec3& q);
+
+}  // namespace zimp::controller

@@ -1,0 +1,165 @@
+#include "zimp/controller/armpc_model.hpp"
+
+#include <map>
+
+#include <unsupported/Eigen/MatrixFunctions>
+
+#include "zimp/core/arm_model.hpp"
+
+namespace zimp::controller {
+namespace {
+
+Mat3 skew(const Vec3& v) {
+  Mat3 m;
+  m << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
+  return m;
+}
+
+Mat3 yaw_rotation(double yaw) { return Eigen::AngleAxisd(yaw, Vec3::UnitZ()).toRotationMatrix(); }
+
+// Rows and columns of the 18 states and of the 9 accelerations the mass matrix relates.
+constexpr int kPos = 0, kRpy = 3, kVel = 6, kOmega = 9, kQ = 12, kDq = 15;
+constexpr int kAccLin = 0, kAccAng = 3, kAccArm = 6;
+
+std::array<Vec3, 3> point_positions(const ArmParams& arm, const Vec3& q) {
+  const ArmPose pose = arm_forward_kinematics(arm, q);
+  return {0.5 * (arm.mount + pose.elbow), 0.5 * (pose.elbow + pose.end_effector), pose.end_effector};
+}
+
+}  // namespace
+
+ArmMassPoints arm_mass_points(const ArmParams& arm, double payload_kg, const Vec3& q) {
+  ArmMassPoints m;
+  m.mass = {arm.link1_mass, arm.link2_mass, payload_kg};
+  m.position = point_positions(arm, q);
+  // Central differences of the kinematics (step 1e-6 rad: errors near 1e-11 m/rad at these
+  // lengths): three points, each a line of code, instead of three hand-written Jacobians.
+  constexpr double kStep = 1e-6;
+  for (int j = 0; j < 3; ++j) {
+    Vec3 dq = Vec3::Zero();
+    dq[j] = kStep;
+    const std::array<Vec3, 3> plus = point_positions(arm, q + dq), minus = point_positions(arm, q - dq);
+    for (std::size_t i = 0; i < 3; ++i) m.jacobian[i].col(j) = (plus[i] - minus[i]) / (2 * kStep);
+  }
+  return m;
+}
+
+ContinuousModel armpc_continuous_model(const MpcParams& mpc, const ArmpcParams& arm, const SrbdStage& st, const Vec3& q_bar,
+                                       const Vec3& ee_force) {
+  const Mat3 rz = yaw_rotation(st.reference.rpy.z());
+  const Mat3 inertia_body = mpc.inertia.asDiagonal();
+  const Mat3 inertia_world = rz * inertia_body * rz.transpose();
+  const ArmMassPoints pts = arm_mass_points(arm.arm, arm.payload_kg, q_bar);
+  const double arm_mass = pts.mass[0] + pts.mass[1] + pts.mass[2];
+  const double total_mass = mpc.mass + arm_mass;
+  const Vec3 gravity(0, 0, -kGravity);
+
+  // The 9 x 9 mass matrix over (v', w', q'') and the terms of the right-hand side.
+  Eigen::Matrix<double, 9, 9> mass = Eigen::Matrix<double, 9, 9>::Zero();
+  Mat3 h_transpose = Mat3::Zero();  // sum m_i J_i (base frame)
+  Vec3 gravity_moment = Vec3::Zero();  // sum l_i x m_i g at q_bar
+  mass.block<3, 3>(kAccLin, kAccLin) = total_mass * Mat3::Identity();
+  mass.block<3, 3>(kAccAng, kAccAng) = inertia_world;
+  mass.block<3, 3>(kAccArm, kAccArm) = arm_mass_matrix(arm.arm, arm.payload_kg, q_bar);
+  for (std::size_t i = 0; i < 3; ++i) {
+    const double m = pts.mass[i];
+    const Mat3 l = skew(rz * (pts.position[i] - mpc.com_offset));
+    const Mat3 rj = rz * pts.jacobian[i];
+    mass.block<3, 3>(kAccLin, kAccAng) -= m * l;
+    mass.block<3, 3>(kAccAng, kAccLin) += m * l;
+    mass.block<3, 3>(kAccAng, kAccAng) += m * l * l.transpose();
+    mass.block<3, 3>(kAccAng, kAccArm) += m * l * rj;
+    mass.block<3, 3>(kAccArm, kAccAng) -= m * rj.transpose() * l;
+    h_transpose += m * pts.jacobian[i];
+    gravity_moment += m * l * gravity;
+  }
+  mass.block<3, 3>(kAccLin, kAccArm) = rz * h_transpose;
+  mass.block<3, 3>(kAccArm, kAccLin) = h_transpose.transpose() * rz.transpose();
+
+  // Right-hand side = F_x x + F_u u + F_0 (18 states, 12 forces).
+  Eigen::Matrix<double, 9, kArmpcStates> f_x = Eigen::Matrix<double, 9, kArmpcStates>::Zero();
+  Eigen::Matrix<double, 9, kSrbdInputs> f_u = Eigen::Matrix<double, 9, kSrbdInputs>::Zero();
+  Eigen::Matrix<double, 9, 1> f_0 = Eigen::Matrix<double, 9, 1>::Zero();
+  // tau_g(q) ~ tau_g(q_bar) + G (q - q_bar): gravity softens (or stiffens) the springs.
+  const Mat3 springs = arm.springs.stiffness.asDiagonal();
+  const Mat3 gravity_gradient = arm_gravity_torque_gradient(arm.arm, arm.payload_kg, q_bar);
+  const Vec3 gravity_torque = arm_gravity_torque(arm.arm, arm.payload_kg, q_bar);
+  const Mat3 ee_jacobian = arm_ee_jacobian(arm.arm, q_bar);
+  const Vec3 ee_lever = rz * (pts.position[2] - mpc.com_offset);
+  // The load's shift moves its weight's moment: d(sum l_i x m_i g) = -[g]x R H' dq.
+  f_x.block<3, 3>(kAccAng, kQ) = -skew(gravity) * rz * h_transpose;
+  f_x.block<3, 3>(kAccArm, kQ) = gravity_gradient - springs;
+  f_x.block<3, 3>(kAccArm, kDq) = -Mat3(arm.springs.damping.asDiagonal());
+  for (int j = 0; j < kNumLegs; ++j) {
+    if (!st.contact[static_cast<std::size_t>(j)]) continue;
+    f_u.block<3, 3>(kAccLin, 3 * j) = Mat3::Identity();
+    f_u.block<3, 3>(kAccAng, 3 * j) = skew(st.feet[static_cast<std::size_t>(j)] - st.com_linearisation);
+  }
+  f_0.segment<3>(kAccLin) = total_mass * gravity + ee_force;
+  f_0.segment<3>(kAccAng) = gravity_moment + ee_lever.cross(ee_force) + skew(gravity) * rz * h_transpose * q_bar;
+  f_0.segment<3>(kAccArm) = springs * arm.springs.rest + gravity_torque - gravity_gradient * q_bar +
+                            ee_jacobian.transpose() * rz.transpose() * ee_force;
+
+  const Eigen::PartialPivLU<Eigen::Matrix<double, 9, 9>> lu(mass);
+  const Eigen::Matrix<double, 9, kArmpcStates> acc_x = lu.solve(f_x);
+  const Eigen::Matrix<double, 9, kSrbdInputs> acc_u = lu.solve(f_u);
+  const Eigen::Matrix<double, 9, 1> acc_0 = lu.solve(f_0);
+
+  ContinuousModel m{Eigen::MatrixXd::Zero(kArmpcStates, kArmpcStates), Eigen::MatrixXd::Zero(kArmpcStates, kSrbdInputs),
+                    Eigen::VectorXd::Zero(kArmpcStates)};
+  m.a.block<3, 3>(kPos, kVel) = Mat3::Identity();
+  m.a.block<3, 3>(kRpy, kOmega) = rz.transpose();
+  m.a.block<3, 3>(kQ, kDq) = Mat3::Identity();
+  for (const auto& [row, acc] : {std::pair{kVel, kAccLin}, std::pair{kOmega, kAccAng}, std::pair{kDq, kAccArm}}) {
+    m.a.middleRows(row, 3) = acc_x.middleRows(acc, 3);
+    m.b.middleRows(row, 3) = acc_u.middleRows(acc, 3);
+    m.c.segment(row, 3) = acc_0.segment(acc, 3);
+  }
+  return m;
+}
+
+MpcProblem build_armpc_problem(const MpcParams& mpc, const ArmpcParams& arm, const SrbdState& x0, const ArmJointState& arm0,
+                               const std::vector<SrbdStage>& stages, const Vec3& ee_force) {
+  // Rows, bounds and the base's costs as the SRBD has them; the whole weight on the ground.
+  Disturbance load;
+  load.force = ee_force - Vec3(0, 0, (arm.arm.mass() + arm.payload_kg) * kGravity);
+  MpcProblem prob = build_srbd_problem(mpc, x0, stages, load);
+  prob.x0.conservativeResize(kArmpcStates);
+  prob.x0.segment<3>(kQ) = arm0.q;
+  prob.x0.segment<3>(kDq) = arm0.dq;
+
+  // exp([A_c I; 0 0] dt) once per distinct node yaw (a straight walk has one).
+  std::map<double, std::pair<Eigen::MatrixXd, Eigen::MatrixXd>> discrete;  // yaw -> Phi, Gamma
+  for (std::size_t k = 0; k < stages.size(); ++k) {
+    const SrbdStage& st = stages[k];
+    const ContinuousModel c = armpc_continuous_model(mpc, arm, st, arm0.q, ee_force);
+    auto it = discrete.find(st.reference.rpy.z());
+    if (it == discrete.end()) {
+      Eigen::MatrixXd big = Eigen::MatrixXd::Zero(2 * kArmpcStates, 2 * kArmpcStates);
+      big.topLeftCorner(kArmpcStates, kArmpcStates) = c.a * mpc.dt;
+      big.topRightCorner(kArmpcStates, kArmpcStates) = Eigen::MatrixXd::Identity(kArmpcStates, kArmpcStates) * mpc.dt;
+      const Eigen::MatrixXd e = big.exp();
+      it = discrete.emplace(st.reference.rpy.z(),
+                            std::pair{e.topLeftCorner(kArmpcStates, kArmpcStates), e.topRightCorner(kArmpcStates, kArmpcStates)})
+               .first;
+    }
+    const auto& [phi, gamma] = it->second;
+    MpcStage& s = prob.stages[k];
+    s.a = phi;
+    s.b = gamma * c.b;
+    s.c = gamma * c.c;
+    s.q_diag.conservativeResize(kArmpcStates);
+    s.q_diag.segment<3>(kQ) = arm.w_joint;
+    s.q_diag.segment<3>(kDq) = arm.w_joint_rate;
+    s.x_ref.conservativeResize(kArmpcStates);
+    s.x_ref.segment<3>(kQ) = arm.rest_pose;
+    s.x_ref.segment<3>(kDq).setZero();
+    for (LinearRows* rows : {&s.hard, &s.soft}) {
+      rows->cx.conservativeResize(Eigen::NoChange, kArmpcStates);
+      rows->cx.rightCols(6).setZero();
+    }
+  }
+  return prob;
+}
+
+}  // namespace zimp::controller

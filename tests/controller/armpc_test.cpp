@@ -1,0 +1,206 @@
+// The ARMPC's prediction model (armpc_model.hpp): its arm against core's arm model, its
+// equilibrium, its momentum balance, its discretisation, and its problem solved by both solvers.
+#include <gtest/gtest.h>
+
+#include <unsupported/Eigen/MatrixFunctions>
+
+#include "../core/test_configs.hpp"
+#include "controller_fixtures.hpp"
+#include "mpc_fixtures.hpp"
+#include "zimp/controller/armpc_model.hpp"
+#include "zimp/controller/ipopt_solver.hpp"
+#include "zimp/controller/structured_solver.hpp"
+#include "zimp/core/arm_model.hpp"
+#include "zimp/core/arm_modes.hpp"
+#include "zimp/core/whole_body.hpp"
+
+namespace zimp::controller {
+namespace {
+
+class Armpc : public ::testing::Test {
+ protected:
+  ControllerParams p = load_controller_params(test::stock_config("controller_armpc.yaml"));
+  SrbdStage standing;
+  void SetUp() override {
+    standing.feet = {Vec3(0.24, -0.134, 0), Vec3(0.24, 0.134, 0), Vec3(-0.24, -0.134, 0), Vec3(-0.24, 0.134, 0)};
+    standing.reference.position = Vec3(0, 0, 0.35);
+    standing.com_linearisation = Vec3(0, 0, 0.35);
+  }
+  // Accelerations (v', w', q'') of the continuous model at state x and forces u.
+  Eigen::VectorXd rates(const ContinuousModel& m, const Eigen::VectorXd& x, const Eigen::VectorXd& u) const {
+    return m.a * x + m.b * u + m.c;
+  }
+  Eigen::VectorXd state_at(const Vec3& q, const Vec3& dq) const {
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(kArmpcStates);
+    x.segment<3>(0) = standing.com_linearisation;
+    x.segment<3>(12) = q;
+    x.segment<3>(15) = dq;
+    return x;
+  }
+};
+
+TEST_F(Armpc, ConfigSelectsTheModelAndTheRegimesSprings) {
+  EXPECT_EQ(p.mpc.model, MpcModel::Armpc);
+  EXPECT_EQ(load_controller_params(test::stock_config("controller.yaml")).mpc.model, MpcModel::Srbd);
+  const ArmSetup setup = make_arm_setup(p.armpc.arm, 2.0, ArmRegime::CD);
+  EXPECT_EQ(p.armpc.payload_kg, 2.0);
+  EXPECT_EQ(p.armpc.springs.stiffness, setup.springs.stiffness);
+  EXPECT_EQ(p.armpc.springs.damping, setup.springs.damping);
+  EXPECT_EQ(p.armpc.rest_pose, setup.q_nominal);
+}
+
+TEST_F(Armpc, MassPointsAreCoresArm) {
+  const Vec3 q(0.1, -0.2, 0.3);
+  const ArmMassPoints pts = arm_mass_points(p.armpc.arm, 2.0, q);
+  Vec3 gravity_torque = Vec3::Zero(), com = Vec3::Zero();
+  double mass = 0;
+  for (std::size_t i = 0; i < 3; ++i) {
+    gravity_torque += pts.jacobian[i].transpose() * pts.mass[i] * Vec3(0, 0, -kGravity);
+    com += pts.mass[i] * pts.position[i];
+    mass += pts.mass[i];
+  }
+  EXPECT_NEAR((gravity_torque - arm_gravity_torque(p.armpc.arm, 2.0, q)).norm(), 0.0, 1e-8);
+  const MassPoint core = arm_com_base(p.armpc.arm, 2.0, q);
+  EXPECT_NEAR(mass, core.mass, 1e-12);
+  EXPECT_NEAR((com / mass - core.com).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((pts.jacobian[2] - arm_ee_jacobian(p.armpc.arm, q)).norm(), 0.0, 1e-8);
+}
+
+TEST_F(Armpc, ArmAtRestOnABalancedStanceDoesNotMove) {
+  // The rest pose is the equilibrium of springs and gravity: with ground forces that hold the
+  // whole system still, nothing accelerates, the arm's joints included.
+  const Vec3 q = p.armpc.rest_pose;
+  const ContinuousModel m = armpc_continuous_model(p.mpc, p.armpc, standing, q, Vec3::Zero());
+  const Eigen::VectorXd x = state_at(q, Vec3::Zero());
+  // Forces that zero the base's accelerations (least squares over the 12 forces).
+  const Eigen::VectorXd drift = m.a * x + m.c;
+  Eigen::MatrixXd base_rows(6, kSrbdInputs);
+  base_rows << m.b.middleRows(6, 3), m.b.middleRows(9, 3);
+  Eigen::VectorXd base_drift(6);
+  base_drift << drift.segment<3>(6), drift.segment<3>(9);
+  const Eigen::VectorXd u = base_rows.completeOrthogonalDecomposition().solve(-base_drift);
+  const Eigen::VectorXd r = rates(m, x, u);
+  EXPECT_LT(r.segment<3>(6).norm(), 1e-9);
+  EXPECT_LT(r.segment<3>(9).norm(), 1e-9);
+  EXPECT_LT(r.segment<3>(15).norm(), 1e-9) << "the arm at rest accelerates";
+  // The ground then carries everything: robot, arm and payload.
+  double fz = 0;
+  for (int i = 0; i < 4; ++i) fz += u[3 * i + 2];
+  EXPECT_NEAR(fz, (p.mpc.mass + p.armpc.arm.mass() + 2.0) * kGravity, 1e-6);
+}
+
+TEST_F(Armpc, LinearMomentumAndTheArmsJointsBalance) {
+  // Any state and forces: the rates satisfy the model's own equations of motion, the linear
+  // momentum of robot and arm and the arm's joint torques (what the coupling must respect).
+  const Vec3 q = p.armpc.rest_pose + Vec3(0.05, -0.04, 0.03), dq(0.2, -0.1, 0.3);
+  const Vec3 ee_force(5.0, -3.0, 2.0);
+  const ContinuousModel m = armpc_continuous_model(p.mpc, p.armpc, standing, q, ee_force);
+  Eigen::VectorXd u(12);
+  u << 10, 5, 70, -4, 3, 80, 2, -6, 75, 1, 1, 65;
+  const Eigen::VectorXd r = rates(m, state_at(q, dq), u);
+  const Vec3 v_dot = r.segment<3>(6), w_dot = r.segment<3>(9), q_ddot = r.segment<3>(15);
+  const ArmMassPoints pts = arm_mass_points(p.armpc.arm, 2.0, q);
+  Vec3 momentum_rate = p.mpc.mass * v_dot;
+  Eigen::Matrix<double, 3, 1> generalized_inertial = arm_mass_matrix(p.armpc.arm, 2.0, q) * q_ddot;
+  for (std::size_t i = 0; i < 3; ++i) {
+    const Vec3 lever = pts.position[i] - p.mpc.com_offset;
+    const Vec3 frame_acc = v_dot + w_dot.cross(lever);  // the base's share of the point's acceleration
+    momentum_rate += pts.mass[i] * (frame_acc + pts.jacobian[i] * q_ddot);
+    generalized_inertial += pts.jacobian[i].transpose() * pts.mass[i] * frame_acc;
+  }
+  Vec3 ground = Vec3::Zero();
+  for (int i = 0; i < 4; ++i) ground += u.segment<3>(3 * i);
+  const double total = p.mpc.mass + p.armpc.arm.mass() + 2.0;
+  EXPECT_NEAR((momentum_rate - (ground + total * Vec3(0, 0, -kGravity) + ee_force)).norm(), 0.0, 1e-9);
+  const Vec3 joint_torque = arm_spring_damper_torque(p.armpc.springs, q, dq) + arm_gravity_torque(p.armpc.arm, 2.0, q) +
+                            arm_ee_jacobian(p.armpc.arm, q).transpose() * ee_force;
+  // (linearised at q itself: the gravity term is exact here)
+  EXPECT_NEAR((generalized_inertial - joint_torque).norm(), 0.0, 1e-8);
+}
+
+TEST_F(Armpc, FixedBaseArmKeepsCoresModes) {
+  // With a base too heavy to move, the arm block's eigenvalues are the fixed-base arm's.
+  MpcParams heavy = p.mpc;
+  heavy.mass = 1e12;
+  heavy.inertia = Vec3::Constant(1e12);
+  const Vec3 q = p.armpc.rest_pose;
+  const ContinuousModel m = armpc_continuous_model(heavy, p.armpc, standing, q, Vec3::Zero());
+  const ArmLinearization lin = linearize_arm(p.armpc.arm, 2.0, p.armpc.springs, q);
+  Eigen::MatrixXd arm(6, 6);
+  arm << Mat3::Zero(), Mat3::Identity(), -lin.mass.inverse() * lin.stiffness, -lin.mass.inverse() * lin.damping;
+  EXPECT_NEAR((m.a.block(12, 12, 6, 6) - arm).norm(), 0.0, 1e-6 * arm.norm());
+}
+
+TEST_F(Armpc, DiscretisationIsExactForHeldForces) {
+  // One node against a fine Runge-Kutta integration of the continuous model.
+  std::vector<SrbdStage> stages(3, standing);
+  const Vec3 q = p.armpc.rest_pose + Vec3(0.05, -0.08, 0.02);
+  const SrbdState x0{standing.com_linearisation, Vec3::Zero(), Vec3(0.1, 0, 0), Vec3::Zero()};
+  const ArmJointState arm0{q, Vec3(0.3, 0.0, -0.2)};
+  const MpcProblem prob = build_armpc_problem(p.mpc, p.armpc, x0, arm0, stages, Vec3::Zero());
+  ASSERT_EQ(prob.nx(), kArmpcStates);
+  const ContinuousModel m = armpc_continuous_model(p.mpc, p.armpc, standing, q, Vec3::Zero());
+  Eigen::VectorXd u = Eigen::VectorXd::Constant(12, 0.0);
+  for (int i = 0; i < 4; ++i) u[3 * i + 2] = 70;
+  Eigen::VectorXd x = prob.x0;
+  const int steps = 1000;
+  const double h = p.mpc.dt / steps;
+  for (int s = 0; s < steps; ++s) {
+    const Eigen::VectorXd k1 = rates(m, x, u), k2 = rates(m, x + h / 2 * k1, u), k3 = rates(m, x + h / 2 * k2, u),
+                          k4 = rates(m, x + h * k3, u);
+    x += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+  }
+  const MpcStage& s0 = prob.stages[0];
+  const Eigen::VectorXd predicted = s0.a * prob.x0 + s0.b * u + s0.c;
+  EXPECT_NEAR((predicted - x).cwiseAbs().maxCoeff(), 0.0, 1e-10);
+  // The arm's states are regularised about the rest pose; the rows see only the base.
+  EXPECT_EQ(s0.x_ref.segment<3>(12), p.armpc.rest_pose);
+  EXPECT_EQ(s0.q_diag.segment<3>(12), p.armpc.w_joint);
+  EXPECT_EQ(s0.soft.cx.cols(), kArmpcStates);
+}
+
+TEST_F(Armpc, StructuredSolverMatchesIpoptOnAStandingProblem) {
+  std::vector<SrbdStage> stages(static_cast<std::size_t>(p.mpc.horizon), standing);
+  for (std::size_t k = 8; k < 12; ++k) stages[k].contact = {false, true, true, true};  // a swing on the way
+  const SrbdState x0{standing.com_linearisation, Vec3(0.02, -0.01, 0), Vec3(0.05, 0.02, 0), Vec3::Zero()};
+  const ArmJointState arm0{p.armpc.rest_pose + Vec3(0.1, -0.05, 0.05), Vec3(0.5, -0.3, 0.2)};
+  const MpcProblem prob = build_armpc_problem(p.mpc, p.armpc, x0, arm0, stages, Vec3(10, 0, 0));
+  const SolveResult s = StructuredMpcSolver().solve(prob, {});
+  const SolveResult i = mpc_fixtures::tight_ipopt().solve(prob, {});
+  ASSERT_EQ(s.status, SolveStatus::Ok) << s.message;
+  ASSERT_EQ(i.status, SolveStatus::Ok) << i.message;
+  EXPECT_TRUE(mpc_fixtures::agree(prob, s, i));
+  // Without the end-effector force the plan's arm settles back toward rest (its springs and
+  // dampers; the MPC moves it only through the base).
+  const MpcProblem free = build_armpc_problem(p.mpc, p.armpc, x0, arm0, stages, Vec3::Zero());
+  const SolveResult f = StructuredMpcSolver().solve(free, {});
+  ASSERT_EQ(f.status, SolveStatus::Ok) << f.message;
+  const Eigen::VectorXd& last = f.solution.x.back();
+  EXPECT_LT((last.segment<3>(12) - p.armpc.rest_pose).norm(), 0.5 * (arm0.q - p.armpc.rest_pose).norm());
+}
+
+TEST(ArmpcConfig, NamesWhatIsMissingOrMisplaced) {
+  const std::string stock = test::read_file(test::stock_config("controller_armpc.yaml"));
+  const RobotParams robot = test::stock_robot();
+  const GaitParams gait = parse_gait_config(test::read_file(test::stock_config("gait_back_diagonal_crawl_df08.yaml")), "g.yaml");
+  const ArmParams arm = test::stock_arm();
+  const auto message = [&](const std::string& from, const std::string& to) {
+    std::string text = stock;
+    const auto at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+    try {
+      parse_controller_config(text, "c.yaml", robot, gait, arm);
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message("model: armpc", "model: armpcc"), "c.yaml: controller.mpc.model: unknown model 'armpcc' (expected srbd or armpc)");
+  EXPECT_EQ(message("model: armpc", "model: srbd"), "c.yaml: controller.armpc: only with mpc.model armpc");
+  EXPECT_NE(message("regime: CD", "regime: XD").find("controller.armpc.regime"), std::string::npos);
+  EXPECT_NE(message("joint_velocity:", "joint_velocty:").find("joint_velocity"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace zimp::controller
