@@ -83,5 +83,5 @@ controller:
   armpc:                         # the arm model and payload: static_arm's
     regime: CD                   # UD | CD | OD: the springs and dampers the MPC predicts with (arm_config's sets)
     weights:                     # on the joints' deviation from their rest pose (the equilibrium with the payload)
-      joint_position: [10, 10, 10]
-      joint_velocity: [1, 1, 1]
+      joint_position: [0.2, 0.2, 0.2]   # rad^-2: 10 made the ARMPC fall under the Table I pulses (blind to them without the observer)
+      joint_velocity: [0.02, 0.02, 0.02]

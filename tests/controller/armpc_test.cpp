@@ -108,6 +108,19 @@ TEST_F(Armpc, LinearMomentumAndTheArmsJointsBalance) {
     momentum_rate += pts.mass[i] * (frame_acc + pts.jacobian[i] * q_ddot);
     generalized_inertial += pts.jacobian[i].transpose() * pts.mass[i] * frame_acc;
   }
+  // Angular momentum about the robot's CoM: I w' + sum l_i x m_i a_i = the ground's, the arm's
+  // weight's and the end-effector force's moments.
+  Vec3 angular_rate = p.mpc.inertia.asDiagonal() * w_dot, moments = Vec3::Zero();
+  for (std::size_t i = 0; i < 3; ++i) {
+    const Vec3 lever = pts.position[i] - p.mpc.com_offset;
+    const Vec3 acc = v_dot + w_dot.cross(lever) + pts.jacobian[i] * q_ddot;
+    angular_rate += lever.cross(pts.mass[i] * acc);
+    moments += lever.cross(pts.mass[i] * Vec3(0, 0, -kGravity));
+  }
+  for (int i = 0; i < 4; ++i) moments += (standing.feet[static_cast<std::size_t>(i)] - standing.com_linearisation).cross(Vec3(u.segment<3>(3 * i)));
+  moments += (pts.position[2] - p.mpc.com_offset).cross(ee_force);
+  EXPECT_NEAR((angular_rate - moments).norm(), 0.0, 1e-8);
+
   Vec3 ground = Vec3::Zero();
   for (int i = 0; i < 4; ++i) ground += u.segment<3>(3 * i);
   const double total = p.mpc.mass + p.armpc.arm.mass() + 2.0;

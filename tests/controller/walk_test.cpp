@@ -40,5 +40,22 @@ TEST(ClosedLoopWalk, CircularCrawlWithThreeAndAHalfKilogramsWalksForward) {
   EXPECT_GT(r.min_base_height, 0.28);
 }
 
+// The ARMPC (controller_armpc.yaml): the same walk with the arm's joints in the MPC's state.
+TEST(ClosedLoopWalk, ArmpcWalksTheBackDiagonalCrawlWithTwoKilograms) {
+  WalkRun run;
+  run.gait_file = "gait_back_diagonal_crawl_df08.yaml";
+  run.duration_s = 5.0;
+  const controller::ControllerParams params =
+      controller::load_controller_params(stock_config("controller_armpc.yaml"), "", stock_config(run.gait_file));
+  ASSERT_EQ(params.mpc.model, controller::MpcModel::Armpc);
+  const WalkResult r = run_walk(params, run);
+  EXPECT_FALSE(r.fell) << r.safe_mode << " at " << r.fell_at_s << " s";
+  EXPECT_EQ(r.solve_failures, 0);
+  EXPECT_NEAR(r.mean_forward_speed, 0.1, 0.03);
+  EXPECT_LT(r.max_abs_roll_deg, 10.0);
+  EXPECT_LT(r.max_abs_pitch_deg, 10.0);
+  EXPECT_GT(r.min_base_height, 0.28);
+}
+
 }  // namespace
 }  // namespace zimp::test
