@@ -1,7 +1,5 @@
 #include "zimp/controller/armpc_model.hpp"
 
-#include <map>
-
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include "zimp/core/arm_model.hpp"
@@ -128,22 +126,25 @@ MpcProblem build_armpc_problem(const MpcParams& mpc, const ArmpcParams& arm, con
   prob.x0.segment<3>(kQ) = arm0.q;
   prob.x0.segment<3>(kDq) = arm0.dq;
 
-  // exp([A_c I; 0 0] dt) once per distinct node yaw (a straight walk has one).
-  std::map<double, std::pair<Eigen::MatrixXd, Eigen::MatrixXd>> discrete;  // yaw -> Phi, Gamma
+  // The model turns with the node's yaw: A_c(yaw) = T A_c(0) T' for T = diag(Rz, I, Rz, Rz, I, I)
+  // (positions, velocities and rates are world vectors, gravity is vertical), so one
+  // exp([A_c I; 0 0] dt) at yaw 0 serves every node: Phi(yaw) = T Phi(0) T', Gamma likewise.
+  SrbdStage level = stages.front();
+  level.reference.rpy.z() = 0.0;
+  Eigen::MatrixXd big = Eigen::MatrixXd::Zero(2 * kArmpcStates, 2 * kArmpcStates);
+  big.topLeftCorner(kArmpcStates, kArmpcStates) = armpc_continuous_model(mpc, arm, level, arm0.q, ee_force).a * mpc.dt;
+  big.topRightCorner(kArmpcStates, kArmpcStates) = Eigen::MatrixXd::Identity(kArmpcStates, kArmpcStates) * mpc.dt;
+  const Eigen::MatrixXd e = big.exp();
+  const Eigen::MatrixXd phi_level = e.topLeftCorner(kArmpcStates, kArmpcStates);
+  const Eigen::MatrixXd gamma_level = e.topRightCorner(kArmpcStates, kArmpcStates);
+  Eigen::MatrixXd turn = Eigen::MatrixXd::Identity(kArmpcStates, kArmpcStates);
   for (std::size_t k = 0; k < stages.size(); ++k) {
     const SrbdStage& st = stages[k];
     const ContinuousModel c = armpc_continuous_model(mpc, arm, st, arm0.q, ee_force);
-    auto it = discrete.find(st.reference.rpy.z());
-    if (it == discrete.end()) {
-      Eigen::MatrixXd big = Eigen::MatrixXd::Zero(2 * kArmpcStates, 2 * kArmpcStates);
-      big.topLeftCorner(kArmpcStates, kArmpcStates) = c.a * mpc.dt;
-      big.topRightCorner(kArmpcStates, kArmpcStates) = Eigen::MatrixXd::Identity(kArmpcStates, kArmpcStates) * mpc.dt;
-      const Eigen::MatrixXd e = big.exp();
-      it = discrete.emplace(st.reference.rpy.z(),
-                            std::pair{e.topLeftCorner(kArmpcStates, kArmpcStates), e.topRightCorner(kArmpcStates, kArmpcStates)})
-               .first;
-    }
-    const auto& [phi, gamma] = it->second;
+    const Mat3 rz = yaw_rotation(st.reference.rpy.z());
+    for (int block : {kPos, kVel, kOmega}) turn.block<3, 3>(block, block) = rz;
+    const Eigen::MatrixXd phi = turn * phi_level * turn.transpose();
+    const Eigen::MatrixXd gamma = turn * gamma_level * turn.transpose();
     MpcStage& s = prob.stages[k];
     s.a = phi;
     s.b = gamma * c.b;

@@ -145,7 +145,9 @@ TEST_F(Armpc, FixedBaseArmKeepsCoresModes) {
 }
 
 TEST_F(Armpc, DiscretisationIsExactForHeldForces) {
-  // One node against a fine Runge-Kutta integration of the continuous model.
+  // One node against a fine Runge-Kutta integration of the continuous model, on a turned node
+  // (its discretisation is the yaw-0 one turned with it).
+  standing.reference.rpy.z() = 0.7;
   std::vector<SrbdStage> stages(3, standing);
   const Vec3 q = p.armpc.rest_pose + Vec3(0.05, -0.08, 0.02);
   const SrbdState x0{standing.com_linearisation, Vec3::Zero(), Vec3(0.1, 0, 0), Vec3::Zero()};
