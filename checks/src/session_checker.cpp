@@ -269,6 +269,7 @@ void SessionChecker::evaluate(const aliengo_state_t& s) {
       if (plan->contact[leg]) effort += std::hypot(plan->grf[3 * leg], plan->grf[3 * leg + 1]);
     }
     grf_sum_ += effort;
+    grf_peak_ = std::max(grf_peak_, effort);
     ++grf_ticks_;
   }
 
@@ -348,7 +349,10 @@ Verdict SessionChecker::finish() {
                                  ? std::numeric_limits<double>::quiet_NaN()
                                  : std::max(m.max_pulse_recovery_s.value_or(0.0), r);
   }
-  if (grf_ticks_) m.grf_effort_n = grf_sum_ / static_cast<double>(grf_ticks_);
+  if (grf_ticks_) {
+    m.grf_effort_n = grf_sum_ / static_cast<double>(grf_ticks_);
+    m.peak_grf_effort_n = grf_peak_;
+  }
   if (m.plans) {
     m.deadline_miss_percent = 100.0 * static_cast<double>(m.deadline_misses) / static_cast<double>(m.plans);
     m.solver_failure_percent = 100.0 * static_cast<double>(m.solver_failures) / static_cast<double>(m.plans);

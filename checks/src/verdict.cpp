@@ -39,6 +39,7 @@ nlohmann::json to_json(const Verdict& v) {
       {"rms_pitch_deg", number(m.rms_pitch_deg)},
       {"rms_roll_deg", number(m.rms_roll_deg)},
       {"grf_effort_n", number(m.grf_effort_n)},
+      {"peak_grf_effort_n", number(m.peak_grf_effort_n)},
       {"friction_cone_violations", m.friction_cone_violations},
       {"unilateral_violations", m.unilateral_violations},
       {"torque_limit_violations", m.torque_limit_violations},

@@ -50,7 +50,9 @@ std::string run_session_in_process(const replay::InProcessRun& run) {
   const sim::Scenario scenario = sim::load_scenario(run.scenario_path);
   const sim::SimNode node = make_sim_node(scenario, run.scenario_path);
   sim::SimNodeState sim_state = sim::make_node_state(node);
-  controller::ControllerNode ctl(controller::load_controller_params(run.controller_config, run.robot_config, run.gait_config));
+  // Lockstep: a solve is late by its own CPU time (controller/node.hpp SolveClock).
+  controller::ControllerNode ctl(controller::load_controller_params(run.controller_config, run.robot_config, run.gait_config),
+                                 controller::SolveClock::ThreadCpu);
   Publisher publish(*run.recorder);
 
   // zimp-sim's order (its publish()): terrain, events, teleop, arm, truth, then the state.

@@ -28,7 +28,8 @@ void on_signal(int) { g_stop = 1; }
 // each message handed to the node, its outputs published in order.
 class LcmShell {
  public:
-  LcmShell(lcm::LCM& lcm, zimp::controller::ControllerParams params) : lcm_(lcm), node_(std::move(params)) {}
+  LcmShell(lcm::LCM& lcm, zimp::controller::ControllerParams params, zimp::controller::SolveClock clock)
+      : lcm_(lcm), node_(std::move(params), clock) {}
 
   void subscribe() {
     namespace ch = zimp::channel;
@@ -77,10 +78,16 @@ int main(int argc, char** argv) {
   std::string config_path, robot_path, gait_path, url = zimp::default_lcm_url();
   std::string feed_path, out_path;
   bool describe = false;
+  std::string solve_clock = "wall";
   app.add_option("--config", config_path, "controller YAML (datasets/configs/controller.yaml); required unless --describe-io");
   app.add_option("--robot", robot_path, "robot YAML, instead of the one the config names");
   app.add_option("--gait", gait_path, "gait YAML, instead of the one the config names");
   app.add_option("--lcm-url", url, "LCM provider URL")->capture_default_str();
+  app.add_option("--solve-clock", solve_clock,
+                 "what times a tick against safety.solve_deadline_s: wall (live, realtime) or thread-cpu (lockstep "
+                 "sessions on a shared machine)")
+      ->check(CLI::IsMember({"wall", "thread-cpu"}))
+      ->capture_default_str();
   app.add_flag("--describe-io", describe, "print the input and output channels as JSON (what zimp replay reads) and exit");
   auto* feed_opt = app.add_option("--replay-feed", feed_path,
                                   "replay mode: step over this feed (a plain LCM log zimp replay builds), no LCM");
@@ -111,7 +118,8 @@ int main(int argc, char** argv) {
     if (!lcm.good()) throw zimp::InputError("--lcm-url '" + url + "': cannot open LCM");
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
-    LcmShell shell(lcm, std::move(params));
+    LcmShell shell(lcm, std::move(params),
+                   solve_clock == "wall" ? zimp::controller::SolveClock::Wall : zimp::controller::SolveClock::ThreadCpu);
     shell.subscribe();
     while (g_stop == 0) lcm.handleTimeout(100);
     return zimp::kExitOk;

@@ -1,6 +1,7 @@
 #include "zimp/controller/node.hpp"
 
 #include <chrono>
+#include <ctime>
 
 #include "zimp/controller/messages.hpp"
 #include "zimp/controller/solvers.hpp"
@@ -13,9 +14,17 @@ const T* ptr(const std::optional<T>& o) {
   return o ? &*o : nullptr;
 }
 
+double seconds_on(SolveClock clock) {
+  if (clock == SolveClock::Wall) return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
 }  // namespace
 
-ControllerNode::ControllerNode(ControllerParams params) : params_(std::move(params)), solver_(make_mpc_solver(params_.mpc)) {}
+ControllerNode::ControllerNode(ControllerParams params, SolveClock clock)
+    : params_(std::move(params)), clock_(clock), solver_(make_mpc_solver(params_.mpc)) {}
 
 ControllerNode::~ControllerNode() = default;
 
@@ -23,10 +32,9 @@ NodeOutputs ControllerNode::on_state(const aliengo_state_t& msg, std::optional<d
   last_state_utime_ = msg.utime;
   const ControllerInputs in{&msg, ptr(arm_), ptr(wrench_), ptr(teleop_), ptr(terrain_), last_solve_time_s_};
   last_solve_time_s_.reset();  // each solve's time is given once, to the tick after it
-  const auto t0 = std::chrono::steady_clock::now();
+  const double t0 = seconds_on(clock_);
   ControllerOutputs out = step(params_, state_, in, *solver_);
-  const double elapsed = recorded_solve_time_s.value_or(
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  const double elapsed = recorded_solve_time_s.value_or(seconds_on(clock_) - t0);
   if (out.plan) {
     out.plan->solve_time_s = elapsed;  // measured here (or given by the log) so that replay reads it as data
     last_solve_time_s_ = elapsed;

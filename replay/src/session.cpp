@@ -195,6 +195,10 @@ SessionResult run_session(const SessionOptions& o) {
     ctl.argv.push_back("--gait");
     ctl.argv.push_back(sc.gait_config);
   }
+  if (sc.timing == "lockstep") {  // the sim waits: a solve is late by its own CPU time, not the machine's load
+    ctl.argv.push_back("--solve-clock");
+    ctl.argv.push_back("thread-cpu");
+  }
   const NodeSpec sim_node{"sim", {sim, "--config", o.scenario_path}, channel::kAliengoState, true, 0.0};
   h.nodes = {ctl, sim_node};
   for (const NodeSpec& n : h.nodes) ro.builds.push_back({n.argv[0], project_version(), git_commit()});

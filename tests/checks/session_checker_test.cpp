@@ -216,6 +216,22 @@ TEST(SessionChecker, OutOfOrderStatesAreCountedNotEvaluatedAsGaps) {
   EXPECT_FALSE(invariant(v, "state_out_of_order").pass);
 }
 
+TEST(SessionChecker, PeakEffortIsTheLargestTicksAndTheMeanAllTicks) {
+  CheckParams p = params();
+  SessionChecker c(p);
+  // Five ticks on a plan of effort 5 N (FR pushes 3-4-0), five on one of 10 N (6-8-0).
+  for (int k = 0; k < 10; ++k) {
+    const aliengo_state_t s = standing_state(p.robot, k);
+    c.consume(s);
+    const Vec3 fr = k < 5 ? Vec3(3, 4, 50) : Vec3(6, 8, 50);
+    if (k % 5 == 0) c.consume(test::plan_at(s.utime, k / 5, {fr, Vec3(0, 0, 50), Vec3(0, 0, 50), Vec3(0, 0, 50)}, 0.1, s.utime, 0.005));
+  }
+  const Verdict v = c.finish();
+  ASSERT_TRUE(v.metrics.peak_grf_effort_n);
+  EXPECT_NEAR(*v.metrics.peak_grf_effort_n, 10.0, 1e-9);
+  EXPECT_NEAR(*v.metrics.grf_effort_n, 7.5, 1e-9);
+}
+
 TEST(SessionChecker, CommandedForcesEffortFrictionAndDeadlines) {
   CheckParams p = params();
   SessionChecker c(p);

@@ -127,6 +127,7 @@ class SessionChecker {
   double pitch_sq_ = 0.0, roll_sq_ = 0.0;
   long attitude_ticks_ = 0;
   double grf_sum_ = 0.0;
+  double grf_peak_ = 0.0;
   long grf_ticks_ = 0;
   long two_foot_ticks_ = 0;
   // Disturbance pulses: the one under way (start time, or NaN) and those ended, not yet recovered.

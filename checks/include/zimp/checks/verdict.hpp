@@ -45,6 +45,7 @@ struct Metrics {
   double rms_pitch_deg = 0.0;
   double rms_roll_deg = 0.0;
   std::optional<double> grf_effort_n;
+  std::optional<double> peak_grf_effort_n;  // the largest tick's horizontal effort (pull-release: the paper's peak GRF)
   long friction_cone_violations = 0;
   long unilateral_violations = 0;
   long torque_limit_violations = 0;

@@ -24,9 +24,14 @@ struct NodeOutputs {
   aliengo_command_t command;
 };
 
+// The clock that times a tick: the wall (live and realtime: a solve the scheduler preempted is
+// late), or the thread's CPU time (lockstep sessions, which wait for the node anyway: what the
+// solve would take on this machine alone, not what the machine's other jobs made of it).
+enum class SolveClock { Wall, ThreadCpu };
+
 class ControllerNode {
  public:
-  explicit ControllerNode(ControllerParams params);
+  explicit ControllerNode(ControllerParams params, SolveClock clock = SolveClock::Wall);
   ~ControllerNode();
   ControllerNode(const ControllerNode&) = delete;
   ControllerNode& operator=(const ControllerNode&) = delete;
@@ -50,6 +55,7 @@ class ControllerNode {
 
  private:
   ControllerParams params_;
+  SolveClock clock_;
   ControllerState state_;
   std::unique_ptr<MpcSolver> solver_;  // the one mpc.solver names
   std::optional<arm_state_t> arm_;
