@@ -36,11 +36,17 @@ add_library(zimp_controller_config src/node_config.cpp)
 target_link_libraries(zimp_controller_config PUBLIC zimp_controller zimp_common)
 zimp_defaults(zimp_controller_config)
 
+# The replay modes' shared part (--describe-io, the feed and output logs): both node binaries.
+add_library(zimp_node_replay node_replay/replay_io.cpp)
+target_include_directories(zimp_node_replay PUBLIC node_replay)
+target_link_libraries(zimp_node_replay PUBLIC zimp_lcm_schema zimp_common nlohmann_json::nlohmann_json PkgConfig::LCM)
+zimp_defaults(zimp_node_replay)
+
 add_executable(zimp-controller node/main.cpp node/replay_mode.cpp)
-target_link_libraries(zimp-controller PRIVATE zimp_controller_config zimp_lcm_schema CLI11::CLI11 PkgConfig::LCM)
+target_link_libraries(zimp-controller PRIVATE zimp_controller_config zimp_node_replay CLI11::CLI11 PkgConfig::LCM)
 zimp_defaults(zimp-controller)
 
 # zimp-observer: the end-effector wrench observer's shell (src/observer.cpp is its step).
-add_executable(zimp-observer observer_node/main.cpp)
-target_link_libraries(zimp-observer PRIVATE zimp_controller_config zimp_lcm_schema CLI11::CLI11 PkgConfig::LCM)
+add_executable(zimp-observer observer_node/main.cpp observer_node/replay_mode.cpp)
+target_link_libraries(zimp-observer PRIVATE zimp_controller_config zimp_node_replay CLI11::CLI11 PkgConfig::LCM)
 zimp_defaults(zimp-observer)

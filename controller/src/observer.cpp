@@ -137,4 +137,13 @@ ObserverOutputs observer_step(const ObserverParams& p, ObserverState& s, const O
   return out;
 }
 
+event_t ObserverNode::refused(const std::string& channel, std::size_t size) {
+  // Stamped with the last state's time: the node's only clock is its inputs.
+  event_t e = make_event(state_.event_seq++, state_.last_utime, "message_refused",
+                         channel + ": " + std::to_string(size) + " bytes that are not one intact message of its type", {},
+                         static_cast<double>(size));
+  e.source = kObserverNodeName;
+  return e;
+}
+
 }  // namespace zimp::controller

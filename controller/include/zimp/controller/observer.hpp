@@ -17,6 +17,7 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "zimp/aliengo_state_t.hpp"
@@ -70,5 +71,23 @@ struct ObserverOutputs {
 
 // One step per base state (the last message of a sim tick; the tick's ARM_STATE comes before it).
 ObserverOutputs observer_step(const ObserverParams& p, ObserverState& state, const ObserverInputs& in);
+
+// The zimp-observer node without its transport: the newest ARM_STATE kept, one observer_step per
+// ALIENGO_STATE. The LCM shell (observer_node/main.cpp), its replay mode and the in-process
+// session run this.
+class ObserverNode {
+ public:
+  explicit ObserverNode(ObserverParams params) : params_(std::move(params)) {}
+  void on_arm(const arm_state_t& m) { arm_ = m; }
+  ObserverOutputs on_state(const aliengo_state_t& m) { return observer_step(params_, state_, {&m, arm_ ? &*arm_ : nullptr}); }
+  // The ZIMP_EVENT that says a packet on `channel` was refused (not one intact message).
+  event_t refused(const std::string& channel, std::size_t size);
+  const ObserverParams& params() const { return params_; }
+
+ private:
+  ObserverParams params_;
+  ObserverState state_;
+  std::optional<arm_state_t> arm_;
+};
 
 }  // namespace zimp::controller
