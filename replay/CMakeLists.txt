@@ -6,12 +6,15 @@ add_library(zimp_replay src/harness.cpp src/session.cpp src/wire.cpp src/node_io
 target_include_directories(zimp_replay PUBLIC include)
 target_link_libraries(zimp_replay PUBLIC zimp_recorder zimp_common zimp_lcmtypes zimp_lcm_schema PkgConfig::LCM)
 # Where `zimp session` finds the node binaries in the build tree (ZIMP_SIM_BIN /
-# ZIMP_CONTROLLER_BIN override, PATH otherwise).
+# ZIMP_CONTROLLER_BIN / ZIMP_OBSERVER_BIN override, PATH otherwise).
 if(TARGET zimp-sim)
   target_compile_definitions(zimp_replay PRIVATE ZIMP_SIM_BINARY="$<TARGET_FILE:zimp-sim>")
 endif()
 if(TARGET zimp-controller)
   target_compile_definitions(zimp_replay PRIVATE ZIMP_CONTROLLER_BINARY="$<TARGET_FILE:zimp-controller>")
+endif()
+if(TARGET zimp-observer)
+  target_compile_definitions(zimp_replay PRIVATE ZIMP_OBSERVER_BINARY="$<TARGET_FILE:zimp-observer>")
 endif()
 zimp_defaults(zimp_replay)
 

@@ -1,11 +1,13 @@
-// The in-process execution of a lockstep `zimp session` (replay/session.hpp): the sim node's and
-// the controller node's step functions (sim/sim_node.hpp, controller/node.hpp) called in one
-// loop, every message handed to the recorder in the order the two binaries publish it and the
-// controller given what it subscribes to. It lives here, at the top, because it is the one place
+// The in-process execution of a lockstep `zimp session` (replay/session.hpp): the sim node's, the
+// observer's (when the scenario names one) and the controller node's step functions
+// (sim/sim_node.hpp, controller/observer.hpp, controller/node.hpp) called in one loop, every
+// message handed to the recorder in the order the binaries publish it and each node given what it
+// subscribes to. It lives here, at the top, because it is the one place
 // that sees both the plant and the controller; replay/ owns the session and its record.
 
 #include "zimp/cli/session_in_process.hpp"
 
+#include <optional>
 #include <stdexcept>
 #include <vector>
 
@@ -13,6 +15,7 @@
 #include "zimp/common/error.hpp"
 #include "zimp/controller/node.hpp"
 #include "zimp/controller/node_config.hpp"
+#include "zimp/controller/observer.hpp"
 #include "zimp/recorder/recorder.hpp"
 #include "zimp/sim/scenario.hpp"
 #include "zimp/sim/sim_node.hpp"
@@ -51,6 +54,10 @@ std::string run_session_in_process(const replay::InProcessRun& run) {
   const sim::SimNode node = make_sim_node(scenario, run.scenario_path);
   sim::SimNodeState sim_state = sim::make_node_state(node);
   controller::ControllerNode ctl(controller::load_controller_params(run.controller_config, run.robot_config, run.gait_config));
+  std::optional<controller::ObserverNode> observer;
+  if (!run.observer_config.empty()) {
+    observer.emplace(controller::load_observer_params(run.observer_config, run.arm_config, run.payload_kg, run.regime));
+  }
   Publisher publish(*run.recorder);
 
   // zimp-sim's order (its publish()): terrain, events, teleop, arm, truth, then the state.
@@ -66,9 +73,21 @@ std::string run_session_in_process(const replay::InProcessRun& run) {
     }
     publish(channel::kArmState, out.arm);
     ctl.on_arm(out.arm);
+    if (observer) observer->on_arm(out.arm);
     publish(channel::kSimTruth, out.truth);  // for the checks: the controller never reads it
     publish(channel::kAliengoState, out.state);
     return out.state;
+  };
+  // zimp-observer's order: events, then the wrench, all before the controller's tick (which in
+  // lockstep waits for it: replay/session.cpp).
+  const auto observer_tick = [&](const aliengo_state_t& state) {
+    if (!observer) return;
+    const controller::ObserverOutputs out = observer->on_state(state);
+    for (const event_t& e : out.events) publish(channel::kEvent, e);
+    if (out.wrench) {
+      publish(channel::kWrench, *out.wrench);
+      ctl.on_wrench(*out.wrench);
+    }
   };
   // zimp-controller's order: events, gait, plan, then the command that releases the sim.
   const auto controller_tick = [&](const aliengo_state_t& state) {
@@ -81,7 +100,9 @@ std::string run_session_in_process(const replay::InProcessRun& run) {
   };
 
   for (;;) {
-    const aliengo_command_t command = controller_tick(sim_tick(sim::sim_node_observe(node, sim_state)));
+    const aliengo_state_t state = sim_tick(sim::sim_node_observe(node, sim_state));
+    observer_tick(state);
+    const aliengo_command_t command = controller_tick(state);
     // In lockstep the sim applies the answer to its last state (its utime is the state's).
     if (command.utime == sim::sim_utime(node, sim_state)) {
       std::vector<event_t> events;

@@ -5,6 +5,7 @@
 #include <lcm/lcm-cpp.hpp>
 
 #include <CLI/CLI.hpp>
+#include <chrono>
 #include <csignal>
 #include <iostream>
 #include <memory>
@@ -28,15 +29,22 @@ void on_signal(int) { g_stop = 1; }
 // each message handed to the node, its outputs published in order.
 class LcmShell {
  public:
-  LcmShell(lcm::LCM& lcm, zimp::controller::ControllerParams params) : lcm_(lcm), node_(std::move(params)) {}
+  LcmShell(lcm::LCM& lcm, zimp::controller::ControllerParams params, bool wait_for_wrench)
+      : lcm_(lcm), node_(std::move(params)), wait_for_wrench_(wait_for_wrench) {}
 
   void subscribe() {
     namespace ch = zimp::channel;
     state_sub_ = subscribe<zimp::aliengo_state_t>(ch::kAliengoState, [this](const zimp::aliengo_state_t& m) { on_state(m); });
     arm_sub_ = subscribe<zimp::arm_state_t>(ch::kArmState, [this](const zimp::arm_state_t& m) { node_.on_arm(m); });
-    wrench_sub_ = subscribe<zimp::wrench_t>(ch::kWrench, [this](const zimp::wrench_t& m) { node_.on_wrench(m); });
+    wrench_sub_ = subscribe<zimp::wrench_t>(ch::kWrench, [this](const zimp::wrench_t& m) { on_wrench(m); });
     teleop_sub_ = subscribe<zimp::teleop_t>(ch::kTeleop, [this](const zimp::teleop_t& m) { node_.on_teleop(m); });
     terrain_sub_ = subscribe<zimp::terrain_t>(ch::kTerrain, [this](const zimp::terrain_t& m) { node_.on_terrain(m); });
+  }
+
+  // A state waiting for its wrench that has not come in this long is answered without it (an
+  // observer that refused the tick): the session goes on, timing decides that one tick.
+  void answer_overdue() {
+    if (pending_ && std::chrono::steady_clock::now() - pending_since_ > std::chrono::seconds(1)) step(take_pending());
   }
 
  private:
@@ -50,7 +58,38 @@ class LcmShell {
         });
   }
 
+  static bool names(const zimp::wrench_t& w, const zimp::aliengo_state_t& s) {
+    for (const zimp::input_ref_t& r : w.inputs) {
+      if (r.channel == zimp::channel::kAliengoState) return r.seq == s.seq && r.utime == s.utime;
+    }
+    return false;
+  }
+
+  zimp::aliengo_state_t take_pending() {
+    const zimp::aliengo_state_t s = *pending_;
+    pending_.reset();
+    return s;
+  }
+
+  // With --wait-for-wrench the tick waits for the ZIMP_WRENCH the observer computes from the same
+  // state (whichever of the two arrives first), so the step sees that tick's wrench in any timing.
   void on_state(const zimp::aliengo_state_t& msg) {
+    if (!wait_for_wrench_ || (last_wrench_ && names(*last_wrench_, msg))) {
+      step(msg);
+      return;
+    }
+    if (pending_) step(take_pending());  // a newer state: the older one is not held any longer
+    pending_ = msg;
+    pending_since_ = std::chrono::steady_clock::now();
+  }
+
+  void on_wrench(const zimp::wrench_t& m) {
+    node_.on_wrench(m);
+    last_wrench_ = m;
+    if (pending_ && names(m, *pending_)) step(take_pending());
+  }
+
+  void step(const zimp::aliengo_state_t& msg) {
     const zimp::controller::NodeOutputs out = node_.on_state(msg);
     for (const auto& e : out.events) lcm_.publish(zimp::channel::kEvent, &e);
     if (out.gait) lcm_.publish(zimp::channel::kGait, &*out.gait);
@@ -60,6 +99,10 @@ class LcmShell {
 
   lcm::LCM& lcm_;
   zimp::controller::ControllerNode node_;
+  const bool wait_for_wrench_;
+  std::optional<zimp::wrench_t> last_wrench_;
+  std::optional<zimp::aliengo_state_t> pending_;
+  std::chrono::steady_clock::time_point pending_since_{};
   std::unique_ptr<zimp::CheckedSubscription<zimp::aliengo_state_t>> state_sub_;
   std::unique_ptr<zimp::CheckedSubscription<zimp::arm_state_t>> arm_sub_;
   std::unique_ptr<zimp::CheckedSubscription<zimp::wrench_t>> wrench_sub_;
@@ -76,11 +119,14 @@ int main(int argc, char** argv) {
       "ZIMP_EVENT on safe-mode entry. See controller/README.md."};
   std::string config_path, robot_path, gait_path, url = zimp::default_lcm_url();
   std::string feed_path, out_path;
-  bool describe = false;
+  bool describe = false, wait_for_wrench = false;
   app.add_option("--config", config_path, "controller YAML (datasets/configs/controller.yaml); required unless --describe-io");
   app.add_option("--robot", robot_path, "robot YAML, instead of the one the config names");
   app.add_option("--gait", gait_path, "gait YAML, instead of the one the config names");
   app.add_option("--lcm-url", url, "LCM provider URL")->capture_default_str();
+  app.add_flag("--wait-for-wrench", wait_for_wrench,
+               "lockstep with zimp-observer: answer each ALIENGO_STATE once the ZIMP_WRENCH computed from it has arrived "
+               "(zimp session passes it), so every tick sees its own tick's wrench");
   app.add_flag("--describe-io", describe, "print the input and output channels as JSON (what zimp replay reads) and exit");
   auto* feed_opt = app.add_option("--replay-feed", feed_path,
                                   "replay mode: step over this feed (a plain LCM log zimp replay builds), no LCM");
@@ -111,9 +157,12 @@ int main(int argc, char** argv) {
     if (!lcm.good()) throw zimp::InputError("--lcm-url '" + url + "': cannot open LCM");
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
-    LcmShell shell(lcm, std::move(params));
+    LcmShell shell(lcm, std::move(params), wait_for_wrench);
     shell.subscribe();
-    while (g_stop == 0) lcm.handleTimeout(100);
+    while (g_stop == 0) {
+      lcm.handleTimeout(100);
+      shell.answer_overdue();
+    }
     return zimp::kExitOk;
   });
 }

@@ -119,7 +119,10 @@ RecordedLog build_feed(const std::string& log, const NodeIo& io, const std::stri
     step_outputs[{o.tick_seq, o.tick_utime}].push_back(i);
     if (o.channel == io.tick_output) tick_outputs.push_back(i);
   }
-  if (tick_outputs.empty()) throw InputError(log + ": no " + io.tick_output + " from " + io.node + " to replay against");
+  if (tick_outputs.empty()) {
+    throw NoInputsError(log + ": no " + io.tick_output + " from " + io.node + " to replay against (a log recorded without " +
+                        io.node + ")");
+  }
 
   recorder::LogWriter writer(feed);
   std::map<std::string, Key> last_fed;

@@ -45,14 +45,16 @@ std::vector<std::string> write_recorded_configs(const std::vector<std::uint8_t>&
 std::vector<std::string> node_config_args(const std::vector<std::uint8_t>& session_bytes, const NodeIo& io,
                                           const std::string& config_override, const std::string& dir,
                                           const std::string& log) {
-  auto option = [&](const char* role) {
-    const auto it = io.config_options.find(role);
-    return it == io.config_options.end() ? std::string() : it->second;
-  };
+  // The node's own config is the role it takes as --config; --config on zimp replay replaces it.
+  constexpr const char* kConfigOption = "--config";
+  std::string main_role;
+  for (const auto& [role, option] : io.config_options) {
+    if (option == kConfigOption) main_role = role;
+  }
   const std::vector<std::string> written = write_recorded_configs(session_bytes, dir);
   if (written.empty()) {
     if (config_override.empty()) throw InputError(log + ": no recorded configs in ZIMP_SESSION: give --config");
-    return {option("controller"), config_override};
+    return {kConfigOption, config_override};
   }
   ScenarioFacts sc;
   try {
@@ -61,16 +63,18 @@ std::vector<std::string> node_config_args(const std::vector<std::uint8_t>& sessi
     if (config_override.empty()) {
       throw InputError(log + ": the recorded scenario does not describe (" + std::string(e.what()) + "): give --config");
     }
-    return {option("controller"), config_override};
+    return {kConfigOption, config_override};
   }
-  std::vector<std::string> args{option("controller"), config_override.empty() ? sc.controller_config : config_override};
-  if (!option("robot").empty()) {
-    args.push_back(option("robot"));
-    args.push_back(sc.robot_config);
-  }
-  if (!option("gait").empty() && !sc.gait_config.empty()) {
-    args.push_back(option("gait"));
-    args.push_back(sc.gait_config);
+  // Each role the node declares, from the recorded scenario (as `zimp session` gave it live).
+  std::vector<std::string> args;
+  for (const auto& [role, option] : io.config_options) {
+    const std::string value = role == main_role && !config_override.empty() ? config_override : sc.role(role);
+    if (value.empty()) {
+      if (role == main_role) throw InputError(log + ": the recorded scenario names no " + role + " config: give --config");
+      continue;
+    }
+    args.push_back(option);
+    args.push_back(value);
   }
   return args;
 }

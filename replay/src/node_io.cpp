@@ -31,7 +31,7 @@ std::string env_name(const std::string& node) {
 }
 
 // Candidates in order: the environment, the build tree (node binaries sit in their part's
-// folder: controller/zimp-controller, later controller/zimp-observer), PATH.
+// folder: controller/zimp-controller, controller/zimp-observer), PATH.
 std::vector<std::string> candidates(const std::string& node) {
   std::vector<std::string> c;
   if (const char* e = std::getenv(env_name(node).c_str()); e != nullptr && *e != '\0') c.emplace_back(e);
@@ -49,6 +49,12 @@ std::vector<NodeChannel> channels(const nlohmann::json& a) {
   return out;
 }
 
+std::string known_list() {
+  std::string s;
+  for (const std::string& n : known_nodes()) s += (s.empty() ? "" : ", ") + n;
+  return s;
+}
+
 }  // namespace
 
 bool NodeIo::is_input(const std::string& channel) const {
@@ -59,7 +65,7 @@ bool NodeIo::is_output(const std::string& channel) const {
 }
 
 const std::vector<std::string>& known_nodes() {
-  static const std::vector<std::string> nodes{"zimp-controller"};
+  static const std::vector<std::string> nodes{"zimp-controller", "zimp-observer"};
   return nodes;
 }
 
@@ -68,7 +74,7 @@ NodeIo describe_node(const std::string& node) {
   const std::vector<std::string> paths = plain_name ? candidates(node) : std::vector<std::string>{};
   if (paths.empty()) {
     throw InputError("unknown node '" + node + "': no " + env_name(node) + ", build-tree or PATH binary of that name (known: " +
-                     known_nodes().front() + ")");
+                     known_list() + ")");
   }
   static std::atomic<int> counter{0};
   const std::string stem =

@@ -37,6 +37,11 @@ constexpr const char* kBuiltController = ZIMP_CONTROLLER_BINARY;
 #else
 constexpr const char* kBuiltController = nullptr;
 #endif
+#ifdef ZIMP_OBSERVER_BINARY
+constexpr const char* kBuiltObserver = ZIMP_OBSERVER_BINARY;
+#else
+constexpr const char* kBuiltObserver = nullptr;
+#endif
 
 std::string binary_path(const char* env, const char* built, const char* name) {
   if (const char* e = std::getenv(env); e != nullptr && *e != '\0') return e;
@@ -103,7 +108,8 @@ HarnessResult run_in_process(const SessionOptions& o, const ScenarioFacts& sc, r
   write_text_file(record_path, running.dump(2) + "\n");
   HarnessResult hr;
   try {
-    hr.failure = o.in_process({o.scenario_path, sc.controller_config, sc.robot_config, sc.gait_config, &rec});
+    hr.failure = o.in_process({o.scenario_path, sc.controller_config, sc.robot_config, sc.gait_config, sc.observer_config,
+                               sc.arm_config, sc.regime, sc.payload_kg, &rec});
   } catch (...) {
     rec.stop();  // the log up to the failure stays, closed, with its manifest
     throw;
@@ -142,6 +148,10 @@ ScenarioFacts describe_scenario(const std::string& sim, const std::string& scena
     f.controller_config = j.at("controller_config").get<std::string>();
     f.robot_config = j.at("robot_config").get<std::string>();
     f.gait_config = j.at("gait_config").get<std::string>();
+    f.observer_config = j.at("observer_config").get<std::string>();
+    f.arm_config = j.at("arm_config").get<std::string>();
+    f.payload_kg = j.at("payload_kg").get<double>();
+    f.regime = j.at("regime").get<std::string>();
     f.sha256 = j.at("sha256").get<std::string>();
     f.duration_s = j.at("duration_s").get<double>();
     f.config_files = j.at("config_files").get<std::vector<std::string>>();
@@ -151,9 +161,20 @@ ScenarioFacts describe_scenario(const std::string& sim, const std::string& scena
   return f;
 }
 
+std::string ScenarioFacts::role(const std::string& which) const {
+  if (which == "controller") return controller_config;
+  if (which == "robot") return robot_config;
+  if (which == "gait") return gait_config;
+  if (which == "observer") return observer_config;
+  if (which == "arm") return arm_config;
+  if (which == "payload") return nlohmann::json(payload_kg).dump();  // shortest text that reads back the same double
+  if (which == "regime") return regime;
+  return "";
+}
 
 std::string sim_binary() { return binary_path("ZIMP_SIM_BIN", kBuiltSim, "zimp-sim"); }
 std::string controller_binary() { return binary_path("ZIMP_CONTROLLER_BIN", kBuiltController, "zimp-controller"); }
+std::string observer_binary() { return binary_path("ZIMP_OBSERVER_BIN", kBuiltObserver, "zimp-observer"); }
 
 SessionResult run_session(const SessionOptions& o) {
   const std::string sim = sim_binary(), controller = controller_binary();
@@ -170,6 +191,10 @@ SessionResult run_session(const SessionOptions& o) {
   r.manifest_path = r.log_path + ".json";  // the recorder's manifest
   r.recorder = "recorder::Recorder (in-process)";
   r.controller = in_process ? "controller::ControllerNode (in-process)" : "zimp-controller";
+  const bool observed = !sc.observer_config.empty();
+  r.observer = !observed ? "none (the scenario names no observer config)"
+               : in_process ? "controller::ObserverNode (in-process)"
+                            : "zimp-observer";
   r.execution = in_process ? "in_process" : "processes";
   const std::string terrain_path = (fs::path(o.out_dir) / "terrain.bt").string();
   const std::string record_path = (fs::path(o.out_dir) / "session.json").string();
@@ -196,7 +221,18 @@ SessionResult run_session(const SessionOptions& o) {
     ctl.argv.push_back(sc.gait_config);
   }
   const NodeSpec sim_node{"sim", {sim, "--config", o.scenario_path}, channel::kAliengoState, true, 0.0};
-  h.nodes = {ctl, sim_node};
+  if (observed) {
+    // In lockstep the controller answers a state once the observer's wrench of that state is in,
+    // so each tick's step sees its own tick's ZIMP_WRENCH in any timing (two runs, one log).
+    if (sc.timing == "lockstep") ctl.argv.push_back("--wait-for-wrench");
+    const NodeSpec obs{"observer",
+                       {observer_binary(), "--config", sc.observer_config, "--arm", sc.arm_config, "--payload",
+                        sc.role("payload"), "--regime", sc.regime},
+                       channel::kWrench, false, kStartupPause};
+    h.nodes = {ctl, obs, sim_node};
+  } else {
+    h.nodes = {ctl, sim_node};
+  }
   for (const NodeSpec& n : h.nodes) ro.builds.push_back({n.argv[0], project_version(), git_commit()});
 
   nlohmann::json run = {{"session_id", ro.session_id},
@@ -208,7 +244,7 @@ SessionResult run_session(const SessionOptions& o) {
                         {"execution", r.execution},
                         {"recorder", r.recorder},
                         {"controller", r.controller},
-                        {"observer", "none (zimp-observer has not landed)"}};
+                        {"observer", r.observer}};
   // A record while it runs, so that even a session killed with -9 names its processes.
   h.on_started = [&](const std::vector<NodeRecord>& nodes) {
     nlohmann::json running = run;

@@ -14,6 +14,7 @@ namespace {
 
 struct ReplayArgs {
   std::string log, node = "zimp-controller", config, out, suite, report;
+  std::string config_node;  // the node --config is for: --node's (in a suite of every node too)
   std::vector<std::string> tolerances, ignores;
   bool json = false, update = false, compare_measurements = false, resim = false;
   InProcessRunner in_process;
@@ -25,7 +26,7 @@ ReplayOptions options_for(const ReplayArgs& a, const std::string& log, const std
   ReplayOptions o;
   o.log = log;
   o.node = node;
-  o.config = a.config;
+  o.config = node == a.config_node ? a.config : "";  // the other nodes of a suite: their recorded configs
   o.out = a.out;
   o.compare_measurements = a.compare_measurements;
   if (!a.json) o.notes = &std::cerr;  // in JSON: recorded_build, replay_build
@@ -113,8 +114,8 @@ void register_replay_verb(CLI::App& app, int& exit_code, InProcessRunner in_proc
       "replay a log through a node binary (its replay mode: the inputs each recorded output names, time from the log) "
       "and compare its outputs with the recorded ones, bit for bit by default; exit 1 on a difference (README: replay/)");
   sub->add_option("log", args->log, "the recorded log (.lcmlog or .lcmlog.zst)");
-  sub->add_option("--node", args->node, "the node binary to replay (known: zimp-controller)")->capture_default_str();
-  sub->add_option("--config", args->config, "replay with this controller config instead of the recorded one");
+  sub->add_option("--node", args->node, "the node binary to replay (known: zimp-controller, zimp-observer)")->capture_default_str();
+  sub->add_option("--config", args->config, "replay with this config for --node (its --config; in a suite of every node, zimp-controller's) instead of the recorded one");
   sub->add_option("--out", args->out, "write the replayed log here (.zst: compressed); with --resim: the rerun session's folder");
   sub->add_flag("--resim", args->resim,
                 "rerun LOG's simulated session closed loop (its recorded configs, --config replacing the controller's) and "
@@ -147,6 +148,7 @@ void register_replay_verb(CLI::App& app, int& exit_code, InProcessRunner in_proc
         if (args->log.empty()) throw InputError("zimp replay: --resim needs LOG");
         return run_resim(*args);
       }
+      args->config_node = args->node;
       if (!args->suite.empty()) {
         if (sub->count("--node") == 0) args->node.clear();  // every known node
         return run_suite(*args);

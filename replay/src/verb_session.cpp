@@ -31,6 +31,7 @@ int run_session_verb(SessionVerbOptions opt) {
                           {"mean_forward_speed_mps", r.mean_forward_speed_mps},
                           {"lcm_url", r.lcm_url},
                           {"controller", r.controller},
+                          {"observer", r.observer},
                           {"execution", r.execution},
                           {"real_time_factor", r.wall_time_s > 0 ? r.sim_time_s / r.wall_time_s : 0.0},
                           {"recorder", r.recorder},
@@ -57,7 +58,8 @@ void register_verbs(CLI::App& app, int& exit_code, InProcessRunner in_process) {
   auto opt = std::make_shared<SessionVerbOptions>();
   opt->session.in_process = in_process;
   CLI::App* sub = app.add_subcommand(
-      "session", "Run one scenario: zimp-controller and zimp-sim on a private LCM URL with the recorder; one log and its manifest");
+      "session", "Run one scenario: zimp-controller, zimp-observer (when the scenario names its config) and zimp-sim on a private LCM "
+      "URL with the recorder; one log and its manifest");
   sub->add_option("--scenario", opt->session.scenario_path, "scenario YAML (datasets/configs/scenarios/)")->required();
   sub->add_option("--out", opt->session.out_dir, "folder for session.lcmlog, its manifest, session.json, terrain.bt")->required();
   sub->add_option("--lcm-url", opt->session.lcm_url, "LCM URL (default: a private udpm URL for this session)");

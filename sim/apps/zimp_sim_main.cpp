@@ -11,6 +11,7 @@
 #include <iostream>
 #include <thread>
 
+#include "zimp/core/arm_modes.hpp"
 #include "zimp/checked_subscription.hpp"
 #include "zimp/common/error.hpp"
 #include "zimp/common/json.hpp"
@@ -169,7 +170,7 @@ int main(int argc, char** argv) {
   bool describe = false;
   app.add_flag("--describe", describe,
                "check the scenario (and build its plant), print what a session runs as one JSON document and exit: "
-               "name, robot, duration_s, timing, the controller, robot and gait configs, every config file, sha256");
+               "name, robot, duration_s, timing, the controller, robot, gait, observer and arm configs, payload_kg, regime, every config file, sha256");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -193,6 +194,10 @@ int main(int argc, char** argv) {
                   {"controller_config", scenario.controller_config},
                   {"robot_config", scenario.robot_file.name},
                   {"gait_config", scenario.gait_config},
+                  {"observer_config", scenario.observer_config},
+                  {"arm_config", scenario.arm_file.name},
+                  {"payload_kg", scenario.payload_kg},
+                  {"regime", to_string(scenario.regime)},
                   {"config_files", scenario.config_paths()},
                   {"sha256", sha256_hex(scenario.file.text)}});
       return kExitOk;

@@ -136,6 +136,11 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source,
     sc.controller_config = f.name;
     sc.other_files.push_back(f);
   }
+  if (s.has("observer")) {  // the zimp-observer config a session runs (controller/ reads it)
+    const ConfigFile f = read_named(s, "observer", base_dir);
+    sc.observer_config = f.name;
+    sc.other_files.push_back(f);
+  }
   if (s.has("gait")) {
     const ConfigFile f = read_named(s, "gait", base_dir);
     parse_gait_config(f.text, f.name);

@@ -1,21 +1,21 @@
 # replay/: the harness and `zimp session` as a user runs them, faults included.
 zimp_add_test(replay_session_test SOURCES session_test.cpp LIBS zimp_log zimp_common nlohmann_json::nlohmann_json PkgConfig::LCM LABELS replay)
 target_compile_definitions(replay_session_test PRIVATE ZIMP_BINARY="$<TARGET_FILE:zimp>" ZIMP_SIM_BINARY="$<TARGET_FILE:zimp-sim>")
-add_dependencies(replay_session_test zimp zimp-sim zimp-controller)
+add_dependencies(replay_session_test zimp zimp-sim zimp-controller zimp-observer)
 
 zimp_add_test(replay_session_fault_test SOURCES session_fault_test.cpp LIBS zimp_log zimp_common nlohmann_json::nlohmann_json PkgConfig::LCM LABELS replay)
 target_compile_definitions(replay_session_fault_test PRIVATE ZIMP_BINARY="$<TARGET_FILE:zimp>")
-add_dependencies(replay_session_fault_test zimp zimp-sim zimp-controller)
+add_dependencies(replay_session_fault_test zimp zimp-sim zimp-controller zimp-observer)
 
 # zimp and both nodes under ASan + UBSan (label asan: scripts/test runs it in the asan preset).
 zimp_add_test(replay_session_sanitized_test SOURCES session_sanitized_test.cpp LIBS nlohmann_json::nlohmann_json LABELS asan)
 target_compile_definitions(replay_session_sanitized_test PRIVATE ZIMP_BINARY="$<TARGET_FILE:zimp>")
-add_dependencies(replay_session_sanitized_test zimp zimp-sim zimp-controller)
+add_dependencies(replay_session_sanitized_test zimp zimp-sim zimp-controller zimp-observer)
 
 # `zimp replay` over the golden sessions (datasets/sessions/), --config, --update, bad input.
 zimp_add_test(replay_replay_test SOURCES replay_test.cpp LIBS zimp_log zimp_lcm_schema zimp_common nlohmann_json::nlohmann_json PkgConfig::LCM LABELS replay)
 target_compile_definitions(replay_replay_test PRIVATE ZIMP_BINARY="$<TARGET_FILE:zimp>")
-add_dependencies(replay_replay_test zimp zimp-sim zimp-controller)
+add_dependencies(replay_replay_test zimp zimp-sim zimp-controller zimp-observer)
 # The golden suite as scripts/test runs it: every golden through every known node, bit for bit.
 add_test(NAME replay_golden_suite COMMAND zimp replay --suite ${PROJECT_SOURCE_DIR}/datasets/sessions
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

@@ -7,7 +7,9 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <map>
 #include <regex>
+#include <set>
 
 #include "../cli/run_command.hpp"
 #include "zimp/aliengo_command_t.hpp"
@@ -42,7 +44,12 @@ nlohmann::json json_of(const CommandResult& r) {
 void expect_suite_identical(const nlohmann::json& j) {
   EXPECT_TRUE(j.value("identical", false));
   ASSERT_TRUE(j.contains("sessions"));
-  EXPECT_EQ(j["sessions"].size(), 6u);  // standing, walk, impulse, sinusoid, rough, realtime walk
+  // standing, walk, impulse, sinusoid, rough, realtime walk: each through the controller and the observer
+  EXPECT_EQ(j["sessions"].size(), 12u);
+  std::map<std::string, int> per_node;
+  for (const auto& s : j["sessions"]) ++per_node[s["node"].get<std::string>()];
+  EXPECT_EQ(per_node["zimp-controller"], 6);
+  EXPECT_EQ(per_node["zimp-observer"], 6);
   for (const auto& s : j["sessions"]) {
     EXPECT_TRUE(s["identical"].get<bool>()) << s.dump();
     EXPECT_EQ(s["differences"].get<int>(), 0) << s["log"];
@@ -142,6 +149,52 @@ TEST(ReplayConfig, ChangedGainDivergesAtTheFirstCommandItChangesNamingTheField) 
   const std::string csv = slurp(dir + "/report/ALIENGO_COMMAND_" + d["field"].get<std::string>().replace(2, 1, "_").replace(4, 1, "_") + ".csv");
   EXPECT_NE(csv.find("61"), std::string::npos) << csv;
   EXPECT_TRUE(fs::exists(dir + "/report/ALIENGO_COMMAND_" + d["field"].get<std::string>().replace(2, 1, "_").replace(4, 1, "_") + ".png"));
+}
+
+// A copy of the stock observer config with one line replaced, its arm path made absolute.
+std::string observer_config_with(const std::string& dir, const std::string& from, const std::string& to) {
+  std::string text = slurp(kSource + "/datasets/configs/observer.yaml");
+  const std::string arm = "arm_config: arm.yaml";
+  text.replace(text.find(arm), arm.size(), "arm_config: " + kSource + "/datasets/configs/arm.yaml");
+  if (!from.empty()) {
+    const auto at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) text.replace(at, from.size(), to);
+  }
+  fs::create_directories(dir);
+  const std::string path = dir + "/observer.yaml";
+  write_file(path, text);
+  return path;
+}
+
+// zimp-observer replays through the same code as the controller (only what --describe-io
+// declares): the walk golden bit for bit, and a changed gain diverges at the first wrench the
+// gain enters (seq 1: seq 0 starts the momentum integral with a zero residual), in the force and
+// the residual only.
+TEST(ReplayObserver, ReplaysBitExactlyAndAChangedGainDivergesAtTheFirstWrenchItChanges) {
+  const CommandResult same = run_command(kZimp + " replay " + kWalk + " --node zimp-observer --json");
+  EXPECT_EQ(same.exit_code, 0) << same.err;
+  const nlohmann::json s = json_of(same);
+  EXPECT_TRUE(s.value("identical", false)) << same.out;
+  EXPECT_EQ(s["node"], "zimp-observer");
+  EXPECT_EQ(s["compared"].get<int>(), 2001);  // one ZIMP_WRENCH a state over 4 s
+  const std::string copy = observer_config_with(scratch_dir("replay_observer_same"), "", "");
+  EXPECT_EQ(run_command(kZimp + " replay " + kWalk + " --node zimp-observer --config " + copy).exit_code, 0);
+
+  const std::string changed = observer_config_with(scratch_dir("replay_observer_gain"), "gain: 40.0", "gain: 41.0");
+  const CommandResult r = run_command(kZimp + " replay " + kWalk + " --node zimp-observer --config " + changed + " --json");
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  const nlohmann::json j = json_of(r);
+  EXPECT_FALSE(j.value("identical", true));
+  ASSERT_TRUE(j["first_divergence"].is_object()) << r.out;
+  const auto& d = j["first_divergence"];
+  EXPECT_EQ(d["channel"], "ZIMP_WRENCH");
+  EXPECT_EQ(d["seq"].get<std::int64_t>(), 1);
+  EXPECT_TRUE(std::regex_match(d["field"].get<std::string>(), std::regex(R"((force|residual)\[[0-2]\])"))) << d.dump();
+  std::set<std::string> fields;
+  for (const auto& f : j["fields"]) fields.insert(f["field"].get<std::string>());
+  EXPECT_EQ(fields, (std::set<std::string>{"ZIMP_WRENCH.force", "ZIMP_WRENCH.residual"})) << j["fields"].dump();
+  EXPECT_GE(j["differences"].get<int>(), 1900);  // every wrench after the first
 }
 
 // The deadline decision is data: a recorded solve time over safety.solve_deadline_s (0.02 s) in one

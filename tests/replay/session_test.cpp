@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <lcm/lcm-cpp.hpp>
 #include <sys/wait.h>
@@ -13,7 +14,9 @@
 #include "zimp/channels.hpp"
 #include "zimp/common/lcm_url.hpp"
 #include "zimp/event_t.hpp"
+#include "zimp/aliengo_command_t.hpp"
 #include "zimp/plan_t.hpp"
+#include "zimp/wrench_t.hpp"
 #include "zimp/recorder/log_reader.hpp"
 
 namespace zimp::test {
@@ -22,14 +25,27 @@ namespace {
 namespace fs = std::filesystem;
 const std::string kConfigs = std::string(ZIMP_SOURCE_DIR) + "/datasets/configs";
 
+// With the stock observer unless `observer` is empty (no zimp-observer runs).
 std::string write_scenario(const std::string& dir, const std::string& extra,
-                           const std::string& controller = kConfigs + "/controller.yaml") {
+                           const std::string& controller = kConfigs + "/controller.yaml",
+                           const std::string& observer = kConfigs + "/observer.yaml") {
   fs::create_directories(dir);
   const std::string path = dir + "/scenario.yaml";
   std::ofstream(path) << "scenario:\n  name: test_session\n  robot: " << kConfigs << "/aliengo.yaml\n  arm: " << kConfigs
-                      << "/arm.yaml\n  controller: " << controller
+                      << "/arm.yaml\n  controller: " << controller << (observer.empty() ? "" : "\n  observer: " + observer)
                       << "\n  payload: 2.5\n  regime: cd\n  duration: 3.0\n  timing: lockstep\n" << extra;
   return path;
+}
+
+// The state (seq) a message names, or -1.
+template <typename T>
+std::int64_t state_seq(const std::string& bytes) {
+  T m;
+  m.decode(bytes.data(), 0, static_cast<int>(bytes.size()));
+  for (const input_ref_t& r : m.inputs) {
+    if (r.channel == channel::kAliengoState) return r.seq;
+  }
+  return -1;
 }
 
 struct Message {
@@ -86,17 +102,26 @@ TEST(Session, TwoLockstepRunsAtOnceGiveIdenticalLogs) {
 
   const std::vector<Message> ma = messages(a["log"]), mb = messages(b["log"]);
   ASSERT_EQ(ma.size(), mb.size());
-  std::size_t states = 0, commands = 0, events = 0;
+  std::size_t states = 0, commands = 0, events = 0, wrenches = 0;
+  std::int64_t last_wrench_state = -1;
   for (std::size_t i = 0; i < ma.size(); ++i) {
     ASSERT_EQ(ma[i].channel, mb[i].channel) << "message " << i;
     ASSERT_TRUE(ma[i].bytes == mb[i].bytes) << "message " << i << " on " << ma[i].channel;
     states += ma[i].channel == channel::kAliengoState;
     commands += ma[i].channel == channel::kAliengoCommand;
     events += ma[i].channel == channel::kEvent;
+    if (ma[i].channel == channel::kWrench) {
+      ++wrenches;
+      last_wrench_state = state_seq<wrench_t>(ma[i].bytes);
+    }
+    if (ma[i].channel == channel::kAliengoCommand) {  // the tick's wrench is in before its command
+      EXPECT_EQ(state_seq<aliengo_command_t>(ma[i].bytes), last_wrench_state) << "message " << i;
+    }
   }
   EXPECT_EQ(ma.front().channel, channel::kSession);
   EXPECT_EQ(states, 1501u);  // 3 s at 500 Hz and the initial state
   EXPECT_EQ(commands, 1501u);
+  EXPECT_EQ(wrenches, 1501u);  // zimp-observer answered every state
   EXPECT_GE(events, 6u);  // three pulses, each start and end
   EXPECT_TRUE(fs::exists(a["manifest"].get<std::string>()));
   EXPECT_TRUE(fs::exists(dir + "/a/session.json"));
@@ -106,8 +131,10 @@ TEST(Session, TwoLockstepRunsAtOnceGiveIdenticalLogs) {
 // The stock controller config without its solve deadline: a solve the machine delays past 20 ms
 // holds the plan in one run and not in the other, so two runs compared bit for bit run without it
 // (a replay reads the recorded solve times instead: replay/).
-std::string controller_without_deadline(const std::string& dir) {
+std::string controller_without_deadline(const std::string& dir, const std::string& wrench_source = "static_arm") {
   std::string text = slurp(kConfigs + "/controller.yaml");
+  const std::string source = "wrench_source: static_arm";
+  text.replace(text.find(source), source.size(), "wrench_source: " + wrench_source);
   for (const std::string file : {"robot_config: ", "gait_config: ", "arm_config: "}) {
     const std::size_t at = text.find(file) + file.size();
     text.insert(at, kConfigs + "/");
@@ -121,7 +148,9 @@ std::string controller_without_deadline(const std::string& dir) {
 }
 
 // The in-process execution (the default for lockstep) writes the log the node binaries write:
-// message for message, byte for byte, on a walk with pulses and sensor noise.
+// message for message, byte for byte, on a walk with pulses and sensor noise, the controller
+// taking zimp-observer's wrench (wrench_source: observer): in both, each tick's plan uses the
+// wrench of its own tick (the harness has the controller wait for it).
 TEST(Session, InProcessAndProcessesGiveTheSameLog) {
   const std::string dir = scratch_dir("session_in_process");
   fs::create_directories(dir);
@@ -129,7 +158,7 @@ TEST(Session, InProcessAndProcessesGiveTheSameLog) {
       dir, "  gait: " + kConfigs + "/gait_back_diagonal_crawl_df08.yaml\n  forward_speed: 0.1\n  walk_start: 0.5\n"
            "  disturbances:\n    - {type: impulse_train, start: 1.5, amplitude: 30, count: 2, pulse_width: 0.2, period: 0.6}\n"
            "  noise: {seed: 7, joint_position: 0.001, gyro: 0.002}\n",
-      controller_without_deadline(dir));
+      controller_without_deadline(dir, "observer"));
   const std::string zimp = ZIMP_BINARY;
   CommandResult r = run_command(zimp + " session --scenario " + scenario + " --out " + dir + "/in --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -148,13 +177,28 @@ TEST(Session, InProcessAndProcessesGiveTheSameLog) {
   mi.erase(mi.begin());
   mp.erase(mp.begin());
   ASSERT_EQ(mi.size(), mp.size());
-  std::size_t plans = 0;
+  std::size_t plans = 0, plans_with_wrench = 0;
+  std::map<std::int64_t, std::int64_t> wrench_state;  // wrench seq -> the state it was computed from
   for (std::size_t i = 0; i < mi.size(); ++i) {
     ASSERT_EQ(mi[i].channel, mp[i].channel) << "message " << i;
     ASSERT_TRUE(mi[i].bytes == mp[i].bytes) << "message " << i << " on " << mi[i].channel;
-    plans += mi[i].channel == channel::kPlan;
+    if (mi[i].channel == channel::kWrench) {
+      wrench_t w;
+      w.decode(mi[i].bytes.data(), 0, static_cast<int>(mi[i].bytes.size()));
+      wrench_state[w.seq] = state_seq<wrench_t>(mi[i].bytes);
+    }
+    if (mi[i].channel != channel::kPlan) continue;
+    ++plans;
+    plan_t p;
+    p.decode(mi[i].bytes.data(), 0, static_cast<int>(mi[i].bytes.size()));
+    for (const input_ref_t& ref : p.inputs) {
+      if (ref.channel != channel::kWrench) continue;
+      ++plans_with_wrench;
+      EXPECT_EQ(wrench_state.at(ref.seq), state_seq<plan_t>(mi[i].bytes)) << "plan seq " << p.seq;
+    }
   }
   EXPECT_GT(plans, 50u);  // it walked
+  EXPECT_EQ(plans_with_wrench, plans);
 }
 
 TEST(Session, BadScenariosExitTwoNamingTheField) {

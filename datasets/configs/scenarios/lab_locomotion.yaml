@@ -9,6 +9,7 @@ scenario:
   payload: 2.0
   regime: cd
   controller: ../controller.yaml
+  observer: ../observer.yaml
   gait: ../gait_back_diagonal_crawl_df08.yaml
   commands:
     - {start: 2.0, velocity: [0.1, 0.0, 0.0]}

@@ -6,6 +6,7 @@ scenario:
   payload: 2.0
   regime: cd
   controller: ../controller.yaml
+  observer: ../observer.yaml
   terrain: {type: flat}
   disturbances:
     - {type: pull_release, start: 2.0, amplitude: 20.0, ramp: 1.0, hold: 3.0, direction: [1, 0, 0]}

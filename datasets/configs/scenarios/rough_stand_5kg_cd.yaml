@@ -6,6 +6,7 @@ scenario:
   payload: 5.0
   regime: cd
   controller: ../controller.yaml
+  observer: ../observer.yaml
   terrain: {type: rough, seed: 3, amplitude: 0.03, wavelength: 0.4}
   duration: 10.0
   timing: lockstep

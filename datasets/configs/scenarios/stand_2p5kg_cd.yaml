@@ -6,6 +6,7 @@ scenario:
   payload: 2.5
   regime: cd
   controller: ../controller.yaml
+  observer: ../observer.yaml
   terrain: {type: flat}
   duration: 10.0
   timing: lockstep

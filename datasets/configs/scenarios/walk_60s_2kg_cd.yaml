@@ -7,6 +7,7 @@ scenario:
   payload: 2.0
   regime: cd
   controller: ../controller.yaml
+  observer: ../observer.yaml
   gait: ../gait_back_diagonal_crawl_df08.yaml
   forward_speed: 0.1
   walk_start: 1.0

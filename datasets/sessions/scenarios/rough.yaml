@@ -6,6 +6,7 @@ scenario:
   payload: 2.0
   regime: cd
   controller: ../../configs/controller.yaml
+  observer: ../../configs/observer.yaml
   gait: ../../configs/gait_back_diagonal_crawl_df08.yaml
   forward_speed: 0.1
   walk_start: 0.5

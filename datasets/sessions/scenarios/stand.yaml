@@ -6,6 +6,7 @@ scenario:
   payload: 2.5
   regime: cd
   controller: ../../configs/controller.yaml
+  observer: ../../configs/observer.yaml
   gait: ../../configs/gait_back_diagonal_crawl_df08.yaml  # the controller's (recorded, so that a replay finds it)
   terrain: {type: flat}
   duration: 3.0

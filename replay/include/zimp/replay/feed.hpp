@@ -15,7 +15,8 @@
 
 namespace zimp::replay {
 
-// A log without the channel the node steps on (the suite skips such a node for such a log).
+// A log without the channel the node steps on, or without any of the node's tick outputs (a log
+// recorded without that node): the suite skips such a node for such a log.
 class NoInputsError : public InputError {
  public:
   using InputError::InputError;

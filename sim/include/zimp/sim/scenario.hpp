@@ -39,13 +39,14 @@ struct Scenario {
   std::string name;
   ConfigFile file;                 // the scenario itself
   ConfigFile robot_file, arm_file;
-  std::vector<ConfigFile> other_files;  // gait, controller config, terrain file
+  std::vector<ConfigFile> other_files;  // controller, observer, gait configs, terrain file
   RobotParams robot;
   ArmParams arm;
   double payload_kg = 0.0;
   ArmRegime regime = ArmRegime::CD;
   std::string controller_config;     // zimp-controller's config file (controller/ reads it)
   std::string gait_config;           // resolved path, empty when none
+  std::string observer_config;       // zimp-observer's config file, empty when none (no observer runs)
   double forward_speed = 0.0;        // m/s asked of the controller (ZIMP_TELEOP START), 0 = stand
   double walk_start = 1.0;           // s of sim time when it is asked
   // What the sim asks of the controller on ZIMP_TELEOP, in time order: `commands:` in the file,
@@ -58,7 +59,7 @@ struct Scenario {
   NoiseSpec noise;
 
   PlantConfig plant_config() const;  // the plant this scenario runs
-  // Every file it names: itself, robot, arm, then controller, gait and terrain files.
+  // Every file it names: itself, robot, arm, then controller, observer, gait and terrain files.
   std::vector<std::string> config_paths() const;
 };
 
