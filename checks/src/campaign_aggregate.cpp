@@ -16,7 +16,7 @@ namespace {
 // Metrics averaged over a cell's sessions (mean of per-session values; null ones skipped).
 const std::vector<std::string> kMeanMetrics = {"violation_percent", "min_margin_m",  "mean_margin_m",
                                                "rms_pitch_deg",     "rms_roll_deg",  "grf_effort_n",
-                                               "two_foot_support_percent"};
+                                               "two_foot_support_percent", "observer_rms_error_n"};
 
 double quantile(std::vector<double> v, double q) {
   if (v.empty()) return NAN;

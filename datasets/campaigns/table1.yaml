@@ -1,7 +1,8 @@
 # Paper Table I: violations, RMS pitch and roll and horizontal GRF effort of each controller with
 # 2 kg (CD arm), back-diagonal crawl (duty 0.8, the lab's) at 0.1 m/s: flat, 8 impulses of 30 N for 0.2 s, a 20 N 1 Hz
-# sinusoid along world x at the end-effector. Controllers: the nominal MPC (ARMPC joins the
-# `controller` axis once it lands).
+# sinusoid along world x at the end-effector. Controllers: the nominal MPC with the stock static
+# arm wrench, and the same reading zimp-observer's ZIMP_WRENCH (controller_observer.yaml); ARMPC
+# joins the `controller` axis once it lands.
 #   zimp campaign datasets/campaigns/table1.yaml [--jobs N]
 campaign:
   name: table1
@@ -17,7 +18,8 @@ campaign:
     # Encoder and IMU noise, so that the seeds differ (a noiseless lockstep session is one run).
     scenario.noise: {seed: 1, joint_position: 0.001, joint_velocity: 0.02, gyro: 0.005, accelerometer: 0.05}
   axes:
-    - {name: controller, key: scenario.controller, values: [../configs/controller.yaml], labels: [nominal]}
+    - {name: controller, key: scenario.controller, values: [../configs/controller.yaml, ../configs/controller_observer.yaml],
+       labels: [nominal, nominal_observer]}
     - name: disturbance
       key: scenario.disturbances
       values:

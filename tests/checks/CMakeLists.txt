@@ -21,3 +21,9 @@ add_dependencies(checks_campaign_slurm_test zimp checks_fake_session)
 add_test(NAME checks_slurm_localhost
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm_localhost_test.sh $<TARGET_FILE:zimp> ${CMAKE_CURRENT_BINARY_DIR}/slurm_localhost)
 set_tests_properties(checks_slurm_localhost PROPERTIES LABELS "checks;slurm" TIMEOUT 300)
+
+# The observer's RMS error in Table I's scenarios (controller/README.md "The observer"): three
+# 20 s sessions through `zimp campaign`, about 6 s on two cores.
+zimp_add_test(checks_observer_table1_test SOURCES observer_table1_test.cpp LIBS nlohmann_json::nlohmann_json LABELS checks)
+target_compile_definitions(checks_observer_table1_test PRIVATE ZIMP_BINARY="$<TARGET_FILE:zimp>")
+add_dependencies(checks_observer_table1_test zimp zimp-sim zimp-controller zimp-observer)

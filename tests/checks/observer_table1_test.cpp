@@ -1,0 +1,49 @@
+// The observer's RMS error against SIM_TRUTH in Table I's impulse and sinusoid scenarios, as
+// controller/README.md "The observer" reports it: datasets/campaigns/table1.yaml itself, reduced
+// to its first seed and the stock (static arm) controller, through `zimp campaign`, whose
+// aggregate carries each cell's observer_rms_error_n (the verdict's figure).
+#include <gtest/gtest.h>
+
+#include <map>
+#include <nlohmann/json.hpp>
+
+#include "../cli/run_command.hpp"
+
+namespace zimp::test {
+namespace {
+
+const std::string kSource = ZIMP_SOURCE_DIR;
+
+void replace_once(std::string& text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  ASSERT_NE(at, std::string::npos) << from;
+  text.replace(at, from.size(), to);
+}
+
+TEST(ObserverTable1, RmsErrorInTheImpulseAndSinusoidScenariosIsTheReadmesFigure) {
+  std::string text = slurp(kSource + "/datasets/campaigns/table1.yaml");
+  replace_once(text, "values: [../configs/controller.yaml, ../configs/controller_observer.yaml],\n       labels: [nominal, nominal_observer]",
+               "values: [../configs/controller.yaml], labels: [nominal]");
+  replace_once(text, "{name: seed, key: scenario.noise.seed, values: [1, 2, 3]}", "{name: seed, key: scenario.noise.seed, values: [1]}");
+  for (std::size_t at; (at = text.find("../configs/")) != std::string::npos;) {
+    text.replace(at, 11, kSource + "/datasets/configs/");
+  }
+  const std::string dir = scratch_dir("observer_table1");
+  write_file(dir + "/table1.yaml", text);
+  const CommandResult r =
+      run_command(std::string(ZIMP_BINARY) + " campaign " + dir + "/table1.yaml --jobs 2 --out " + dir + "/out --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  std::map<std::string, double> error;
+  for (const auto& row : j.at("rows")) {
+    ASSERT_TRUE(row.at("observer_rms_error_n").is_number()) << row.dump();
+    error[row.at("disturbance").get<std::string>()] = row.at("observer_rms_error_n").get<double>();
+  }
+  // README: 3.91 N (impulse) and 3.15 N (sinusoid), means of seeds 1-3 that differ by < 0.01 N.
+  EXPECT_NEAR(error.at("impulse"), 3.91, 0.03);
+  EXPECT_NEAR(error.at("sinusoid"), 3.15, 0.03);
+  EXPECT_NEAR(error.at("flat"), 2.14, 0.03);
+}
+
+}  // namespace
+}  // namespace zimp::test
