@@ -85,7 +85,10 @@ ObserverOutputs observer_step(const ObserverParams& p, ObserverState& s, const O
   if (const char* why = refusal(p, s, base, in.arm)) {
     // Started again from the next good pair: an integral over a gap or a bad sample is wrong.
     if (s.running) {
-      event_t e = make_event(s.event_seq++, base.utime, "observer_reset", why, {state_ref(base)});
+      // Names the arm state it refused too, so that a replay is fed that one (replay/README.md).
+      std::vector<input_ref_t> refs{state_ref(base)};
+      if (in.arm != nullptr) refs.push_back(ref(channel::kArmState, in.arm->seq, in.arm->utime));
+      event_t e = make_event(s.event_seq++, base.utime, "observer_reset", why, refs);
       e.source = kObserverNodeName;
       out.events.push_back(std::move(e));
     }

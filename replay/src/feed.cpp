@@ -111,18 +111,27 @@ RecordedLog build_feed(const std::string& log, const NodeIo& io, const std::stri
   if (tick_messages == 0) {
     throw NoInputsError(log + ": no " + io.tick + " (the channel " + io.node + " steps on): not a log of " + io.node + "'s inputs");
   }
-  // The steps, in the recorded order of their tick output; what each step's outputs name.
-  std::vector<std::size_t> tick_outputs;
-  std::map<std::pair<std::int64_t, std::int64_t>, std::vector<std::size_t>> step_outputs;
+  // The steps, in the recorded order of their outputs (one node publishes a step's outputs
+  // together); what each step's outputs name. A step without a tick output is one the node
+  // answered with other outputs only (an observer refusing a tick: an event, no wrench), fed like
+  // the others; the last step without one is where the log ended inside a step, not compared.
+  using StepKey = std::pair<std::int64_t, std::int64_t>;
+  std::vector<StepKey> steps;
+  std::map<StepKey, std::vector<std::size_t>> step_outputs;
+  std::map<StepKey, std::size_t> tick_output_of;
   for (std::size_t i = 0; i < rec.outputs.size(); ++i) {
     const Output& o = rec.outputs[i];
-    step_outputs[{o.tick_seq, o.tick_utime}].push_back(i);
-    if (o.channel == io.tick_output) tick_outputs.push_back(i);
+    const StepKey k{o.tick_seq, o.tick_utime};
+    auto& members = step_outputs[k];
+    if (members.empty()) steps.push_back(k);
+    members.push_back(i);
+    if (o.channel == io.tick_output) tick_output_of[k] = i;
   }
-  if (tick_outputs.empty()) {
+  if (tick_output_of.empty()) {
     throw NoInputsError(log + ": no " + io.tick_output + " from " + io.node + " to replay against (a log recorded without " +
                         io.node + ")");
   }
+  if (!steps.empty() && tick_output_of.count(steps.back()) == 0) steps.pop_back();
 
   recorder::LogWriter writer(feed);
   std::map<std::string, Key> last_fed;
@@ -134,9 +143,9 @@ RecordedLog build_feed(const std::string& log, const NodeIo& io, const std::stri
     }
     writer.write(std::get<2>(k), std::get<0>(k), arena.data() + it->second.first, it->second.second);
   };
-  for (std::size_t t : tick_outputs) {
-    const Output& tick_out = rec.outputs[t];
-    const auto& members = step_outputs[{tick_out.tick_seq, tick_out.tick_utime}];
+  std::map<StepKey, bool> fed;
+  for (const StepKey& step : steps) {
+    const auto& members = step_outputs[step];
     for (std::size_t m : members) {
       const Output& o = rec.outputs[m];
       const auto h = decode_header(o.channel, o.bytes.data(), o.bytes.size());
@@ -158,19 +167,19 @@ RecordedLog build_feed(const std::string& log, const NodeIo& io, const std::stri
         }
       }
     }
-    feed_input({io.tick, tick_out.tick_seq, tick_out.tick_utime}, tick_out);
-    if (rec.steps == 0) rec.first_tick_utime = tick_out.tick_utime;
-    rec.last_tick_utime = tick_out.tick_utime;
+    const auto t = tick_output_of.find(step);
+    feed_input({io.tick, step.first, step.second}, rec.outputs[t != tick_output_of.end() ? t->second : members.front()]);
+    fed[step] = true;
+    if (rec.steps == 0) rec.first_tick_utime = step.second;
+    rec.last_tick_utime = step.second;
     ++rec.steps;
   }
   writer.close();
-  // Outputs of a step whose tick output was lost (the log ends inside the step) are not compared.
+  // Outputs of a step not fed (the log ends inside it) are not compared.
   std::vector<Output> kept;
   kept.reserve(rec.outputs.size());
-  std::map<std::pair<std::int64_t, std::int64_t>, bool> has_tick;
-  for (std::size_t t : tick_outputs) has_tick[{rec.outputs[t].tick_seq, rec.outputs[t].tick_utime}] = true;
   for (Output& o : rec.outputs) {
-    if (has_tick.count({o.tick_seq, o.tick_utime}) != 0) kept.push_back(std::move(o));
+    if (fed.count({o.tick_seq, o.tick_utime}) != 0) kept.push_back(std::move(o));
   }
   rec.outputs = std::move(kept);
   return rec;

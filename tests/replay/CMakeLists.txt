@@ -14,7 +14,7 @@ add_dependencies(replay_session_sanitized_test zimp zimp-sim zimp-controller zim
 
 # `zimp replay` over the golden sessions (datasets/sessions/), --config, --update, bad input.
 zimp_add_test(replay_replay_test SOURCES replay_test.cpp LIBS zimp_log zimp_lcm_schema zimp_common nlohmann_json::nlohmann_json PkgConfig::LCM LABELS replay)
-target_compile_definitions(replay_replay_test PRIVATE ZIMP_BINARY="$<TARGET_FILE:zimp>")
+target_compile_definitions(replay_replay_test PRIVATE ZIMP_BINARY="$<TARGET_FILE:zimp>" ZIMP_OBSERVER="$<TARGET_FILE:zimp-observer>")
 add_dependencies(replay_replay_test zimp zimp-sim zimp-controller zimp-observer)
 # The golden suite as scripts/test runs it: every golden through every known node, bit for bit.
 add_test(NAME replay_golden_suite COMMAND zimp replay --suite ${PROJECT_SOURCE_DIR}/datasets/sessions

@@ -9,6 +9,9 @@
 #include <nlohmann/json.hpp>
 #include <map>
 #include <regex>
+#include <thread>
+#include <cmath>
+#include <chrono>
 #include <set>
 
 #include "../cli/run_command.hpp"
@@ -195,6 +198,75 @@ TEST(ReplayObserver, ReplaysBitExactlyAndAChangedGainDivergesAtTheFirstWrenchItC
   for (const auto& f : j["fields"]) fields.insert(f["field"].get<std::string>());
   EXPECT_EQ(fields, (std::set<std::string>{"ZIMP_WRENCH.force", "ZIMP_WRENCH.residual"})) << j["fields"].dump();
   EXPECT_GE(j["differences"].get<int>(), 1900);  // every wrench after the first
+}
+
+// A live observer that refuses ticks (a non-finite arm state, then arm states that stop coming)
+// answers them with observer_reset events and no wrench; its log replays bit for bit: the steps
+// without a wrench are fed as well, with the arm state each event names.
+struct LiveOutputs {
+  recorder::LogWriter* writer = nullptr;
+  int wrenches = 0, events = 0;
+  void on(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
+    writer->write(next_utime, channel, static_cast<const std::uint8_t*>(rbuf->data), rbuf->data_size);
+    (channel == channel::kWrench ? wrenches : events)++;
+  }
+  std::int64_t next_utime = 0;
+};
+
+TEST(ReplayObserver, RefusedTicksOfALiveObserverReplayBitExactly) {
+  const std::string dir = scratch_dir("replay_observer_refusals");
+  const std::string log = dir + "/live.lcmlog";
+  // An arm state 4 ms old is used, 6 ms old is not (stale_after_s between the two).
+  const std::string config = observer_config_with(dir, "stale_after_s: 0.004", "stale_after_s: 0.005");
+  LcmPortReservation port = LcmPortReservation::reserve();
+  lcm::LCM lcm{port.url()};
+  recorder::LogWriter writer(log);
+  LiveOutputs out;
+  out.writer = &writer;
+  lcm.subscribe(channel::kWrench, &LiveOutputs::on, &out);
+  lcm.subscribe(channel::kEvent, &LiveOutputs::on, &out);
+  Process node = Process::start({"observer", {ZIMP_OBSERVER, "--config", config, "--lcm-url", port.url()}, dir + "/obs.out", dir + "/obs.err"});
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));  // let the node subscribe
+  auto publish = [&](const char* channel, const auto& msg) {
+    std::vector<std::uint8_t> buf(static_cast<std::size_t>(msg.getEncodedSize()));
+    msg.encode(buf.data(), 0, static_cast<int>(buf.size()));
+    writer.write(msg.utime, channel, buf.data(), buf.size());
+    lcm.publish(channel, &msg);
+  };
+  constexpr int kTicks = 40;
+  for (int k = 0; k < kTicks; ++k) {
+    const std::int64_t utime = 2000 * k;
+    if (k < 25 || k > 28) {  // ticks 25-28: no arm state (tick 24's, stale from tick 27 on)
+      arm_state_t arm{};
+      arm.utime = utime;
+      arm.seq = k;
+      arm.q[1] = -0.4 + 0.01 * std::sin(0.3 * k);
+      arm.q[2] = 1.0;
+      arm.dq[1] = 0.003 * std::cos(0.3 * k);
+      if (k == 10) arm.q[0] = std::nan("");  // tick 10: refused
+      publish(channel::kArmState, arm);
+    }
+    aliengo_state_t s{};
+    s.utime = utime;
+    s.seq = 100 + k;
+    s.base_orientation[0] = 1;
+    s.imu_accel[2] = 9.81;
+    out.next_utime = utime;
+    const int before = out.wrenches + out.events;
+    publish(channel::kAliengoState, s);
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(300);
+    while (out.wrenches + out.events == before && std::chrono::steady_clock::now() < deadline) lcm.handleTimeout(20);
+  }
+  node.signal(SIGTERM);
+  EXPECT_TRUE(node.wait().ok());
+  writer.close();
+  EXPECT_EQ(out.events, 2);  // tick 10, and tick 27 (the first with a stale arm)
+  EXPECT_EQ(out.wrenches, kTicks - 3);  // none at 10, 27 and 28 (started again at 11 and 29)
+  const CommandResult r = run_command(kZimp + " replay " + log + " --node zimp-observer --config " + config + " --json");
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  const nlohmann::json j = json_of(r);
+  EXPECT_TRUE(j.value("identical", false)) << r.out;
+  EXPECT_EQ(j["compared"].get<int>(), out.wrenches + out.events);
 }
 
 // The deadline decision is data: a recorded solve time over safety.solve_deadline_s (0.02 s) in one
