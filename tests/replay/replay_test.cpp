@@ -44,6 +44,16 @@ nlohmann::json json_of(const CommandResult& r) {
   }
 }
 
+// `zimp replay ARGS --json` that is to find a difference: exit 1, not identical; its document.
+nlohmann::json diverging_replay(const std::string& args) {
+  const CommandResult r = run_command(kZimp + " replay " + args + " --json");
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  const nlohmann::json j = json_of(r);
+  EXPECT_FALSE(j.value("identical", true));
+  EXPECT_TRUE(j["first_divergence"].is_object()) << r.out;
+  return j;
+}
+
 void expect_suite_identical(const nlohmann::json& j) {
   EXPECT_TRUE(j.value("identical", false));
   ASSERT_TRUE(j.contains("sessions"));
@@ -121,11 +131,8 @@ TEST(ReplayConfig, ChangedGainDivergesAtTheFirstCommandItChangesNamingTheField) 
   ASSERT_GT(first_swing_seq, 0);
   const std::string dir = scratch_dir("replay_gain");
   const std::string changed = controller_config_with(dir, "    kp: [60, 60, 60]", "    kp: [61, 60, 60]");
-  const CommandResult r = run_command(kZimp + " replay " + kWalk + " --config " + changed + " --json");
-  EXPECT_EQ(r.exit_code, 1) << r.err;
-  const nlohmann::json j = json_of(r);
-  EXPECT_FALSE(j.value("identical", true));
-  ASSERT_TRUE(j["first_divergence"].is_object()) << r.out;
+  const nlohmann::json j = diverging_replay(kWalk + " --config " + changed);
+  ASSERT_TRUE(j["first_divergence"].is_object());
   const auto& d = j["first_divergence"];
   EXPECT_EQ(d["channel"], "ALIENGO_COMMAND");
   EXPECT_EQ(d["seq"].get<std::int64_t>(), first_swing_seq);
@@ -185,11 +192,8 @@ TEST(ReplayObserver, ReplaysBitExactlyAndAChangedGainDivergesAtTheFirstWrenchItC
   EXPECT_EQ(run_command(kZimp + " replay " + kWalk + " --node zimp-observer --config " + copy).exit_code, 0);
 
   const std::string changed = observer_config_with(scratch_dir("replay_observer_gain"), "gain: 40.0", "gain: 41.0");
-  const CommandResult r = run_command(kZimp + " replay " + kWalk + " --node zimp-observer --config " + changed + " --json");
-  EXPECT_EQ(r.exit_code, 1) << r.err;
-  const nlohmann::json j = json_of(r);
-  EXPECT_FALSE(j.value("identical", true));
-  ASSERT_TRUE(j["first_divergence"].is_object()) << r.out;
+  const nlohmann::json j = diverging_replay(kWalk + " --node zimp-observer --config " + changed);
+  ASSERT_TRUE(j["first_divergence"].is_object());
   const auto& d = j["first_divergence"];
   EXPECT_EQ(d["channel"], "ZIMP_WRENCH");
   EXPECT_EQ(d["seq"].get<std::int64_t>(), 1);
