@@ -1,5 +1,5 @@
 // `zimp session` when a node fails: the controller killed mid-walk, the controller hanging
-// (SIGSTOP), the sim killed. Each ends the session within a few seconds with exit 1 naming the
+// (SIGSTOP), the sim killed, the observer killed or hanging. Each ends the session within a few seconds with exit 1 naming the
 // node and how it ended, the log up to then intact and readable, and no process left; and
 // `zimp session` itself killed with SIGKILL leaves none of its nodes running.
 #include <gtest/gtest.h>
@@ -62,7 +62,8 @@ std::vector<pid_t> children_of(pid_t parent) {
 std::string walking_scenario(const std::string& dir) {
   const std::string path = dir + "/walk.yaml";
   std::ofstream(path) << "scenario:\n  name: fault\n  robot: " << kConfigs << "/aliengo.yaml\n  arm: " << kConfigs
-                      << "/arm.yaml\n  controller: " << kConfigs << "/controller.yaml\n  gait: " << kConfigs
+                      << "/arm.yaml\n  controller: " << kConfigs << "/controller.yaml\n  observer: " << kConfigs
+                      << "/observer.yaml\n  gait: " << kConfigs
                       << "/gait_back_diagonal_crawl_df07.yaml\n  payload: 2.0\n  regime: cd\n  forward_speed: 0.1\n"
                       << "  duration: 60.0\n  timing: lockstep\n";
   return path;
@@ -87,18 +88,18 @@ class RunningSession {
     lcm_.subscribe(channel::kGait, &GaitCounter::on, &gait_);
   }
 
-  // Waits until the gait has changed contacts twice (the robot is walking) and both nodes run.
+  // Waits until the gait has changed contacts twice (the robot is walking) and the nodes run.
   void wait_until_walking() {
     const auto start = Clock::now();
     while (gait_.n < 2 && since(start) < 120 && session_.running()) lcm_.handleTimeout(50);
     ASSERT_GE(gait_.n, 2) << "the session never walked: " << slurp(dir_ + "/stderr");
     const nlohmann::json record = nlohmann::json::parse(slurp(dir_ + "/out/session.json"));
     for (const auto& p : record["processes"]) pids_[p["name"].get<std::string>()] = p["pid"].get<pid_t>();
-    ASSERT_EQ(pids_.size(), 2u);
+    ASSERT_EQ(pids_.size(), 3u);
   }
 
   pid_t pid(const std::string& node) { return pids_.at(node); }
-  std::vector<pid_t> node_pids() const { return {pids_.at("controller"), pids_.at("sim")}; }
+  std::vector<pid_t> node_pids() const { return {pids_.at("controller"), pids_.at("observer"), pids_.at("sim")}; }
   Process& session() { return session_; }
   std::string err() const { return slurp(dir_ + "/stderr"); }
   std::string log() const { return dir_ + "/out/session.lcmlog"; }
@@ -156,6 +157,17 @@ TEST(SessionFaults, SimKilledEndsTheSessionNamingIt) {
   expect_fault_ends_session("fault_sim_kill", "sim", SIGKILL, 3.0, {"sim: killed by signal 9 (SIGKILL)"});
 }
 
+TEST(SessionFaults, ObserverKilledMidWalkEndsTheSessionNamingIt) {
+  expect_fault_ends_session("fault_observer_kill", "observer", SIGKILL, 3.0, {"observer: killed by signal 9 (SIGKILL)"});
+}
+
+// The controller waits for the stopped observer's wrench 1 s a tick, so the sim and the
+// controller go on slowly and the observer is the one silent longest.
+TEST(SessionFaults, HangingObserverIsNamedAndKilled) {
+  expect_fault_ends_session("fault_observer_stop", "observer", SIGSTOP, 8.0,
+                            {"observer: hung: no ZIMP_WRENCH for", "(process stopped); killed"});
+}
+
 TEST(SessionFaults, SessionKilledLeavesNoNodeRunning) {
   RunningSession s("fault_session_kill");
   ASSERT_NO_FATAL_FAILURE(s.wait_until_walking());
@@ -163,7 +175,7 @@ TEST(SessionFaults, SessionKilledLeavesNoNodeRunning) {
   std::sort(children.begin(), children.end());
   std::vector<pid_t> nodes = s.node_pids();
   std::sort(nodes.begin(), nodes.end());
-  ASSERT_EQ(children, nodes);  // pgrep -P finds exactly the two nodes
+  ASSERT_EQ(children, nodes);  // pgrep -P finds exactly the three nodes
   s.session().signal(SIGKILL);
   s.session().wait();
   EXPECT_TRUE(all_gone_within(children, 2.0));
