@@ -85,7 +85,10 @@ ObserverOutputs observer_step(const ObserverParams& p, ObserverState& s, const O
   if (const char* why = refusal(p, s, base, in.arm)) {
     // Started again from the next good pair: an integral over a gap or a bad sample is wrong.
     if (s.running) {
-      event_t e = make_event(s.event_seq++, base.utime, "observer_reset", why, {state_ref(base)});
+      // Names the arm state it refused too, so that a replay is fed that one (replay/README.md).
+      std::vector<input_ref_t> refs{state_ref(base)};
+      if (in.arm != nullptr) refs.push_back(ref(channel::kArmState, in.arm->seq, in.arm->utime));
+      event_t e = make_event(s.event_seq++, base.utime, "observer_reset", why, refs);
       e.source = kObserverNodeName;
       out.events.push_back(std::move(e));
     }
@@ -135,6 +138,15 @@ ObserverOutputs observer_step(const ObserverParams& p, ObserverState& s, const O
   set_inputs(w, {state_ref(base), ref(channel::kArmState, arm.seq, arm.utime)});
   out.wrench = w;
   return out;
+}
+
+event_t ObserverNode::refused(const std::string& channel, std::size_t size) {
+  // Stamped with the last state's time: the node's only clock is its inputs.
+  event_t e = make_event(state_.event_seq++, state_.last_utime, "message_refused",
+                         channel + ": " + std::to_string(size) + " bytes that are not one intact message of its type", {},
+                         static_cast<double>(size));
+  e.source = kObserverNodeName;
+  return e;
 }
 
 }  // namespace zimp::controller

@@ -7,7 +7,12 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <map>
 #include <regex>
+#include <thread>
+#include <cmath>
+#include <chrono>
+#include <set>
 
 #include "../cli/run_command.hpp"
 #include "zimp/aliengo_command_t.hpp"
@@ -39,10 +44,25 @@ nlohmann::json json_of(const CommandResult& r) {
   }
 }
 
+// `zimp replay ARGS --json` that is to find a difference: exit 1, not identical; its document.
+nlohmann::json diverging_replay(const std::string& args) {
+  const CommandResult r = run_command(kZimp + " replay " + args + " --json");
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  const nlohmann::json j = json_of(r);
+  EXPECT_FALSE(j.value("identical", true));
+  EXPECT_TRUE(j["first_divergence"].is_object()) << r.out;
+  return j;
+}
+
 void expect_suite_identical(const nlohmann::json& j) {
   EXPECT_TRUE(j.value("identical", false));
   ASSERT_TRUE(j.contains("sessions"));
-  EXPECT_EQ(j["sessions"].size(), 6u);  // standing, walk, impulse, sinusoid, rough, realtime walk
+  // standing, walk, impulse, sinusoid, rough, realtime walk: each through the controller and the observer
+  EXPECT_EQ(j["sessions"].size(), 12u);
+  std::map<std::string, int> per_node;
+  for (const auto& s : j["sessions"]) ++per_node[s["node"].get<std::string>()];
+  EXPECT_EQ(per_node["zimp-controller"], 6);
+  EXPECT_EQ(per_node["zimp-observer"], 6);
   for (const auto& s : j["sessions"]) {
     EXPECT_TRUE(s["identical"].get<bool>()) << s.dump();
     EXPECT_EQ(s["differences"].get<int>(), 0) << s["log"];
@@ -111,11 +131,8 @@ TEST(ReplayConfig, ChangedGainDivergesAtTheFirstCommandItChangesNamingTheField) 
   ASSERT_GT(first_swing_seq, 0);
   const std::string dir = scratch_dir("replay_gain");
   const std::string changed = controller_config_with(dir, "    kp: [60, 60, 60]", "    kp: [61, 60, 60]");
-  const CommandResult r = run_command(kZimp + " replay " + kWalk + " --config " + changed + " --json");
-  EXPECT_EQ(r.exit_code, 1) << r.err;
-  const nlohmann::json j = json_of(r);
-  EXPECT_FALSE(j.value("identical", true));
-  ASSERT_TRUE(j["first_divergence"].is_object()) << r.out;
+  const nlohmann::json j = diverging_replay(kWalk + " --config " + changed);
+  ASSERT_TRUE(j["first_divergence"].is_object());
   const auto& d = j["first_divergence"];
   EXPECT_EQ(d["channel"], "ALIENGO_COMMAND");
   EXPECT_EQ(d["seq"].get<std::int64_t>(), first_swing_seq);
@@ -142,6 +159,118 @@ TEST(ReplayConfig, ChangedGainDivergesAtTheFirstCommandItChangesNamingTheField) 
   const std::string csv = slurp(dir + "/report/ALIENGO_COMMAND_" + d["field"].get<std::string>().replace(2, 1, "_").replace(4, 1, "_") + ".csv");
   EXPECT_NE(csv.find("61"), std::string::npos) << csv;
   EXPECT_TRUE(fs::exists(dir + "/report/ALIENGO_COMMAND_" + d["field"].get<std::string>().replace(2, 1, "_").replace(4, 1, "_") + ".png"));
+}
+
+// A copy of the stock observer config with one line replaced, its arm path made absolute.
+std::string observer_config_with(const std::string& dir, const std::string& from, const std::string& to) {
+  std::string text = slurp(kSource + "/datasets/configs/observer.yaml");
+  const std::string arm = "arm_config: arm.yaml";
+  text.replace(text.find(arm), arm.size(), "arm_config: " + kSource + "/datasets/configs/arm.yaml");
+  if (!from.empty()) {
+    const auto at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) text.replace(at, from.size(), to);
+  }
+  fs::create_directories(dir);
+  const std::string path = dir + "/observer.yaml";
+  write_file(path, text);
+  return path;
+}
+
+// zimp-observer replays through the same code as the controller (only what --describe-io
+// declares): the walk golden bit for bit, and a changed gain diverges at the first wrench the
+// gain enters (seq 1: seq 0 starts the momentum integral with a zero residual), in the force and
+// the residual only.
+TEST(ReplayObserver, ReplaysBitExactlyAndAChangedGainDivergesAtTheFirstWrenchItChanges) {
+  const CommandResult same = run_command(kZimp + " replay " + kWalk + " --node zimp-observer --json");
+  EXPECT_EQ(same.exit_code, 0) << same.err;
+  const nlohmann::json s = json_of(same);
+  EXPECT_TRUE(s.value("identical", false)) << same.out;
+  EXPECT_EQ(s["node"], "zimp-observer");
+  EXPECT_EQ(s["compared"].get<int>(), 2001);  // one ZIMP_WRENCH a state over 4 s
+  const std::string copy = observer_config_with(scratch_dir("replay_observer_same"), "", "");
+  EXPECT_EQ(run_command(kZimp + " replay " + kWalk + " --node zimp-observer --config " + copy).exit_code, 0);
+
+  const std::string changed = observer_config_with(scratch_dir("replay_observer_gain"), "gain: 40.0", "gain: 41.0");
+  const nlohmann::json j = diverging_replay(kWalk + " --node zimp-observer --config " + changed);
+  ASSERT_TRUE(j["first_divergence"].is_object());
+  const auto& d = j["first_divergence"];
+  EXPECT_EQ(d["channel"], "ZIMP_WRENCH");
+  EXPECT_EQ(d["seq"].get<std::int64_t>(), 1);
+  EXPECT_TRUE(std::regex_match(d["field"].get<std::string>(), std::regex(R"((force|residual)\[[0-2]\])"))) << d.dump();
+  std::set<std::string> fields;
+  for (const auto& f : j["fields"]) fields.insert(f["field"].get<std::string>());
+  EXPECT_EQ(fields, (std::set<std::string>{"ZIMP_WRENCH.force", "ZIMP_WRENCH.residual"})) << j["fields"].dump();
+  EXPECT_GE(j["differences"].get<int>(), 1900);  // every wrench after the first
+}
+
+// A live observer that refuses ticks (a non-finite arm state, then arm states that stop coming)
+// answers them with observer_reset events and no wrench; its log replays bit for bit: the steps
+// without a wrench are fed as well, with the arm state each event names.
+struct LiveOutputs {
+  recorder::LogWriter* writer = nullptr;
+  int wrenches = 0, events = 0;
+  void on(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
+    writer->write(next_utime, channel, static_cast<const std::uint8_t*>(rbuf->data), rbuf->data_size);
+    (channel == channel::kWrench ? wrenches : events)++;
+  }
+  std::int64_t next_utime = 0;
+};
+
+TEST(ReplayObserver, RefusedTicksOfALiveObserverReplayBitExactly) {
+  const std::string dir = scratch_dir("replay_observer_refusals");
+  const std::string log = dir + "/live.lcmlog";
+  // An arm state 4 ms old is used, 6 ms old is not (stale_after_s between the two).
+  const std::string config = observer_config_with(dir, "stale_after_s: 0.004", "stale_after_s: 0.005");
+  LcmPortReservation port = LcmPortReservation::reserve();
+  lcm::LCM lcm{port.url()};
+  recorder::LogWriter writer(log);
+  LiveOutputs out;
+  out.writer = &writer;
+  lcm.subscribe(channel::kWrench, &LiveOutputs::on, &out);
+  lcm.subscribe(channel::kEvent, &LiveOutputs::on, &out);
+  Process node = Process::start({"observer", {ZIMP_OBSERVER, "--config", config, "--lcm-url", port.url()}, dir + "/obs.out", dir + "/obs.err"});
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));  // let the node subscribe
+  auto publish = [&](const char* channel, const auto& msg) {
+    std::vector<std::uint8_t> buf(static_cast<std::size_t>(msg.getEncodedSize()));
+    msg.encode(buf.data(), 0, static_cast<int>(buf.size()));
+    writer.write(msg.utime, channel, buf.data(), buf.size());
+    lcm.publish(channel, &msg);
+  };
+  constexpr int kTicks = 40;
+  for (int k = 0; k < kTicks; ++k) {
+    const std::int64_t utime = 2000 * k;
+    if (k < 25 || k > 28) {  // ticks 25-28: no arm state (tick 24's, stale from tick 27 on)
+      arm_state_t arm{};
+      arm.utime = utime;
+      arm.seq = k;
+      arm.q[1] = -0.4 + 0.01 * std::sin(0.3 * k);
+      arm.q[2] = 1.0;
+      arm.dq[1] = 0.003 * std::cos(0.3 * k);
+      if (k == 10) arm.q[0] = std::nan("");  // tick 10: refused
+      publish(channel::kArmState, arm);
+    }
+    aliengo_state_t s{};
+    s.utime = utime;
+    s.seq = 100 + k;
+    s.base_orientation[0] = 1;
+    s.imu_accel[2] = 9.81;
+    out.next_utime = utime;
+    const int before = out.wrenches + out.events;
+    publish(channel::kAliengoState, s);
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(300);
+    while (out.wrenches + out.events == before && std::chrono::steady_clock::now() < deadline) lcm.handleTimeout(20);
+  }
+  node.signal(SIGTERM);
+  EXPECT_TRUE(node.wait().ok());
+  writer.close();
+  EXPECT_EQ(out.events, 2);  // tick 10, and tick 27 (the first with a stale arm)
+  EXPECT_EQ(out.wrenches, kTicks - 3);  // none at 10, 27 and 28 (started again at 11 and 29)
+  const CommandResult r = run_command(kZimp + " replay " + log + " --node zimp-observer --config " + config + " --json");
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  const nlohmann::json j = json_of(r);
+  EXPECT_TRUE(j.value("identical", false)) << r.out;
+  EXPECT_EQ(j["compared"].get<int>(), out.wrenches + out.events);
 }
 
 // The deadline decision is data: a recorded solve time over safety.solve_deadline_s (0.02 s) in one
