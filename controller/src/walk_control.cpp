@@ -123,7 +123,10 @@ void update_plan(const ControllerParams& p, ControllerState& state, const BodySt
   SrbdState x0 = x_now;
   // Unwrap the measured yaw next to the reference yaw.
   x0.rpy.z() = w.reference_position.z() + std::remainder(x0.rpy.z() - w.reference_position.z(), 2 * M_PI);
-  const Horizon h = plan_horizon(p, state, body, x0, d, t);
+  // The sway aims the static ZMP: the arm's static weight, never the observer's end-effector
+  // force (a 1 Hz force swung the reference with it; Table I sinusoid violations 2.1 -> 0.9 %
+  // for the nominal on the observer, 2.8 -> 1.8 % for the ARMPC on it, one seed).
+  const Horizon h = plan_horizon(p, state, body, x0, static_arm_wrench(p, body), t);
   const MpcProblem prob = build_problem(p, x0, h, d, in);
   const SolveResult result = solver.solve(prob, w.plan.valid ? shift_solution(w.plan.trajectory, t - w.plan.time, p.mpc.dt) : WarmStart{});
   out.solved = true;
