@@ -27,3 +27,8 @@ set_tests_properties(checks_slurm_localhost PROPERTIES LABELS "checks;slurm" TIM
 zimp_add_test(checks_observer_table1_test SOURCES observer_table1_test.cpp LIBS nlohmann_json::nlohmann_json LABELS checks)
 target_compile_definitions(checks_observer_table1_test PRIVATE ZIMP_BINARY="$<TARGET_FILE:zimp>")
 add_dependencies(checks_observer_table1_test zimp zimp-sim zimp-controller zimp-observer)
+
+# The walking pull-release (checks/README.md): two 16 s sessions through `zimp campaign`.
+zimp_add_test(checks_pull_release_test SOURCES pull_release_test.cpp LIBS nlohmann_json::nlohmann_json LABELS checks)
+target_compile_definitions(checks_pull_release_test PRIVATE ZIMP_BINARY="$<TARGET_FILE:zimp>")
+add_dependencies(checks_pull_release_test zimp zimp-sim zimp-controller zimp-observer)

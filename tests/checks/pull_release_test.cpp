@@ -1,0 +1,52 @@
+// The walking pull-release (checks/README.md "Pull-release while walking"): on
+// datasets/campaigns/pull_release.yaml itself, reduced to its first seed and to the stock nominal
+// and the ARMPC on the observer, through `zimp campaign`: the nominal falls during the pull, the
+// ARMPC walks it out with its margin above 0.04 m nearly all the time.
+#include <gtest/gtest.h>
+
+#include <map>
+#include <nlohmann/json.hpp>
+
+#include "../cli/run_command.hpp"
+
+namespace zimp::test {
+namespace {
+
+const std::string kSource = ZIMP_SOURCE_DIR;
+
+void replace_once(std::string& text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  ASSERT_NE(at, std::string::npos) << from;
+  text.replace(at, from.size(), to);
+}
+
+TEST(PullRelease, NominalFallsAndTheArmpcOnTheObserverWalksOn) {
+  std::string text = slurp(kSource + "/datasets/campaigns/pull_release.yaml");
+  replace_once(text,
+               "values: [../configs/controller.yaml, ../configs/controller_observer.yaml, ../configs/controller_armpc.yaml, "
+               "../configs/controller_armpc_observer.yaml],\n       labels: [nominal, nominal_observer, armpc, armpc_observer]",
+               "values: [../configs/controller.yaml, ../configs/controller_armpc_observer.yaml], labels: [nominal, armpc_observer]");
+  replace_once(text, "{name: seed, key: scenario.noise.seed, values: [1, 2, 3]}", "{name: seed, key: scenario.noise.seed, values: [1]}");
+  for (std::size_t at; (at = text.find("../configs/")) != std::string::npos;) {
+    text.replace(at, 11, kSource + "/datasets/configs/");
+  }
+  const std::string dir = scratch_dir("pull_release");
+  write_file(dir + "/pull_release.yaml", text);
+  const CommandResult r =
+      run_command(std::string(ZIMP_BINARY) + " campaign " + dir + "/pull_release.yaml --jobs 2 --out " + dir + "/out --json");
+  // A fallen session fails its checks: the campaign says so with exit 1, and still aggregates.
+  ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 1) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  std::map<std::string, nlohmann::json> row;
+  for (const auto& x : j.at("rows")) row[x.at("controller").get<std::string>()] = x;
+  ASSERT_EQ(row.size(), 2u) << r.out;
+  EXPECT_EQ(row.at("nominal").at("fell").get<int>(), 1);
+  EXPECT_EQ(row.at("armpc_observer").at("fell").get<int>(), 0);
+  // README: 0.19 % of ticks under 0.04 m (mean of 3 seeds), mean margin 0.073 m, peak effort 79 N.
+  EXPECT_LT(row.at("armpc_observer").at("violation_percent").get<double>(), 0.5);
+  EXPECT_NEAR(row.at("armpc_observer").at("mean_margin_m").get<double>(), 0.073, 0.002);
+  EXPECT_NEAR(row.at("armpc_observer").at("peak_grf_effort_n").get<double>(), 79.1, 1.0);
+}
+
+}  // namespace
+}  // namespace zimp::test
