@@ -118,8 +118,17 @@ controller::ControllerParams params_from_session(const session_t& s, const std::
     if (std::filesystem::path(a->name).filename().string() == arm_name) arm = a;
   }
   if (arm == nullptr) throw InputError(log + ": ZIMP_SESSION holds no arm config " + arm_name + " (pass --config)");
+  // The payload and regime the session gave the controller: its scenario's (zimp session passes them).
+  double payload_kg = -1.0;
+  std::string regime;
+  if (const auto scenarios = configs_with_key(s, "scenario"); !scenarios.empty()) {
+    const YAML::Node sc = YAML::Load(scenarios.front()->text)["scenario"];
+    if (sc["payload"]) payload_kg = sc["payload"].as<double>();
+    if (sc["regime"]) regime = sc["regime"].as<std::string>();
+  }
   return controller::parse_controller_config(ctl.text, ctl.name, parse_robot_config(robot.text, robot.name),
-                                             parse_gait_config(gait->text, gait->name), parse_arm_config(arm->text, arm->name));
+                                             parse_gait_config(gait->text, gait->name), parse_arm_config(arm->text, arm->name),
+                                             payload_kg, regime);
 }
 
 // The latest messages of one channel by seq, old ones dropped: a command names recent inputs.

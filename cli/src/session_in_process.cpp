@@ -54,7 +54,8 @@ std::string run_session_in_process(const replay::InProcessRun& run) {
   const sim::SimNode node = make_sim_node(scenario, run.scenario_path);
   sim::SimNodeState sim_state = sim::make_node_state(node);
   // Lockstep: a solve is late by its own CPU time (controller/node.hpp SolveClock).
-  controller::ControllerNode ctl(controller::load_controller_params(run.controller_config, run.robot_config, run.gait_config),
+  controller::ControllerNode ctl(controller::load_controller_params(run.controller_config, run.robot_config, run.gait_config,
+                                                                    run.payload_kg, run.regime),
                                  controller::SolveClock::ThreadCpu);
   std::optional<controller::ObserverNode> observer;
   if (!run.observer_config.empty()) {

@@ -120,11 +120,15 @@ int main(int argc, char** argv) {
   std::string config_path, robot_path, gait_path, url = zimp::default_lcm_url();
   std::string feed_path, out_path;
   bool describe = false, wait_for_wrench = false;
-  std::string solve_clock = "wall";
+  std::string solve_clock = "wall", regime;
+  double payload_kg = -1.0;
   app.add_option("--config", config_path, "controller YAML (datasets/configs/controller.yaml); required unless --describe-io");
   app.add_option("--robot", robot_path, "robot YAML, instead of the one the config names");
   app.add_option("--gait", gait_path, "gait YAML, instead of the one the config names");
   app.add_option("--lcm-url", url, "LCM provider URL")->capture_default_str();
+  app.add_option("--payload", payload_kg, "kg on the arm, instead of the config's static_arm.payload")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--regime", regime, "ud, cd or od: the ARMPC's springs, instead of the config's armpc.regime");
   app.add_option("--solve-clock", solve_clock,
                  "what times a tick against safety.solve_deadline_s: wall (live, realtime) or thread-cpu (lockstep "
                  "sessions on a shared machine)")
@@ -154,7 +158,7 @@ int main(int argc, char** argv) {
     return zimp::kExitBadInput;
   }
   return zimp::run_reporting_errors("zimp-controller", [&] {
-    zimp::controller::ControllerParams params = zimp::controller::load_controller_params(config_path, robot_path, gait_path);
+    zimp::controller::ControllerParams params = zimp::controller::load_controller_params(config_path, robot_path, gait_path, payload_kg, regime);
     if (!feed_path.empty()) {
       zimp::controller::replay_feed(std::move(params), feed_path, out_path);
       return zimp::kExitOk;

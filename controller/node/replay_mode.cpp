@@ -23,7 +23,7 @@ std::string describe_io() {
        {channel_json<event_t>(ch::kEvent), channel_json<gait_t>(ch::kGait), channel_json<plan_t>(ch::kPlan),
         channel_json<aliengo_command_t>(ch::kAliengoCommand)},
        kMachineMeasurements,
-       {{"controller", "--config"}, {"robot", "--robot"}, {"gait", "--gait"}}});
+       {{"controller", "--config"}, {"robot", "--robot"}, {"gait", "--gait"}, {"payload", "--payload"}, {"regime", "--regime"}}});
 }
 
 void replay_feed(ControllerParams params, const std::string& feed_path, const std::string& out_path) {

@@ -126,7 +126,8 @@ StaticArmLoad static_arm_load(const ArmParams& arm, double payload_kg) {
 }
 
 ControllerParams parse_controller_config(const std::string& yaml_text, const std::string& source, const RobotParams& robot,
-                                         const GaitParams& gait, const ArmParams& arm) {
+                                         const GaitParams& gait, const ArmParams& arm, double payload_kg,
+                                         const std::string& regime) {
   const ConfigReader doc(yaml_text, source);
   const ConfigReader r = doc.child("controller");
   r.allow("robot_config");  // the files, read by parse_controller_config_files
@@ -207,7 +208,8 @@ ControllerParams parse_controller_config(const std::string& yaml_text, const std
   p.wrench_source = parse_wrench_source(r, "wrench_source");
   const ConfigReader static_arm = r.child("static_arm");
   static_arm.allow("arm_config");  // the file, read by parse_controller_config_files
-  const double payload = static_arm.non_negative("payload");
+  const double payload = payload_kg >= 0 ? payload_kg : static_arm.non_negative("payload");
+  if (payload_kg >= 0) static_arm.allow("payload");
   try {
     p.arm_load = static_arm_load(arm, payload);
   } catch (const std::invalid_argument& e) {
@@ -217,9 +219,11 @@ ControllerParams parse_controller_config(const std::string& yaml_text, const std
     const ConfigReader a = r.child("armpc");
     p.armpc.arm = arm;
     p.armpc.payload_kg = payload;
-    const ArmRegime regime = parse_regime(a.text("regime"), source, a.path("regime"));
+    const ArmRegime arm_regime = regime.empty() ? parse_regime(a.text("regime"), source, a.path("regime"))
+                                                : parse_regime(regime, "command line", "--regime");
+    if (!regime.empty()) a.allow("regime");
     try {
-      const ArmSetup setup = make_arm_setup(arm, payload, regime);
+      const ArmSetup setup = make_arm_setup(arm, payload, arm_regime);
       p.armpc.springs = setup.springs;
       p.armpc.rest_pose = setup.q_nominal;
     } catch (const std::invalid_argument& e) {

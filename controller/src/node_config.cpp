@@ -8,7 +8,7 @@
 namespace zimp::controller {
 
 ControllerParams load_controller_params(const std::string& config_path, const std::string& robot_path,
-                                        const std::string& gait_path) {
+                                        const std::string& gait_path, double payload_kg, const std::string& regime) {
   const std::string text = read_text_file(config_path);
   const std::filesystem::path dir = std::filesystem::path(config_path).parent_path();
   const ControllerConfigFiles files = parse_controller_config_files(text, config_path);
@@ -17,7 +17,7 @@ ControllerParams load_controller_params(const std::string& config_path, const st
   const RobotParams robot = load_robot_config(robot_file);
   const GaitParams gait = load_gait_config(gait_file);
   const ArmParams arm = load_arm_config((dir / files.arm_config).string());
-  return parse_controller_config(text, config_path, robot, gait, arm);
+  return parse_controller_config(text, config_path, robot, gait, arm, payload_kg, regime);
 }
 
 ObserverParams load_observer_params(const std::string& config_path, const std::string& arm_path, double payload_kg,

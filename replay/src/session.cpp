@@ -214,7 +214,9 @@ SessionResult run_session(const SessionOptions& o) {
   ro.robot = sc.robot;
   // Names the scenario and the output folder, so a rerun into the same folder has the same id.
   ro.session_id = sc.name + "-" + sc.sha256.substr(0, 12) + "-" + fs::path(o.out_dir).lexically_normal().filename().string();
-  NodeSpec ctl{"controller", {controller, "--config", sc.controller_config, "--robot", sc.robot_config},
+  NodeSpec ctl{"controller",
+               {controller, "--config", sc.controller_config, "--robot", sc.robot_config, "--payload", sc.role("payload"),
+                "--regime", sc.regime},
                channel::kAliengoCommand, false, kStartupPause};
   if (!sc.gait_config.empty()) {
     ctl.argv.push_back("--gait");

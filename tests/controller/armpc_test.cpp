@@ -194,6 +194,20 @@ TEST_F(Armpc, StructuredSolverMatchesIpoptOnAStandingProblem) {
   EXPECT_LT((last.segment<3>(12) - p.armpc.rest_pose).norm(), 0.5 * (arm0.q - p.armpc.rest_pose).norm());
 }
 
+TEST(ArmpcConfig, ScenarioPayloadAndRegimeReplaceTheFilesOnes) {
+  // What zimp session passes (--payload, --regime): the nominal's static weight and the ARMPC's
+  // springs follow the scenario's arm, not the file's 2 kg CD.
+  const ControllerParams p = load_controller_params(test::stock_config("controller_armpc.yaml"), "", "", 5.0, "ud");
+  EXPECT_NEAR(p.arm_load.mass, 1.5 + 5.0, 1e-12);
+  EXPECT_EQ(p.armpc.payload_kg, 5.0);
+  const ArmSetup setup = make_arm_setup(p.armpc.arm, 5.0, ArmRegime::UD);
+  EXPECT_EQ(p.armpc.springs.damping, setup.springs.damping);
+  EXPECT_EQ(p.armpc.springs.stiffness, setup.springs.stiffness);
+  EXPECT_EQ(p.armpc.rest_pose, setup.q_nominal);
+  // Without them, the file's.
+  EXPECT_EQ(load_controller_params(test::stock_config("controller_armpc.yaml")).armpc.payload_kg, 2.0);
+}
+
 TEST(ArmpcConfig, NamesWhatIsMissingOrMisplaced) {
   const std::string stock = test::read_file(test::stock_config("controller_armpc.yaml"));
   const RobotParams robot = test::stock_robot();

@@ -143,9 +143,12 @@ struct ControllerParams {
 };
 
 // The controller section of a YAML file (key `controller`); robot and gait come from their own
-// files (core/config.hpp). Throws zimp::ConfigError naming the field.
+// files (core/config.hpp). payload_kg >= 0 and a non-empty regime replace static_arm.payload and
+// armpc.regime (what a scenario or the operator says is on the arm). Throws zimp::ConfigError
+// naming the field.
 ControllerParams parse_controller_config(const std::string& yaml_text, const std::string& source,
-                                         const RobotParams& robot, const GaitParams& gait, const ArmParams& arm);
+                                         const RobotParams& robot, const GaitParams& gait, const ArmParams& arm,
+                                         double payload_kg = -1.0, const std::string& regime = "");
 
 // File names a controller config refers to (relative to its folder), before they are loaded.
 struct ControllerConfigFiles {
