@@ -1,3 +1,5 @@
 # deploy/: the state estimator against the plant's truth, and its bad input.
 zimp_add_test(deploy_estimator_test SOURCES state_estimator_test.cpp
   LIBS zimp_deploy_estimator zimp_sim zimp_controller_config LABELS deploy)
+# The safety supervisor: each fault, each clamp, the soft start and the way down.
+zimp_add_test(deploy_supervisor_test SOURCES supervisor_test.cpp LIBS zimp_deploy_supervisor LABELS deploy)
