@@ -8,11 +8,11 @@ supervisor:
   frozen_state_ticks: 25         # 50 ms of bit-identical joints and IMU: fault (a frozen link)
   max_tilt_rad: 0.5              # the IMU's z axis from vertical (MIT Cheetah's safety checker)
   joint_limit_margin_rad: 0.05   # position targets stay this far inside the joint range
-  max_kp: 200.0                  # N m/rad: gains above these are clamped
+  max_kp: 300.0                  # N m/rad: gains above these are clamped (the stand uses 250)
   max_kd: 20.0                   # N m s/rad
   soft_start_s: 0.5              # gains and feed-forward ramp up over this on taking control
   damping_kd: [4.0, 4.0, 4.0]    # N m s/rad: Damping (the controller's own damping gains)
-  damping_s: 1.0                 # in Damping before lying down
+  damping_s: 0.3                 # in Damping before lying down (the legs sink; the move then folds them)
   lie_down_joints: [0.0, 1.2, -2.6]   # the folded pose (hip, thigh, calf), rad
   lie_down_s: 1.5                # the move to it
   lie_down_kp: [40.0, 40.0, 40.0]

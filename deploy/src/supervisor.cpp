@@ -148,9 +148,13 @@ void pass_clamped(const SupervisorParams& p, const SupervisorState& s, const ali
   }
 }
 
+// The measured joint inside its range: a target beyond the range is refused by the motor driver
+// (and by zimp-sim) even with kp = 0, and a collapsing leg can pass its limit.
+double in_range(const RobotParams& r, int j, double q) { return std::clamp(q, r.joint_lower[j % 3], r.joint_upper[j % 3]); }
+
 void fill_damping(const SupervisorParams& p, const SupervisorState& s, aliengo_command_t& out) {
   for (int j = 0; j < 12; ++j) {
-    out.q_des[j] = s.hold_q[j];
+    out.q_des[j] = in_range(p.robot, j, s.hold_q[j]);
     out.dq_des[j] = 0.0;
     out.kp[j] = 0.0;
     out.kd[j] = p.damping_kd[j % 3];
@@ -162,7 +166,8 @@ void fill_lie_down(const SupervisorParams& p, const SupervisorState& s, double a
   const double a = alpha * alpha * (3.0 - 2.0 * alpha);  // smoothstep: starts and ends at rest
   for (int j = 0; j < 12; ++j) {
     const int k = j % 3;
-    out.q_des[j] = s.lie_down_from[j] + a * (p.lie_down_joints[k] - s.lie_down_from[j]);
+    const double from = in_range(p.robot, j, s.lie_down_from[j]);
+    out.q_des[j] = from + a * (p.lie_down_joints[k] - from);
     out.dq_des[j] = 0.0;
     out.kp[j] = p.lie_down_kp[k];
     out.kd[j] = p.lie_down_kd[k];

@@ -186,7 +186,7 @@ TEST(Supervisor, ClampsTargetsGainsAndTorque) {
   const aliengo_command_t& c = out.command;
   EXPECT_DOUBLE_EQ(c.q_des[2], r.joint_upper[2] - 0.05);
   EXPECT_DOUBLE_EQ(c.dq_des[0], r.velocity_limit[0]);
-  EXPECT_DOUBLE_EQ(c.kp[4], 200.0);
+  EXPECT_DOUBLE_EQ(c.kp[4], 300.0);
   EXPECT_DOUBLE_EQ(c.kd[5], 20.0);
   EXPECT_NEAR(c.tau_ff[7], -r.torque_limit[1], 1e-12);
   const double tau10 = c.kp[10] * (c.q_des[10] - l.state.q[10]) + c.tau_ff[10];

@@ -1,0 +1,264 @@
+// zimp-bridge: the process between the LCM bus and the robot (deploy/README.md). A fixed-rate
+// loop at the robot's control period: take the robot link's latest state and the bus's latest
+// ALIENGO_COMMAND, run one bridge_tick (state estimator, safety supervisor), publish the
+// estimated ALIENGO_STATE and the supervisor's events, send the supervisor's command to the robot.
+#include <lcm/lcm-cpp.hpp>
+#include <poll.h>
+#include <sched.h>
+#include <sys/mman.h>
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstring>
+#include <iostream>
+#include <sstream>
+#include <thread>
+
+#include "zimp/channels.hpp"
+#include "zimp/checked_subscription.hpp"
+#include "zimp/common/error.hpp"
+#include "zimp/common/json.hpp"
+#include "zimp/common/lcm_url.hpp"
+#include "zimp/deploy/bridge.hpp"
+#include "zimp/deploy/loop_timing.hpp"
+#include "zimp/deploy/robot_link.hpp"
+#include "zimp/replay/session.hpp"
+
+namespace {
+
+volatile std::sig_atomic_t g_stop = 0;
+void on_signal(int) { g_stop = 1; }
+
+using namespace zimp;
+using namespace zimp::deploy;
+
+bool finite_command(const aliengo_command_t& c) {
+  for (int j = 0; j < 12; ++j) {
+    for (double v : {c.q_des[j], c.dq_des[j], c.kp[j], c.kd[j], c.tau_ff[j]}) {
+      if (!std::isfinite(v)) return false;
+    }
+  }
+  return true;
+}
+
+// SCHED_FIFO and locked memory where this user may have them; a warning otherwise (the loop
+// runs, with the jitter it measures).
+void try_realtime(bool quiet) {
+  std::string missing;
+  if (mlockall(MCL_CURRENT | MCL_FUTURE) != 0) missing += std::string(" mlockall (") + std::strerror(errno) + ")";
+  sched_param sp{};
+  sp.sched_priority = 80;
+  if (sched_setscheduler(0, SCHED_FIFO, &sp) != 0) missing += std::string(" SCHED_FIFO (") + std::strerror(errno) + ")";
+  if (!missing.empty() && !quiet) {
+    std::cerr << "zimp-bridge: warning: running without" << missing << ": the loop's jitter is the scheduler's\n";
+  }
+}
+
+// The bus side: the controller's latest command (a non-finite one is kept until the supervisor
+// has seen it: a good one right after must not hide it) and the operator's e-stop.
+class Bus {
+ public:
+  explicit Bus(lcm::LCM& lcm)
+      : lcm_(lcm),
+        commands_(lcm, channel::kAliengoCommand,
+                  [this](const lcm::ReceiveBuffer&, const aliengo_command_t& c) {
+                    if (!have_command_ || finite_command(command_)) command_ = c;
+                    have_command_ = true;
+                    command_received_us_ = now_us_;
+                  }),
+        teleop_(lcm, channel::kTeleop, [this](const lcm::ReceiveBuffer&, const teleop_t& t) {
+          if (t.command == teleop_t::COMMAND_ESTOP) estop_ = true;
+        }) {}
+
+  void poll(int64_t now_us) {
+    now_us_ = now_us;
+    while (lcm_.handleTimeout(0) > 0) {
+    }
+  }
+  const aliengo_command_t* command() const { return have_command_ ? &command_ : nullptr; }
+  int64_t command_received_us() const { return command_received_us_; }
+  bool estop() const { return estop_; }
+  void press_estop() { estop_ = true; }
+
+ private:
+  lcm::LCM& lcm_;
+  CheckedSubscription<aliengo_command_t> commands_;
+  CheckedSubscription<teleop_t> teleop_;
+  aliengo_command_t command_;
+  bool have_command_ = false;
+  int64_t command_received_us_ = 0;
+  int64_t now_us_ = 0;
+  bool estop_ = false;
+};
+
+// An 'e' (then Enter) on the operator's terminal is an e-stop.
+bool keyboard_estop() {
+  pollfd fd{STDIN_FILENO, POLLIN, 0};
+  if (poll(&fd, 1, 0) <= 0 || (fd.revents & POLLIN) == 0) return false;
+  char buf[64];
+  const ssize_t n = read(STDIN_FILENO, buf, sizeof buf);
+  for (ssize_t i = 0; i < n; ++i) {
+    if (buf[i] == 'e' || buf[i] == 'E') return true;
+  }
+  return false;
+}
+
+std::string describe_timing(const LoopTimingSummary& t) {
+  std::ostringstream s;
+  s << t.ticks << " ticks, period jitter p50 " << t.jitter_p50_us << " us, p99 " << t.jitter_p99_us << " us, max "
+    << t.jitter_max_us << " us, " << t.overruns << " overruns";
+  return s.str();
+}
+
+struct RunSummary {
+  LoopTimingSummary timing;
+  std::string end, fault, mode;
+  int64_t states_published = 0, commands_passed = 0, values_clamped = 0;
+  double max_command_age_active_s = 0;  // the longest a passed command had been waiting
+};
+
+RunSummary run(const BridgeParams& params, RobotLink& link, lcm::LCM& bus_lcm, Bus& bus, bool keyboard) {
+  using clock = std::chrono::steady_clock;
+  const auto period = std::chrono::microseconds(static_cast<int64_t>(std::llround(params.robot.control_period_s * 1e6)));
+  const double period_us = static_cast<double>(period.count());
+  BridgeState state;
+  LoopTiming timing(period_us);
+  RunSummary r;
+  const auto t0 = clock::now();
+  auto next = t0;
+  auto last_wake = t0;
+  int64_t next_report_us = 10'000'000;
+  for (int64_t tick = 0; g_stop == 0; ++tick) {
+    const auto wake = clock::now();
+    if (tick > 0) timing.period(std::chrono::duration<double, std::micro>(wake - last_wake).count());
+    last_wake = wake;
+    const int64_t now_us = std::chrono::duration_cast<std::chrono::microseconds>(wake - t0).count();
+    link.poll(now_us);
+    bus.poll(now_us);
+    if (auto end = link.ended()) {
+      r.end = *end;
+      break;
+    }
+    if (keyboard && keyboard_estop()) bus.press_estop();
+    BridgeInput in;
+    in.now_us = now_us;
+    in.robot = link.latest_state();
+    in.robot_received_us = link.latest_state_received_us();
+    in.command = bus.command();
+    in.command_received_us = bus.command_received_us();
+    in.estop = bus.estop();
+    BridgeOutput out = bridge_tick(params, state, in);
+    link.send(out.command);
+    if (out.state) {
+      bus_lcm.publish(channel::kAliengoState, &*out.state);
+      ++r.states_published;
+    }
+    for (const event_t& e : out.events) {
+      bus_lcm.publish(channel::kEvent, &e);
+      std::cerr << "zimp-bridge: " << e.kind << ": " << e.text << "\n";
+    }
+    if (out.mode == SupervisorMode::Active && in.command != nullptr) {
+      r.max_command_age_active_s =
+          std::max(r.max_command_age_active_s, static_cast<double>(now_us - in.command_received_us) * 1e-6);
+    }
+    if (now_us >= next_report_us) {  // loop timing on the bus, every 10 s
+      next_report_us += 10'000'000;
+      const LoopTimingSummary t = timing.summary();
+      const event_t e = bridge_event(state, in.robot ? in.robot->utime : now_us, "loop_timing", describe_timing(t), t.jitter_p99_us);
+      bus_lcm.publish(channel::kEvent, &e);
+    }
+    next += period;
+    if (clock::now() > next) timing.overrun();
+    if (clock::now() > next + 10 * period) next = clock::now();  // far behind: do not try to catch up
+    std::this_thread::sleep_until(next);
+  }
+  if (r.end.empty()) r.end = "stopped by a signal";
+  r.timing = timing.summary();
+  r.fault = state.supervisor.fault;
+  r.mode = to_string(state.supervisor.mode);
+  r.commands_passed = state.supervisor.commands_passed;
+  r.values_clamped = state.supervisor.values_clamped;
+  const event_t e = bridge_event(state, link.latest_state() ? link.latest_state()->utime : 0, "bridge_end",
+                                 r.end + "; " + describe_timing(r.timing) + "; supervisor " + r.mode +
+                                     (r.fault.empty() ? "" : " after " + r.fault),
+                                 r.timing.jitter_p99_us);
+  bus_lcm.publish(channel::kEvent, &e);
+  return r;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "zimp-bridge: between the LCM bus and the robot. At the robot's control rate (500 Hz) it publishes ALIENGO_STATE "
+      "(base from the state estimator, base_source BASE_FROM_ESTIMATOR) and ARM_STATE, takes ALIENGO_COMMAND through "
+      "the safety supervisor (watchdogs, clamps, e-stop from ZIMP_TELEOP or 'e' on the terminal; damping then lying "
+      "down on a fault, the reason on ZIMP_EVENT). --link sim: zimp-sim in realtime on a private LCM URL is the "
+      "robot. See deploy/README.md."};
+  std::string config_path, url = default_lcm_url(), link_name = "sim", scenario, sim_url, sim_log;
+  double duration = -1.0;
+  bool json = false, no_realtime = false;
+  app.add_option("--config", config_path, "bridge YAML (datasets/configs/bridge.yaml)")->required();
+  app.add_option("--lcm-url", url, "LCM provider URL of the bus")->capture_default_str();
+  app.add_option("--link", link_name, "the robot: sim (zimp-sim, realtime) or unitree (only in a build with the SDK)")
+      ->capture_default_str();
+  app.add_option("--scenario", scenario, "--link sim: the scenario zimp-sim runs");
+  app.add_option("--sim-lcm-url", sim_url, "--link sim: zimp-sim's private LCM URL (default: a reserved port)");
+  app.add_option("--sim-log", sim_log, "--link sim: zimp-sim's stdout and stderr to this file");
+  app.add_option("--duration", duration, "--link sim: seconds of sim time, instead of the scenario's");
+  app.add_flag("--json", json, "print the run's summary as one JSON document on stdout");
+  app.add_flag("--no-realtime", no_realtime, "do not ask for SCHED_FIFO and mlockall");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help
+    std::cerr << "zimp-bridge: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  return run_reporting_errors("zimp-bridge", [&] {
+    const BridgeParams params = load_bridge_config(config_path);
+    if (link_name == "unitree") {
+      throw InputError("--link unitree: this build has no Unitree link (it is not written yet; deploy/README.md)");
+    }
+    if (link_name != "sim") throw InputError("--link '" + link_name + "': expected sim or unitree");
+    if (scenario.empty()) throw InputError("--link sim: --scenario FILE is required");
+    const std::string sim = replay::sim_binary();
+    replay::describe_scenario(sim, scenario);  // zimp-sim's one line for a bad scenario
+    lcm::LCM bus_lcm(url);
+    if (!bus_lcm.good()) throw InputError("--lcm-url '" + url + "': cannot open LCM");
+    std::signal(SIGINT, on_signal);
+    std::signal(SIGTERM, on_signal);
+    Bus bus(bus_lcm);
+    SimLinkOptions so;
+    so.scenario = scenario;
+    so.sim_binary = sim;
+    so.private_url = sim_url;
+    so.duration_s = duration;
+    so.sim_log = sim_log;
+    SimLink link(so, bus_lcm);
+    if (!no_realtime) try_realtime(false);  // after zimp-sim started: it does not inherit the policy
+    const RunSummary r = run(params, link, bus_lcm, bus, isatty(STDIN_FILENO) != 0);
+    link.stop();
+    std::cerr << "zimp-bridge: " << r.end << "; " << describe_timing(r.timing) << "; supervisor " << r.mode
+              << (r.fault.empty() ? "" : " after " + r.fault) << "\n";
+    if (json) {
+      print_json({{"end", r.end},
+                  {"sim_lcm_url", link.private_url()},
+                  {"ticks", r.timing.ticks},
+                  {"overruns", r.timing.overruns},
+                  {"jitter_p50_us", r.timing.jitter_p50_us},
+                  {"jitter_p99_us", r.timing.jitter_p99_us},
+                  {"jitter_max_us", r.timing.jitter_max_us},
+                  {"supervisor_mode", r.mode},
+                  {"fault", r.fault},
+                  {"states_published", r.states_published},
+                  {"commands_passed", r.commands_passed},
+                  {"values_clamped", r.values_clamped},
+                  {"max_command_age_active_s", r.max_command_age_active_s}});
+    }
+    return link.ended_cleanly() || g_stop != 0 ? kExitOk : kExitFailed;
+  });
+}
