@@ -1,0 +1,306 @@
+// Fault injection through zimp-bridge against zimp-sim in realtime (the live path without the
+// robot): zimp-controller walks the robot on the bridge's estimated state, then one fault. Each
+// must end in the supervisor's damping within its configured time, be on ZIMP_EVENT with its
+// reason, then lie the robot down without tipping it over (the simulator's true base tilt, read
+// on the sim's private bus, which only the test and the bridge see).
+#include <gtest/gtest.h>
+
+#include <lcm/lcm-cpp.hpp>
+#include <signal.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <thread>
+
+#include "../cli/run_command.hpp"
+#include "zimp/channels.hpp"
+#include "zimp/checked_subscription.hpp"
+#include "zimp/common/files.hpp"
+#include "zimp/common/lcm_url.hpp"
+#include "zimp/common/process.hpp"
+
+namespace zimp::test {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+const std::string kConfigs = std::string(ZIMP_SOURCE_DIR) + "/datasets/configs";
+
+double tilt_of(const double* q) {  // base z axis from vertical, from a w, x, y, z quaternion
+  const double zz = 1.0 - 2.0 * (q[1] * q[1] + q[2] * q[2]);
+  return std::acos(std::clamp(zz, -1.0, 1.0));
+}
+
+// A walk for `duration` s in realtime. The plant's robot file is the stock one with the height
+// fall limit at 2 cm: lying down puts the trunk on the ground, which the stock 0.15 m limit
+// calls a fall (and ends the sim); the tilt limit (40 degrees) stays.
+std::string write_scenario(const std::string& dir, double duration) {
+  fs::create_directories(dir);
+  std::string robot = read_text_file(kConfigs + "/aliengo.yaml");
+  const std::size_t at = robot.find("min_base_height: 0.15");
+  if (at == std::string::npos) throw std::runtime_error("aliengo.yaml: no min_base_height: 0.15");
+  robot.replace(at, 21, "min_base_height: 0.02");
+  std::ofstream(dir + "/robot.yaml") << robot;
+  std::ofstream(dir + "/s.yaml") << "scenario:\n  name: bridge_fault\n  robot: robot.yaml\n  arm: " << kConfigs
+                                 << "/arm.yaml\n  controller: " << kConfigs << "/controller.yaml\n  gait: " << kConfigs
+                                 << "/gait_back_diagonal_crawl_df08.yaml\n  payload: 2.0\n  regime: cd\n"
+                                 << "  forward_speed: 0.1\n  walk_start: 1.0\n  terrain: {type: flat}\n  disturbances: []\n"
+                                 << "  duration: " << duration << "\n  timing: realtime\n  noise: {seed: 1}\n";
+  return dir + "/s.yaml";
+}
+
+struct Seen {
+  std::vector<event_t> events;  // the public bus's ZIMP_EVENT (the bridge's and the sim's)
+  int64_t sim_utime = 0;        // the sim's latest state
+  aliengo_state_t last_truth;
+  bool have_truth = false;
+  double max_tilt_after_fault = 0;
+  int64_t fault_utime = -1;
+  double fault_value = 0;  // what the fault measured (a stale input's age, s)
+  int64_t published_states = 0;  // ALIENGO_STATE on the public bus
+  bool all_estimated = true;     // every one BASE_FROM_ESTIMATOR
+};
+
+// The bridge (which starts the sim) and the controller, and the test's ears on both buses.
+class LivePath {
+ public:
+  explicit LivePath(const std::string& name, double duration, bool with_controller = true)
+      : dir_(::testing::TempDir() + "bridge_fault/" + name),
+        pub_(LcmPortReservation::reserve()),
+        priv_(LcmPortReservation::reserve()),
+        pub_lcm_(pub_.url()),
+        priv_lcm_(priv_.url()),
+        events_(pub_lcm_, channel::kEvent,
+                [this](const lcm::ReceiveBuffer&, const event_t& e) {
+                  seen_.events.push_back(e);
+                  if (e.kind == "supervisor_fault" && seen_.fault_utime < 0) {
+                    seen_.fault_utime = e.utime;
+                    seen_.fault_value = e.value;
+                  }
+                }),
+        published_(pub_lcm_, channel::kAliengoState,
+                   [this](const lcm::ReceiveBuffer&, const aliengo_state_t& s) {
+                     ++seen_.published_states;
+                     seen_.all_estimated = seen_.all_estimated && s.base_source == aliengo_state_t::BASE_FROM_ESTIMATOR;
+                   }),
+        truth_(priv_lcm_, channel::kAliengoState, [this](const lcm::ReceiveBuffer&, const aliengo_state_t& s) {
+          if (s.base_source != aliengo_state_t::BASE_FROM_SIMULATOR) return;  // a state the test itself sent
+          seen_.sim_utime = s.utime;
+          seen_.last_truth = s;
+          seen_.have_truth = true;
+          if (seen_.fault_utime >= 0) seen_.max_tilt_after_fault = std::max(seen_.max_tilt_after_fault, tilt_of(s.base_orientation));
+        }) {
+    const std::string scenario = write_scenario(dir_, duration);
+    if (with_controller) {
+      controller_.emplace(Process::start({"controller",
+                                          {std::string(ZIMP_BINARY_DIR) + "/controller/zimp-controller", "--config",
+                                           kConfigs + "/controller.yaml", "--lcm-url", pub_.url()},
+                                          dir_ + "/controller.out", ""}));
+      std::this_thread::sleep_for(std::chrono::milliseconds(300));  // subscribed before the first state
+    }
+    bridge_.emplace(Process::start({"bridge",
+                                    {std::string(ZIMP_BINARY_DIR) + "/deploy/zimp-bridge", "--config",
+                                     kConfigs + "/bridge.yaml", "--lcm-url", pub_.url(), "--link", "sim", "--scenario",
+                                     scenario, "--sim-lcm-url", priv_.url(), "--sim-log", dir_ + "/sim.out", "--json",
+                                     "--no-realtime"},
+                                    dir_ + "/bridge.json", dir_ + "/bridge.err"}));
+  }
+
+  // Listens until the sim's clock reaches `utime` (or the bridge ends, or 30 s of wall time).
+  bool until_sim(int64_t utime) {
+    const auto start = Clock::now();
+    while (seen_.sim_utime < utime) {
+      pub_lcm_.handleTimeout(1);
+      priv_lcm_.handleTimeout(0);
+      if (!bridge_->running() || Clock::now() - start > std::chrono::seconds(30)) return false;
+    }
+    return true;
+  }
+  void listen_for(double seconds) {
+    const auto start = Clock::now();
+    while (Clock::now() - start < std::chrono::duration<double>(seconds)) {
+      pub_lcm_.handleTimeout(1);
+      priv_lcm_.handleTimeout(0);
+    }
+  }
+  // Listens until the bridge exits (the scenario's end), then its exit status and summary.
+  nlohmann::json finish() {
+    const auto start = Clock::now();
+    while (bridge_->running() && Clock::now() - start < std::chrono::seconds(40)) {
+      pub_lcm_.handleTimeout(1);
+      priv_lcm_.handleTimeout(0);
+    }
+    listen_for(0.1);
+    const auto st = bridge_->wait_for(5.0);
+    EXPECT_TRUE(st && st->ok()) << (st ? st->describe() : "still running") << "\n" << read_text_file(dir_ + "/bridge.err");
+    const std::string out = read_text_file(dir_ + "/bridge.json");
+    return out.empty() ? nlohmann::json::object() : nlohmann::json::parse(out);
+  }
+
+  pid_t sim_pid() const {
+    const CommandResult r = run_command("pgrep -P " + std::to_string(bridge_->pid()));
+    std::istringstream in(r.out);
+    pid_t pid = -1;
+    in >> pid;
+    return pid;
+  }
+
+  std::optional<Process>& controller() { return controller_; }
+  lcm::LCM& public_bus() { return pub_lcm_; }
+  lcm::LCM& private_bus() { return priv_lcm_; }
+  Seen& seen() { return seen_; }
+  std::string stderr_text() const { return read_text_file(dir_ + "/bridge.err"); }
+
+  std::vector<std::string> bridge_events(const std::string& kind) const {
+    std::vector<std::string> out;
+    for (const event_t& e : seen_.events) {
+      if (e.source == "zimp-bridge" && e.kind == kind) out.push_back(e.text);
+    }
+    return out;
+  }
+  bool sim_fell() const {
+    for (const event_t& e : seen_.events) {
+      if (e.source == "zimp-sim" && e.kind == "fall") return true;
+    }
+    return false;
+  }
+
+ private:
+  std::string dir_;
+  LcmPortReservation pub_, priv_;
+  lcm::LCM pub_lcm_, priv_lcm_;
+  Seen seen_;
+  CheckedSubscription<event_t> events_;
+  CheckedSubscription<aliengo_state_t> published_;
+  CheckedSubscription<aliengo_state_t> truth_;
+  std::optional<Process> controller_;
+  std::optional<Process> bridge_;
+};
+
+constexpr int64_t kInjectAt = 2'500'000;  // us of sim time: 1.5 s into the walk
+constexpr double kDuration = 5.0;          // s: the fault, 0.3 s of damping, 1.5 s lying down, down
+
+// What every fault must show: walking on the estimate without a fault until the injection, then
+// this fault on ZIMP_EVENT within `within_s` of it, damping, lying down, down, and no fall.
+void expect_safe_landing(LivePath& live, int64_t injected_utime, const std::string& kind, double within_s) {
+  const nlohmann::json summary = live.finish();
+  Seen& seen = live.seen();
+  const auto faults = live.bridge_events("supervisor_fault");
+  ASSERT_EQ(faults.size(), 1u) << live.stderr_text();
+  EXPECT_EQ(faults[0].rfind(kind + ":", 0), 0u) << faults[0];
+  const double latency = static_cast<double>(seen.fault_utime - injected_utime) * 1e-6;
+  EXPECT_GE(latency, -0.004) << "the fault came before the injection: " << faults[0];
+  EXPECT_LE(latency, within_s) << faults[0];
+  const auto modes = live.bridge_events("supervisor_mode");
+  const std::vector<std::string> way_down = {"supervisor mode active", "supervisor mode damping",
+                                             "supervisor mode lying_down", "supervisor mode down"};
+  EXPECT_EQ(modes, way_down);
+  EXPECT_FALSE(live.sim_fell());
+  // The damped sink tilts the trunk (0.38 to 0.52 rad in bridge_closed_loop_test); the plant's
+  // fall limit is 40 degrees (0.70 rad). It ends flat on the ground.
+  EXPECT_LT(seen.max_tilt_after_fault, 0.6) << "rad of the true base after the fault";
+  ASSERT_TRUE(seen.have_truth);
+  EXPECT_LT(tilt_of(seen.last_truth.base_orientation), 0.05) << "rad at the end";
+  EXPECT_LT(seen.last_truth.base_position[2], 0.15) << "m: the trunk came down";
+  EXPECT_GT(seen.published_states, 1000);
+  EXPECT_TRUE(seen.all_estimated);
+  EXPECT_EQ(summary.value("supervisor_mode", ""), "down");
+  EXPECT_EQ(summary.value("fault", ""), kind);
+  std::cout << "[ bridge   ] " << kind << " in damping " << latency * 1e3 << " ms after the injection; max tilt after "
+            << seen.max_tilt_after_fault << " rad; base down at " << seen.last_truth.base_position[2] << " m; loop p99 jitter "
+            << summary.value("jitter_p99_us", -1.0) << " us\n";
+}
+
+TEST(BridgeFault, ControllerKilledMidWalk) {
+  LivePath live("killed", kDuration);
+  ASSERT_TRUE(live.until_sim(kInjectAt));
+  const int64_t at = live.seen().sim_utime;
+  live.controller()->signal(SIGKILL);
+  expect_safe_landing(live, at, "stale_command", 0.02 + 0.02);  // the 20 ms timeout and a tick or so of bus
+}
+
+TEST(BridgeFault, NanCommand) {
+  LivePath live("nan", kDuration);
+  ASSERT_TRUE(live.until_sim(kInjectAt));
+  const int64_t at = live.seen().sim_utime;
+  aliengo_command_t bad{};
+  bad.utime = at;
+  bad.seq = 1;
+  bad.mode = aliengo_command_t::MODE_WALK;
+  bad.tau_ff[4] = std::numeric_limits<double>::quiet_NaN();
+  bad.n_inputs = 0;
+  live.public_bus().publish(channel::kAliengoCommand, &bad);
+  expect_safe_landing(live, at, "non_finite_command", 0.01);
+}
+
+TEST(BridgeFault, EstopFromTeleop) {
+  LivePath live("estop", kDuration);
+  ASSERT_TRUE(live.until_sim(kInjectAt));
+  const int64_t at = live.seen().sim_utime;
+  teleop_t t{};
+  t.utime = at;
+  t.seq = 100;
+  t.command = teleop_t::COMMAND_ESTOP;
+  live.public_bus().publish(channel::kTeleop, &t);
+  expect_safe_landing(live, at, "estop", 0.01);
+}
+
+// The controller stalls for 50 ms (SIGSTOP, SIGCONT): no command on the bus for 50 ms.
+TEST(BridgeFault, BusStall50ms) {
+  LivePath live("stall", kDuration);
+  ASSERT_TRUE(live.until_sim(kInjectAt));
+  const int64_t at = live.seen().sim_utime;
+  live.controller()->signal(SIGSTOP);
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  live.controller()->signal(SIGCONT);
+  expect_safe_landing(live, at, "stale_command", 0.02 + 0.02);
+}
+
+// The robot's link freezes: the sim stops (SIGSTOP) and the test repeats its last state on the
+// private bus, new seq and utime, the same joints and IMU, for 100 ms.
+TEST(BridgeFault, FrozenState) {
+  LivePath live("frozen", kDuration);
+  ASSERT_TRUE(live.until_sim(kInjectAt));
+  const pid_t sim = live.sim_pid();
+  ASSERT_GT(sim, 0);
+  ASSERT_EQ(kill(sim, SIGSTOP), 0);
+  live.listen_for(0.005);
+  aliengo_state_t frozen = live.seen().last_truth;
+  const int64_t at = frozen.utime;
+  frozen.base_source = aliengo_state_t::BASE_FROM_MOCAP;  // not the sim's: the test does not read it as truth
+  for (int i = 1; i <= 50; ++i) {
+    frozen.seq += 1;
+    frozen.utime += 2000;
+    live.private_bus().publish(channel::kAliengoState, &frozen);
+    live.listen_for(0.002);
+  }
+  kill(sim, SIGCONT);
+  // 25 identical states after the first: 50 ms of states, and the bus.
+  expect_safe_landing(live, at, "frozen_state", 0.05 + 0.03);
+}
+
+// zimp-sim stops (SIGSTOP 100 ms): no state for 100 ms.
+TEST(BridgeFault, StaleState) {
+  LivePath live("stale_state", kDuration);
+  ASSERT_TRUE(live.until_sim(kInjectAt));
+  const pid_t sim = live.sim_pid();
+  ASSERT_GT(sim, 0);
+  const int64_t at = live.seen().sim_utime;
+  ASSERT_EQ(kill(sim, SIGSTOP), 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  kill(sim, SIGCONT);
+  // The sim's clock stopped with it (the event's utime is its last state's, which the test may
+  // not have seen yet when it stopped it), so the time is the state's age when the fault fired,
+  // on the bridge's clock: the 20 ms limit and a late tick.
+  expect_safe_landing(live, at, "stale_state", 0.05);
+  EXPECT_GE(live.seen().fault_value, 0.02);
+  EXPECT_LE(live.seen().fault_value, 0.03);
+}
+
+}  // namespace
+}  // namespace zimp::test
