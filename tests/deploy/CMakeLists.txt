@@ -11,3 +11,6 @@ add_dependencies(deploy_bridge_fault_test zimp-bridge zimp-sim zimp-controller)
 # The bridge's tick between the plant and the controller in one process, lockstep: each fault to the tick.
 zimp_add_test(deploy_bridge_closed_loop_test SOURCES bridge_closed_loop_test.cpp
   LIBS zimp_deploy_bridge zimp_sim zimp_controller_config LABELS deploy)
+# zimp-bridge's bad input through the binary: exit 2, one line naming the file and field.
+zimp_add_test(deploy_bridge_cli_test SOURCES bridge_cli_test.cpp LABELS deploy)
+add_dependencies(deploy_bridge_cli_test zimp-bridge zimp-sim)

@@ -1,0 +1,73 @@
+// zimp-bridge as a user runs it with bad input: --help, a misspelt key in its config or in the
+// supervisor config it names, a missing file, a bad scenario, a link this build does not have.
+// Each is exit 2 with one line naming the file and the field; nothing is started.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include "../cli/run_command.hpp"
+
+namespace zimp::test {
+namespace {
+
+const std::string kConfigs = std::string(ZIMP_SOURCE_DIR) + "/datasets/configs";
+const std::string kBridge = std::string(ZIMP_BINARY_DIR) + "/deploy/zimp-bridge";
+
+int lines(const std::string& s) {
+  int n = 0;
+  for (char c : s) n += c == '\n' ? 1 : 0;
+  return n;
+}
+
+// A copy of bridge.yaml (naming copies of its configs) in `dir`, `name`'s text edited.
+std::string configs_with(const std::string& dir, const std::string& name, const std::string& from, const std::string& to) {
+  std::filesystem::create_directories(dir);
+  for (const char* f : {"bridge.yaml", "aliengo.yaml", "estimator.yaml", "supervisor.yaml"}) {
+    std::string text = slurp(kConfigs + "/" + f);
+    if (name == f) {
+      const std::size_t at = text.find(from);
+      EXPECT_NE(at, std::string::npos) << from;
+      text.replace(at, from.size(), to);
+    }
+    write_file(dir + "/" + f, text);
+  }
+  return dir + "/bridge.yaml";
+}
+
+TEST(BridgeCli, Help) {
+  const CommandResult r = run_command(kBridge + " --help");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.out.find("--link"), std::string::npos);
+  EXPECT_NE(r.out.find("ZIMP_EVENT"), std::string::npos);
+}
+
+TEST(BridgeCli, BadInputIsOneLineAndExit2) {
+  const std::string dir = scratch_dir("bridge_cli");
+  const std::string scenario = kConfigs + "/scenarios/walk_2kg_cd.yaml";
+  struct Case {
+    std::string args, says;
+  };
+  const std::string misspelt_bridge = configs_with(dir + "/a", "bridge.yaml", "supervisor:", "supervisr:");
+  const std::string misspelt_supervisor = configs_with(dir + "/b", "supervisor.yaml", "max_tilt_rad:", "max_tilt:");
+  const std::string negative = configs_with(dir + "/c", "supervisor.yaml", "command_timeout_s: 0.02", "command_timeout_s: -1");
+  for (const Case& c : std::vector<Case>{
+           {"--config " + misspelt_bridge + " --scenario " + scenario, "bridge.supervisr: unknown key, did you mean supervisor?"},
+           {"--config " + misspelt_supervisor + " --scenario " + scenario, "supervisor.yaml: supervisor.max_tilt"},
+           {"--config " + negative + " --scenario " + scenario, "supervisor.command_timeout_s"},
+           {"--config " + dir + "/none.yaml --scenario " + scenario, "none.yaml: cannot read"},
+           {"--config " + kConfigs + "/bridge.yaml", "--scenario FILE is required"},
+           {"--config " + kConfigs + "/bridge.yaml --scenario " + dir + "/none.yaml", "none.yaml"},
+           {"--config " + kConfigs + "/bridge.yaml --link unitree", "--link unitree: this build has no Unitree link"},
+           {"--config " + kConfigs + "/bridge.yaml --link can --scenario " + scenario, "--link 'can'"},
+           {"--config", "--config"},
+       }) {
+    const CommandResult r = run_command(kBridge + " " + c.args);
+    EXPECT_EQ(r.exit_code, 2) << c.args << "\n" << r.err;
+    EXPECT_EQ(lines(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find(c.says), std::string::npos) << r.err;
+  }
+}
+
+}  // namespace
+}  // namespace zimp::test
