@@ -35,15 +35,6 @@ void on_signal(int) { g_stop = 1; }
 using namespace zimp;
 using namespace zimp::deploy;
 
-bool finite_command(const aliengo_command_t& c) {
-  for (int j = 0; j < 12; ++j) {
-    for (double v : {c.q_des[j], c.dq_des[j], c.kp[j], c.kd[j], c.tau_ff[j]}) {
-      if (!std::isfinite(v)) return false;
-    }
-  }
-  return true;
-}
-
 // SCHED_FIFO and locked memory where this user may have them; a warning otherwise (the loop
 // runs, with the jitter it measures).
 void try_realtime(bool quiet) {
@@ -65,7 +56,7 @@ class Bus {
       : lcm_(lcm),
         commands_(lcm, channel::kAliengoCommand,
                   [this](const lcm::ReceiveBuffer&, const aliengo_command_t& c) {
-                    if (!have_command_ || finite_command(command_)) command_ = c;
+                    if (!have_command_ || command_finite(command_)) command_ = c;
                     have_command_ = true;
                     command_received_us_ = now_us_;
                   }),

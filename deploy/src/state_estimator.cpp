@@ -5,22 +5,16 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Geometry>
 
+#include "finite.hpp"
 #include "zimp/core/config.hpp"
 #include "zimp/core/leg_kinematics.hpp"
 
 namespace zimp::deploy {
 namespace {
 
-bool finite(const double* v, int n) {
-  for (int i = 0; i < n; ++i) {
-    if (!std::isfinite(v[i])) return false;
-  }
-  return true;
-}
-
 bool usable(const EstimatorState& s, const aliengo_state_t& m) {
-  if (!finite(m.imu_orientation, 4) || !finite(m.imu_gyro, 3) || !finite(m.imu_accel, 3) || !finite(m.q, 12) ||
-      !finite(m.dq, 12) || !finite(m.foot_force, 4)) {
+  if (!all_finite(m.imu_orientation, 4) || !all_finite(m.imu_gyro, 3) || !all_finite(m.imu_accel, 3) || !all_finite(m.q, 12) ||
+      !all_finite(m.dq, 12) || !all_finite(m.foot_force, 4)) {
     return false;
   }
   const double norm = std::sqrt(m.imu_orientation[0] * m.imu_orientation[0] + m.imu_orientation[1] * m.imu_orientation[1] +

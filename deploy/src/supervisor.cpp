@@ -6,21 +6,11 @@
 #include <cstring>
 
 #include "zimp/channels.hpp"
+#include "finite.hpp"
 #include "zimp/core/config.hpp"
 
 namespace zimp::deploy {
 namespace {
-
-bool finite(const double* v, int n) {
-  for (int i = 0; i < n; ++i) {
-    if (!std::isfinite(v[i])) return false;
-  }
-  return true;
-}
-
-bool command_finite(const aliengo_command_t& c) {
-  return finite(c.q_des, 12) && finite(c.dq_des, 12) && finite(c.kp, 12) && finite(c.kd, 12) && finite(c.tau_ff, 12);
-}
 
 // What a frozen link repeats: the joints and the IMU (a robot's encoders and IMU are never
 // bit-identical over many ticks while it is powered).
@@ -34,8 +24,8 @@ void sensors_of(const aliengo_state_t& m, double* out) {
 
 // A state fit to supervise with: finite joints and IMU, a unit IMU quaternion.
 std::optional<std::string> state_problem(const aliengo_state_t& m) {
-  if (!finite(m.q, 12) || !finite(m.dq, 12) || !finite(m.imu_orientation, 4) || !finite(m.imu_gyro, 3) ||
-      !finite(m.imu_accel, 3)) {
+  if (!all_finite(m.q, 12) || !all_finite(m.dq, 12) || !all_finite(m.imu_orientation, 4) || !all_finite(m.imu_gyro, 3) ||
+      !all_finite(m.imu_accel, 3)) {
     return std::string("a non-finite joint or IMU field");
   }
   const double* o = m.imu_orientation;
@@ -233,9 +223,14 @@ int8_t command_mode(SupervisorMode m) {
   return aliengo_command_t::MODE_DAMPING;
 }
 
+bool command_finite(const aliengo_command_t& c) {
+  return all_finite(c.q_des, 12) && all_finite(c.dq_des, 12) && all_finite(c.kp, 12) && all_finite(c.kd, 12) &&
+         all_finite(c.tau_ff, 12);
+}
+
 double imu_tilt_rad(const aliengo_state_t& state) {
   const double* o = state.imu_orientation;
-  if (!finite(o, 4)) return std::nan("");
+  if (!all_finite(o, 4)) return std::nan("");
   const Quat q(o[0], o[1], o[2], o[3]);
   const Vec3 z = q.normalized().toRotationMatrix().col(2);
   return std::acos(std::clamp(z.z(), -1.0, 1.0));
@@ -252,7 +247,7 @@ SupervisorOutput supervisor_step(const SupervisorParams& p, SupervisorState& s, 
     s.have_state = true;
     s.last_state_seq = in.state->seq;
     if (!s.first_state_us) s.first_state_us = in.now_us;
-    if (finite(in.state->q, 12)) std::memcpy(s.hold_q, in.state->q, sizeof s.hold_q);
+    if (all_finite(in.state->q, 12)) std::memcpy(s.hold_q, in.state->q, sizeof s.hold_q);
   }
 
   const bool latched = s.mode != SupervisorMode::Waiting && s.mode != SupervisorMode::Active;

@@ -31,7 +31,8 @@ double tilt_of(const double* q) {
 
 // The stock robot with the height fall limit at 2 cm (lying down puts the trunk on the ground).
 std::string scenario_file(double duration) {
-  const std::string dir = ::testing::TempDir() + "bridge_closed_loop";
+  // A folder per test: ctest runs them at once.
+  const std::string dir = ::testing::TempDir() + "bridge_closed_loop/" + ::testing::UnitTest::GetInstance()->current_test_info()->name();
   std::filesystem::create_directories(dir);
   std::string robot = read_text_file(kConfigs + "/aliengo.yaml");
   robot.replace(robot.find("min_base_height: 0.15"), 21, "min_base_height: 0.02");

@@ -33,7 +33,8 @@ struct Errors {
 };
 
 Errors run(double speed, const std::string& noise) {
-  const std::string dir = ::testing::TempDir() + "estimator_plant";
+  // A folder per test: ctest runs them at once, each with its own scenario.
+  const std::string dir = ::testing::TempDir() + "estimator_plant/" + ::testing::UnitTest::GetInstance()->current_test_info()->name();
   std::filesystem::create_directories(dir);
   const std::string gait = config("gait_back_diagonal_crawl_df08.yaml");
   std::ofstream(dir + "/s.yaml") << "scenario:\n  name: estimator\n  robot: " << config("aliengo.yaml") << "\n  arm: "

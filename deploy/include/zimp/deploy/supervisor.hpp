@@ -91,6 +91,9 @@ struct SupervisorOutput {
 
 SupervisorOutput supervisor_step(const SupervisorParams& p, SupervisorState& s, const SupervisorInput& in);
 
+// Every target, gain and feed-forward finite.
+bool command_finite(const aliengo_command_t& c);
+
 // The IMU's z axis from vertical, rad (NaN for a non-finite quaternion).
 double imu_tilt_rad(const aliengo_state_t& state);
 
