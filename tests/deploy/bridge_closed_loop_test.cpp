@@ -8,8 +8,6 @@
 #include <cmath>
 #include <cstdio>
 #include <deque>
-#include <filesystem>
-#include <fstream>
 #include <limits>
 
 #include "zimp/common/files.hpp"
@@ -18,31 +16,18 @@
 #include "zimp/deploy/bridge.hpp"
 #include "zimp/sim/scenario.hpp"
 #include "zimp/sim/sim_node.hpp"
+#include "walk_scenario.hpp"
 
 namespace zimp::test {
 namespace {
 
 const std::string kConfigs = std::string(ZIMP_SOURCE_DIR) + "/datasets/configs";
 
-double tilt_of(const double* q) {
-  const double zz = 1.0 - 2.0 * (q[1] * q[1] + q[2] * q[2]);
-  return std::acos(std::clamp(zz, -1.0, 1.0));
-}
-
-// The stock robot with the height fall limit at 2 cm (lying down puts the trunk on the ground).
 std::string scenario_file(double duration) {
   // A folder per test: ctest runs them at once.
-  const std::string dir = ::testing::TempDir() + "bridge_closed_loop/" + ::testing::UnitTest::GetInstance()->current_test_info()->name();
-  std::filesystem::create_directories(dir);
-  std::string robot = read_text_file(kConfigs + "/aliengo.yaml");
-  robot.replace(robot.find("min_base_height: 0.15"), 21, "min_base_height: 0.02");
-  std::ofstream(dir + "/robot.yaml") << robot;
-  std::ofstream(dir + "/s.yaml") << "scenario:\n  name: bridge_closed_loop\n  robot: robot.yaml\n  arm: " << kConfigs
-                                 << "/arm.yaml\n  controller: " << kConfigs << "/controller.yaml\n  gait: " << kConfigs
-                                 << "/gait_back_diagonal_crawl_df08.yaml\n  payload: 2.0\n  regime: cd\n"
-                                 << "  forward_speed: 0.1\n  walk_start: 1.0\n  duration: " << duration
-                                 << "\n  timing: lockstep\n  noise: {seed: 1}\n";
-  return dir + "/s.yaml";
+  return write_walk_scenario(::testing::TempDir() + "bridge_closed_loop/" +
+                                 ::testing::UnitTest::GetInstance()->current_test_info()->name(),
+                             duration, "lockstep");
 }
 
 struct Injection {
@@ -172,6 +157,18 @@ TEST(BridgeClosedLoop, WalksOnTheEstimateWithoutAFault) {
   EXPECT_FALSE(o.fell);
   EXPECT_GT(o.travelled_before, 0.1);  // the controller on the true state: 0.131 m
   std::printf("[ bridge   ] walked %.3f m in 3 s on the estimate, max tilt %.3f rad\n", o.travelled_before, o.max_tilt_before);
+}
+
+// The live path's latency (state to the bus, the controller, the command back, to the robot):
+// two ticks late, the walk and the stale-command limit still hold.
+TEST(BridgeClosedLoop, WalksWithTheCommandTwoTicksLate) {
+  Injection late;
+  late.command_delay_ticks = 2;
+  const Outcome o = run(4.0, late);
+  EXPECT_EQ(o.fault, "");
+  EXPECT_FALSE(o.fell);
+  EXPECT_GT(o.travelled_before, 0.1);
+  std::printf("[ bridge   ] two ticks late: walked %.3f m in 3 s, max tilt %.3f rad\n", o.travelled_before, o.max_tilt_before);
 }
 
 TEST(BridgeClosedLoop, ControllerKilled) {

@@ -23,6 +23,7 @@
 #include "zimp/common/files.hpp"
 #include "zimp/common/lcm_url.hpp"
 #include "zimp/common/process.hpp"
+#include "walk_scenario.hpp"
 
 namespace zimp::test {
 namespace {
@@ -30,29 +31,6 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 const std::string kConfigs = std::string(ZIMP_SOURCE_DIR) + "/datasets/configs";
-
-double tilt_of(const double* q) {  // base z axis from vertical, from a w, x, y, z quaternion
-  const double zz = 1.0 - 2.0 * (q[1] * q[1] + q[2] * q[2]);
-  return std::acos(std::clamp(zz, -1.0, 1.0));
-}
-
-// A walk for `duration` s in realtime. The plant's robot file is the stock one with the height
-// fall limit at 2 cm: lying down puts the trunk on the ground, which the stock 0.15 m limit
-// calls a fall (and ends the sim); the tilt limit (40 degrees) stays.
-std::string write_scenario(const std::string& dir, double duration) {
-  fs::create_directories(dir);
-  std::string robot = read_text_file(kConfigs + "/aliengo.yaml");
-  const std::size_t at = robot.find("min_base_height: 0.15");
-  if (at == std::string::npos) throw std::runtime_error("aliengo.yaml: no min_base_height: 0.15");
-  robot.replace(at, 21, "min_base_height: 0.02");
-  std::ofstream(dir + "/robot.yaml") << robot;
-  std::ofstream(dir + "/s.yaml") << "scenario:\n  name: bridge_fault\n  robot: robot.yaml\n  arm: " << kConfigs
-                                 << "/arm.yaml\n  controller: " << kConfigs << "/controller.yaml\n  gait: " << kConfigs
-                                 << "/gait_back_diagonal_crawl_df08.yaml\n  payload: 2.0\n  regime: cd\n"
-                                 << "  forward_speed: 0.1\n  walk_start: 1.0\n  terrain: {type: flat}\n  disturbances: []\n"
-                                 << "  duration: " << duration << "\n  timing: realtime\n  noise: {seed: 1}\n";
-  return dir + "/s.yaml";
-}
 
 struct Seen {
   std::vector<event_t> events;  // the public bus's ZIMP_EVENT (the bridge's and the sim's)
@@ -95,7 +73,7 @@ class LivePath {
           seen_.have_truth = true;
           if (seen_.fault_utime >= 0) seen_.max_tilt_after_fault = std::max(seen_.max_tilt_after_fault, tilt_of(s.base_orientation));
         }) {
-    const std::string scenario = write_scenario(dir_, duration);
+    const std::string scenario = write_walk_scenario(dir_, duration, "realtime");
     if (with_controller) {
       controller_.emplace(Process::start({"controller",
                                           {std::string(ZIMP_BINARY_DIR) + "/controller/zimp-controller", "--config",
