@@ -138,15 +138,15 @@ RunSummary run(const BridgeParams& params, RobotLink& link, lcm::LCM& bus_lcm, B
     in.now_us = now_us;
     in.robot = link.latest_state();
     in.robot_received_us = link.latest_state_received_us();
+    const std::vector<aliengo_state_t> arrived = link.take_arrived();
+    in.arrived = &arrived;
     in.command = bus.command();
     in.command_received_us = bus.command_received_us();
     in.estop = bus.estop();
     BridgeOutput out = bridge_tick(params, state, in);
     link.send(out.command);
-    if (out.state) {
-      bus_lcm.publish(channel::kAliengoState, &*out.state);
-      ++r.states_published;
-    }
+    for (const aliengo_state_t& m : out.states) bus_lcm.publish(channel::kAliengoState, &m);
+    r.states_published += static_cast<int64_t>(out.states.size());
     for (const event_t& e : out.events) {
       bus_lcm.publish(channel::kEvent, &e);
       std::cerr << "zimp-bridge: " << e.kind << ": " << e.text << "\n";

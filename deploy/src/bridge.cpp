@@ -12,6 +12,32 @@ std::string relative_to(const std::string& dir, const std::string& name) {
   return p.is_absolute() ? name : (std::filesystem::path(dir) / p).lexically_normal().string();
 }
 
+// A robot state not published yet, estimated, onto out.states. A state the estimator cannot use
+// is not published: the controller sees the gap (its own stale-state check) and the supervisor
+// the state itself (bad_state).
+void estimate_and_publish(const BridgeParams& p, BridgeState& s, const aliengo_state_t& robot, BridgeOutput& out) {
+  if (s.have_published && robot.seq == s.last_robot_seq) return;
+  s.have_published = true;
+  s.last_robot_seq = robot.seq;
+  // A start without a foot on the ground puts the base at the standing height, not at 0: the
+  // controller takes its first states' base height as the ground's distance (a base at z = 0
+  // made it stand up, then collapse at the walk's start).
+  const Vec3 start(0.0, 0.0, p.robot.standing_height);
+  const auto estimate = estimator_step(p.estimator, s.estimator, robot, start);
+  if (!estimate) {
+    ++s.states_without_estimate;
+    return;
+  }
+  aliengo_state_t published = with_estimate(robot, *estimate);
+  published.seq = s.seq_state++;
+  published.n_inputs = 1;
+  published.inputs.assign(1, input_ref_t{});
+  published.inputs[0].channel = "ROBOT_STATE";  // the link's state (on the sim link, zimp-sim's ALIENGO_STATE)
+  published.inputs[0].seq = robot.seq;
+  published.inputs[0].utime = robot.utime;
+  out.states.push_back(std::move(published));
+}
+
 }  // namespace
 
 BridgeParams load_bridge_config(const std::string& path) {
@@ -48,27 +74,10 @@ event_t bridge_event(BridgeState& s, int64_t utime, const std::string& kind, con
 BridgeOutput bridge_tick(const BridgeParams& p, BridgeState& s, const BridgeInput& in) {
   BridgeOutput out;
   const aliengo_state_t* robot = in.robot;
-  if (robot != nullptr && (!s.have_published || robot->seq != s.last_robot_seq)) {
-    s.have_published = true;
-    s.last_robot_seq = robot->seq;
-    // A state the estimator cannot use is not published: the controller sees the gap (its own
-    // stale-state check) and the supervisor the state itself (bad_state).
-    // A start without a foot on the ground puts the base at the standing height, not at 0: the
-    // controller takes its first states' base height as the ground's distance (a base at z = 0
-    // made it stand up, then collapse at the walk's start).
-    const Vec3 start(0.0, 0.0, p.robot.standing_height);
-    if (const auto estimate = estimator_step(p.estimator, s.estimator, *robot, start)) {
-      aliengo_state_t published = with_estimate(*robot, *estimate);
-      published.seq = s.seq_state++;
-      published.n_inputs = 1;
-      published.inputs.assign(1, input_ref_t{});
-      published.inputs[0].channel = "ROBOT_STATE";  // the link's state (on the sim link, zimp-sim's ALIENGO_STATE)
-      published.inputs[0].seq = robot->seq;
-      published.inputs[0].utime = robot->utime;
-      out.state = std::move(published);
-    } else {
-      ++s.states_without_estimate;
-    }
+  if (in.arrived != nullptr) {
+    for (const aliengo_state_t& m : *in.arrived) estimate_and_publish(p, s, m, out);
+  } else if (robot != nullptr) {
+    estimate_and_publish(p, s, *robot, out);
   }
 
   SupervisorInput si;

@@ -19,6 +19,7 @@ SimLink::SimLink(const SimLinkOptions& o, lcm::LCM& public_bus) : public_bus_(pu
   states_ = std::make_unique<CheckedSubscription<aliengo_state_t>>(
       *lcm_, channel::kAliengoState, [this](const lcm::ReceiveBuffer&, const aliengo_state_t& m) {
         state_ = m;
+        arrived_.push_back(m);
         have_state_ = true;
         state_received_us_ = polling_us_;
       });

@@ -118,8 +118,8 @@ Outcome run(double duration, const Injection& inj) {
     EXPECT_TRUE(rejected.empty()) << "the plant refused the bridge's command at " << now << ": " << (rejected.empty() ? "" : rejected[0].text);
     // The controller answers the published (estimated) state.
     const bool silent = (inj.controller_dead && injected) || (injected && now < inj.at_us + inj.stall_us);
-    if (b.state) {
-      aliengo_command_t c = ctl.on_state(*b.state).command;
+    for (const aliengo_state_t& published : b.states) {
+      aliengo_command_t c = ctl.on_state(published).command;
       if (inj.nan_command && now == inj.at_us) c.tau_ff[4] = std::numeric_limits<double>::quiet_NaN();
       if (!silent) in_flight.push_back(c);
     }

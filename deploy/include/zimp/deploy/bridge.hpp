@@ -42,13 +42,16 @@ struct BridgeInput {
   int64_t now_us = 0;
   const aliengo_state_t* robot = nullptr;  // the link's latest (nullptr: none yet)
   int64_t robot_received_us = 0;
+  // Every robot state that arrived since the last tick, oldest first (the last is `robot`): each
+  // is estimated and published once. nullptr: only `robot`, when it is new.
+  const std::vector<aliengo_state_t>* arrived = nullptr;
   const aliengo_command_t* command = nullptr;  // ALIENGO_COMMAND's latest (nullptr: none yet)
   int64_t command_received_us = 0;
   bool estop = false;
 };
 
 struct BridgeOutput {
-  std::optional<aliengo_state_t> state;  // for ALIENGO_STATE: a new robot state, estimated
+  std::vector<aliengo_state_t> states;   // for ALIENGO_STATE: each new robot state, estimated
   aliengo_command_t command;             // for the robot link
   std::vector<event_t> events;           // for ZIMP_EVENT: "supervisor_fault", "supervisor_mode"
   SupervisorMode mode = SupervisorMode::Waiting;

@@ -10,6 +10,8 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "zimp/aliengo_command_t.hpp"
 #include "zimp/aliengo_state_t.hpp"
@@ -26,6 +28,8 @@ class RobotLink {
   virtual void poll(int64_t now_us) = 0;
   virtual const aliengo_state_t* latest_state() const = 0;  // nullptr before the first
   virtual int64_t latest_state_received_us() const = 0;
+  // The states that arrived since the last call, oldest first (the last is latest_state()).
+  virtual std::vector<aliengo_state_t> take_arrived() = 0;
   virtual void send(const aliengo_command_t& command) = 0;
   // Why the link is gone ("zimp-sim exited with code 0"), nullopt while it works.
   virtual std::optional<std::string> ended() = 0;
@@ -55,6 +59,7 @@ class SimLink : public RobotLink {
   void poll(int64_t now_us) override;
   const aliengo_state_t* latest_state() const override { return have_state_ ? &state_ : nullptr; }
   int64_t latest_state_received_us() const override { return state_received_us_; }
+  std::vector<aliengo_state_t> take_arrived() override { return std::exchange(arrived_, {}); }
   void send(const aliengo_command_t& command) override;
   std::optional<std::string> ended() override;
   bool ended_cleanly() const override { return clean_; }
@@ -73,6 +78,7 @@ class SimLink : public RobotLink {
   std::vector<lcm::Subscription*> forwarded_;
   std::optional<Process> sim_;
   aliengo_state_t state_;
+  std::vector<aliengo_state_t> arrived_;
   bool have_state_ = false;
   int64_t state_received_us_ = 0;
   int64_t polling_us_ = 0;
