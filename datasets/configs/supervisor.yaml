@@ -4,7 +4,10 @@
 supervisor:
   startup_timeout_s: 3.0         # no ALIENGO_COMMAND this long after the first state: fault
   command_timeout_s: 0.02        # 10 ticks at 500 Hz without a new ALIENGO_COMMAND: fault
+  max_command_lag_s: 0.05        # the command answers a state 25 ticks older than the latest: fault (a controller
+                                 # that far behind, or a queue drained late whose old packets look fresh)
   state_timeout_s: 0.02          # 10 ticks without a new robot state: fault
+  max_tick_gap_s: 0.05           # the bridge's own loop this late (25 ticks): fault (the motors held an old command)
   frozen_state_ticks: 25         # 50 ms of bit-identical joints and IMU: fault (a frozen link)
   max_tilt_rad: 0.5              # the IMU's z axis from vertical (MIT Cheetah's safety checker)
   joint_limit_margin_rad: 0.05   # position targets stay this far inside the joint range

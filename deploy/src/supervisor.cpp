@@ -76,6 +76,12 @@ struct Fault {
 std::optional<Fault> find_fault(const SupervisorParams& p, const SupervisorState& s, const SupervisorInput& in) {
   const double us = 1e-6;
   if (in.estop) return Fault{"estop", "e-stop asked", 0.0};
+  if (s.last_tick_us) {
+    const double gap = static_cast<double>(in.now_us - *s.last_tick_us) * us;
+    if (gap > p.max_tick_gap_s) {
+      return Fault{"loop_stall", "this tick came " + seconds(gap) + " after the last (limit " + seconds(p.max_tick_gap_s) + ")", gap};
+    }
+  }
   if (in.state != nullptr) {
     const double age = static_cast<double>(in.now_us - in.state_received_us) * us;
     if (age > p.state_timeout_s) {
@@ -107,6 +113,15 @@ std::optional<Fault> find_fault(const SupervisorParams& p, const SupervisorState
   const double age = static_cast<double>(in.now_us - in.command_received_us) * us;
   if (age > p.command_timeout_s) {
     return Fault{"stale_command", "last ALIENGO_COMMAND " + seconds(age) + " old (limit " + seconds(p.command_timeout_s) + ")", age};
+  }
+  if (in.state != nullptr) {  // the command's utime is the robot state's it answers (robot clock)
+    const double behind = static_cast<double>(in.state->utime - in.command->utime) * us;
+    if (behind > p.max_command_lag_s) {
+      return Fault{"stale_command",
+                   "last ALIENGO_COMMAND answers a state " + seconds(behind) + " older than the latest (limit " +
+                       seconds(p.max_command_lag_s) + ")",
+                   behind};
+    }
   }
   return std::nullopt;
 }
@@ -174,7 +189,9 @@ SupervisorParams parse_supervisor_config(const std::string& yaml_text, const std
   p.robot = robot;
   p.startup_timeout_s = c.positive("startup_timeout_s");
   p.command_timeout_s = c.positive("command_timeout_s");
+  p.max_command_lag_s = c.positive("max_command_lag_s");
   p.state_timeout_s = c.positive("state_timeout_s");
+  p.max_tick_gap_s = c.positive("max_tick_gap_s");
   const double frozen = c.positive("frozen_state_ticks");
   if (frozen != std::floor(frozen) || frozen > 1e6) c.fail("frozen_state_ticks", "must be a whole number of ticks");
   p.frozen_state_ticks = static_cast<int>(frozen);
@@ -252,7 +269,9 @@ SupervisorOutput supervisor_step(const SupervisorParams& p, SupervisorState& s, 
 
   const bool latched = s.mode != SupervisorMode::Waiting && s.mode != SupervisorMode::Active;
   if (!latched) {
-    if (auto f = find_fault(p, s, in)) {
+    const std::optional<Fault> found = find_fault(p, s, in);
+    s.last_tick_us = in.now_us;
+    if (const auto& f = found) {
       fault(s, f->kind, f->text, f->value, in.now_us, out);
     } else if (s.mode == SupervisorMode::Waiting && in.command != nullptr) {
       enter(s, SupervisorMode::Active, in.now_us, out);

@@ -32,6 +32,21 @@ namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 const std::string kConfigs = std::string(ZIMP_SOURCE_DIR) + "/datasets/configs";
 
+// The stock bridge config with the state timeout at 50 ms instead of 20: here the robot's low
+// level is zimp-sim, a process on a machine other sessions load, and it was late by 22 ms now and
+// then (a stale_state before the injection); the robot's is a microcontroller. The other limits
+// are the stock ones.
+std::string write_bridge_config(const std::string& dir) {
+  std::string supervisor = read_text_file(kConfigs + "/supervisor.yaml");
+  const std::size_t at = supervisor.find("state_timeout_s: 0.02");
+  if (at == std::string::npos) throw std::runtime_error("supervisor.yaml: no state_timeout_s: 0.02");
+  supervisor.replace(at, 21, "state_timeout_s: 0.05");
+  std::ofstream(dir + "/supervisor.yaml") << supervisor;
+  std::ofstream(dir + "/bridge.yaml") << "bridge:\n  robot: " << kConfigs << "/aliengo.yaml\n  estimator: " << kConfigs
+                                      << "/estimator.yaml\n  supervisor: supervisor.yaml\n";
+  return dir + "/bridge.yaml";
+}
+
 struct Seen {
   std::vector<event_t> events;  // the public bus's ZIMP_EVENT (the bridge's and the sim's)
   int64_t sim_utime = 0;        // the sim's latest state
@@ -41,6 +56,7 @@ struct Seen {
   int64_t fault_utime = -1;
   double fault_value = 0;  // what the fault measured (a stale input's age, s)
   int64_t published_states = 0;  // ALIENGO_STATE on the public bus
+  aliengo_command_t last_command;  // the controller's latest
   bool all_estimated = true;     // every one BASE_FROM_ESTIMATOR
 };
 
@@ -66,6 +82,8 @@ class LivePath {
                      ++seen_.published_states;
                      seen_.all_estimated = seen_.all_estimated && s.base_source == aliengo_state_t::BASE_FROM_ESTIMATOR;
                    }),
+        commands_(pub_lcm_, channel::kAliengoCommand,
+                  [this](const lcm::ReceiveBuffer&, const aliengo_command_t& c) { seen_.last_command = c; }),
         truth_(priv_lcm_, channel::kAliengoState, [this](const lcm::ReceiveBuffer&, const aliengo_state_t& s) {
           if (s.base_source != aliengo_state_t::BASE_FROM_SIMULATOR) return;  // a state the test itself sent
           seen_.sim_utime = s.utime;
@@ -74,6 +92,7 @@ class LivePath {
           if (seen_.fault_utime >= 0) seen_.max_tilt_after_fault = std::max(seen_.max_tilt_after_fault, tilt_of(s.base_orientation));
         }) {
     const std::string scenario = write_walk_scenario(dir_, duration, "realtime");
+    const std::string bridge_config = write_bridge_config(dir_);
     if (with_controller) {
       controller_.emplace(Process::start({"controller",
                                           {std::string(ZIMP_BINARY_DIR) + "/controller/zimp-controller", "--config",
@@ -83,7 +102,7 @@ class LivePath {
     }
     bridge_.emplace(Process::start({"bridge",
                                     {std::string(ZIMP_BINARY_DIR) + "/deploy/zimp-bridge", "--config",
-                                     kConfigs + "/bridge.yaml", "--lcm-url", pub_.url(), "--link", "sim", "--scenario",
+                                     bridge_config, "--lcm-url", pub_.url(), "--link", "sim", "--scenario",
                                      scenario, "--sim-lcm-url", priv_.url(), "--sim-log", dir_ + "/sim.out", "--json",
                                      "--no-realtime"},
                                     dir_ + "/bridge.json", dir_ + "/bridge.err"}));
@@ -155,6 +174,7 @@ class LivePath {
   Seen seen_;
   CheckedSubscription<event_t> events_;
   CheckedSubscription<aliengo_state_t> published_;
+  CheckedSubscription<aliengo_command_t> commands_;
   CheckedSubscription<aliengo_state_t> truth_;
   std::optional<Process> controller_;
   std::optional<Process> bridge_;
@@ -262,7 +282,7 @@ TEST(BridgeFault, FrozenState) {
   expect_safe_landing(live, at, "frozen_state", 0.05 + 0.03);
 }
 
-// zimp-sim stops (SIGSTOP 100 ms): no state for 100 ms.
+// zimp-sim stops (SIGSTOP 100 ms): no state for 100 ms (the state timeout here is 50 ms).
 TEST(BridgeFault, StaleState) {
   LivePath live("stale_state", kDuration);
   ASSERT_TRUE(live.until_sim(kInjectAt));
@@ -270,14 +290,21 @@ TEST(BridgeFault, StaleState) {
   ASSERT_GT(sim, 0);
   const int64_t at = live.seen().sim_utime;
   ASSERT_EQ(kill(sim, SIGSTOP), 0);
-  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  // The controller stops too (it answers states); its last command goes on, repeated, so that the
+  // state's timeout, not the command's, is what fires.
+  aliengo_command_t held = live.seen().last_command;
+  for (int i = 0; i < 50; ++i) {
+    held.seq += 1;
+    live.public_bus().publish(channel::kAliengoCommand, &held);
+    live.listen_for(0.002);
+  }
   kill(sim, SIGCONT);
   // The sim's clock stopped with it (the event's utime is its last state's, which the test may
   // not have seen yet when it stopped it), so the time is the state's age when the fault fired,
-  // on the bridge's clock: the 20 ms limit and a late tick.
-  expect_safe_landing(live, at, "stale_state", 0.05);
-  EXPECT_GE(live.seen().fault_value, 0.02);
-  EXPECT_LE(live.seen().fault_value, 0.03);
+  // on the bridge's clock: the (test's) 50 ms limit and a late tick.
+  expect_safe_landing(live, at, "stale_state", 0.08);
+  EXPECT_GE(live.seen().fault_value, 0.05);
+  EXPECT_LE(live.seen().fault_value, 0.06);
 }
 
 }  // namespace

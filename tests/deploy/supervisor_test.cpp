@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <utility>
 #include <limits>
 
 #include "zimp/common/config_files.hpp"
@@ -67,10 +68,12 @@ struct Loop {
   int64_t state_at = 0, command_at = 0;
   bool send_states = true, send_commands = true, estop = false;
   bool freeze = false;  // states go on arriving (new seq, utime) with the same sensors
+  bool old_answers = false;  // commands go on arriving, answering the same old state
+  int skip_ticks = 0;        // the next tick comes this many ticks late
   std::vector<deploy::SupervisorEvent> events;
 
   deploy::SupervisorOutput step() {
-    ++tick;
+    tick += 1 + std::exchange(skip_ticks, 0);
     const int64_t now = tick * kTick;
     if (send_states) {
       const aliengo_state_t next = standing(tick);
@@ -81,7 +84,7 @@ struct Loop {
     }
     if (send_commands) {
       command.seq = tick;
-      command.utime = now;
+      if (!old_answers) command.utime = now;
       command_at = now;
     }
     deploy::SupervisorInput in;
@@ -246,7 +249,10 @@ INSTANTIATE_TEST_SUITE_P(
                                   l.state.imu_orientation[1] = std::sin(0.3);
                                 },
                                 1},
-                      FaultCase{"estop", [](Loop& l) { l.estop = true; }, 1}),
+                      FaultCase{"estop", [](Loop& l) { l.estop = true; }, 1},
+                      // Fresh packets answering a state more than 50 ms behind: 26 ticks.
+                      FaultCase{"stale_command", [](Loop& l) { l.old_answers = true; }, 26},
+                      FaultCase{"loop_stall", [](Loop& l) { l.skip_ticks = 30; }, 1}),
     [](const ::testing::TestParamInfo<FaultCase>& p) { return std::string(p.param.kind) + std::to_string(p.index); });
 
 TEST(Supervisor, NoCommandAtAllIsAFaultAfterTheStartupTimeout) {

@@ -9,8 +9,11 @@
 // gains ramped up over soft_start_s on entering), then on any fault, latched until restart:
 // Damping (kp = 0, tau_ff = 0, joint damping only) for damping_s, LyingDown (a slow joint-space
 // move to the folded pose) and Down (holding it). Faults: no command within startup_timeout_s,
-// a stale command, a non-finite command, a stale state, a frozen state (the same sensors for
-// frozen_state_ticks states), a non-finite or non-unit state, tilt beyond max_tilt_rad, e-stop.
+// a stale command (received too long ago, or answering a robot state too much older than the
+// latest: a queue the bridge drained late stamps old messages fresh), a non-finite command, a
+// stale state, a frozen state (the same sensors for frozen_state_ticks states), a non-finite or
+// non-unit state, tilt beyond max_tilt_rad, e-stop, and the loop itself late (its ticks further
+// apart than max_tick_gap_s: the motors ran that long on an old command).
 // Clamps, on every command passed: gains to [0, max], position targets to the joint range less a
 // margin, velocity targets to the motor's limit, the torque the command makes at the measured
 // state to the motor's limit (by its feed-forward).
@@ -30,7 +33,9 @@ struct SupervisorParams {
   RobotParams robot;                // joint range, torque and velocity limits
   double startup_timeout_s{};       // no command at all this long after the first state: fault
   double command_timeout_s{};       // the latest command received longer ago than this: fault
+  double max_command_lag_s{};       // the latest command answers a state this much older than the latest: fault
   double state_timeout_s{};         // the latest state received longer ago than this: fault
+  double max_tick_gap_s{};          // the supervisor's own ticks further apart than this: fault
   int frozen_state_ticks{};         // this many states in a row with bit-identical sensors: fault
   double max_tilt_rad{};            // the IMU's z axis from vertical (MIT Cheetah: 0.5)
   double joint_limit_margin_rad{};  // position targets stay this far inside the joint range
@@ -55,6 +60,7 @@ struct SupervisorState {
   SupervisorMode mode = SupervisorMode::Waiting;
   std::optional<int64_t> first_state_us;  // when the first state arrived (startup timeout)
   int64_t mode_since_us = 0;
+  std::optional<int64_t> last_tick_us;
   std::string fault;                      // the latched fault's kind, empty before one
   // Freshness and freezing of the state: the last state seen (by seq) and its sensors.
   bool have_state = false;
