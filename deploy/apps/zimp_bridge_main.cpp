@@ -229,8 +229,11 @@ int main(int argc, char** argv) {
     so.private_url = sim_url;
     so.duration_s = duration;
     so.sim_log = sim_log;
+    // Before zimp-sim starts, so that it inherits SCHED_FIFO: it stands in for the robot's low
+    // level, a microcontroller that never waits for this machine's other work (a zimp-sim at
+    // normal priority was late by 22 ms under load, a stale state to the supervisor).
+    if (!no_realtime) try_realtime(false);
     SimLink link(so, bus_lcm);
-    if (!no_realtime) try_realtime(false);  // after zimp-sim started: it does not inherit the policy
     const RunSummary r = run(params, link, bus_lcm, bus, isatty(STDIN_FILENO) != 0);
     link.stop();
     std::cerr << "zimp-bridge: " << r.end << "; " << describe_timing(r.timing) << "; supervisor " << r.mode
