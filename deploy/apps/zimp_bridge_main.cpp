@@ -160,6 +160,8 @@ RunSummary run(const BridgeParams& params, RobotLink& link, lcm::LCM& bus_lcm, B
       const LoopTimingSummary t = timing.summary();
       const event_t e = bridge_event(state, in.robot ? in.robot->utime : now_us, "loop_timing", describe_timing(t), t.jitter_p99_us);
       bus_lcm.publish(channel::kEvent, &e);
+      std::cerr << "zimp-bridge: " << static_cast<double>(now_us) * 1e-6 << " s, supervisor " << to_string(out.mode) << ", "
+                << e.text << "\n";  // progress on a long run
     }
     next += period;
     if (clock::now() > next) timing.overrun();

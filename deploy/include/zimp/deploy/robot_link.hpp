@@ -1,8 +1,8 @@
 #pragma once
 // The robot's low-level side as zimp-bridge sees it: the latest sensor state (with when it came,
-// on the bridge's clock) and a command sent each tick. Two implementations: SimLink (zimp-sim in
-// realtime on a private LCM URL, below) and the Unitree legacy SDK's UDP link (unitree_link.cpp,
-// only with -DZIMP_UNITREE_SDK_DIR; deploy/README.md).
+// on the bridge's clock) and a command sent each tick. One implementation so far: SimLink
+// (zimp-sim in realtime on a private LCM URL, below). The Unitree legacy SDK's UDP link is not
+// written (deploy/README.md says what it would target).
 
 #include <lcm/lcm-cpp.hpp>
 
