@@ -116,6 +116,9 @@ class LivePath {
       priv_lcm_.handleTimeout(0);
       if (!bridge_->running() || Clock::now() - start > std::chrono::seconds(30)) return false;
     }
+    // What is queued, so that the sim time the test injects at is the sim's, not a late view of it.
+    while (pub_lcm_.handleTimeout(0) > 0 || priv_lcm_.handleTimeout(0) > 0) {
+    }
     return true;
   }
   void listen_for(double seconds) {
@@ -267,11 +270,11 @@ TEST(BridgeFault, FrozenState) {
   const pid_t sim = live.sim_pid();
   ASSERT_GT(sim, 0);
   ASSERT_EQ(kill(sim, SIGSTOP), 0);
-  live.listen_for(0.005);
+  live.listen_for(0.01);  // catch up with the private bus (a loaded test reads it late): the state repeated is the last
   aliengo_state_t frozen = live.seen().last_truth;
   const int64_t at = frozen.utime;
   frozen.base_source = aliengo_state_t::BASE_FROM_MOCAP;  // not the sim's: the test does not read it as truth
-  for (int i = 1; i <= 50; ++i) {
+  for (int i = 1; i <= 45; ++i) {
     frozen.seq += 1;
     frozen.utime += 2000;
     live.private_bus().publish(channel::kAliengoState, &frozen);
@@ -292,8 +295,10 @@ TEST(BridgeFault, StaleState) {
   ASSERT_EQ(kill(sim, SIGSTOP), 0);
   // The controller stops too (it answers states); its last command goes on, repeated, so that the
   // state's timeout, not the command's, is what fires.
+  live.listen_for(0.01);  // catch up with both buses (a loaded test reads them late): nothing new comes
   aliengo_command_t held = live.seen().last_command;
-  for (int i = 0; i < 50; ++i) {
+  held.utime = live.seen().sim_utime;  // it answers the last state (the supervisor checks how far behind it is)
+  for (int i = 0; i < 45; ++i) {
     held.seq += 1;
     live.public_bus().publish(channel::kAliengoCommand, &held);
     live.listen_for(0.002);
