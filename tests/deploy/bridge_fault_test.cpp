@@ -32,15 +32,19 @@ namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 const std::string kConfigs = std::string(ZIMP_SOURCE_DIR) + "/datasets/configs";
 
-// The stock bridge config with the state timeout at 50 ms instead of 20: here the robot's low
-// level is zimp-sim, a process on a machine other sessions load, and it was late by 22 ms now and
-// then (a stale_state before the injection); the robot's is a microcontroller. The other limits
-// are the stock ones.
+// The stock bridge config with the command timeout at 35 ms and the state timeout at 50 ms
+// instead of 20: here the controller and the robot's low level (zimp-sim) are processes at normal
+// priority on a machine other sessions load, and each was late by 22 ms now and then (a fault
+// before the injection); the robot's low level is a microcontroller. 35 ms still catches the
+// 50 ms stall. The other limits are the stock ones.
 std::string write_bridge_config(const std::string& dir) {
   std::string supervisor = read_text_file(kConfigs + "/supervisor.yaml");
-  const std::size_t at = supervisor.find("state_timeout_s: 0.02");
-  if (at == std::string::npos) throw std::runtime_error("supervisor.yaml: no state_timeout_s: 0.02");
-  supervisor.replace(at, 21, "state_timeout_s: 0.05");
+  for (const auto& [from, to] : {std::pair<std::string, std::string>{"state_timeout_s: 0.02", "state_timeout_s: 0.05"},
+                                 {"command_timeout_s: 0.02", "command_timeout_s: 0.035"}}) {
+    const std::size_t at = supervisor.find(from);
+    if (at == std::string::npos) throw std::runtime_error("supervisor.yaml: no " + from);
+    supervisor.replace(at, from.size(), to);
+  }
   std::ofstream(dir + "/supervisor.yaml") << supervisor;
   std::ofstream(dir + "/bridge.yaml") << "bridge:\n  robot: " << kConfigs << "/aliengo.yaml\n  estimator: " << kConfigs
                                       << "/estimator.yaml\n  supervisor: supervisor.yaml\n";
@@ -60,7 +64,9 @@ struct Seen {
   bool all_estimated = true;     // every one BASE_FROM_ESTIMATOR
 };
 
-// The bridge (which starts the sim) and the controller, and the test's ears on both buses.
+// The bridge (which starts the sim) and the controller, and the test's ears on both buses. All at
+// normal priority: on SCHED_FIFO here the bridge's loop stalled for 100 ms now and then
+// (deploy/README.md).
 class LivePath {
  public:
   explicit LivePath(const std::string& name, double duration, bool with_controller = true)
@@ -94,10 +100,9 @@ class LivePath {
     const std::string scenario = write_walk_scenario(dir_, duration, "realtime");
     const std::string bridge_config = write_bridge_config(dir_);
     if (with_controller) {
-      controller_.emplace(Process::start({"controller",
-                                          {std::string(ZIMP_BINARY_DIR) + "/controller/zimp-controller", "--config",
-                                           kConfigs + "/controller.yaml", "--lcm-url", pub_.url()},
-                                          dir_ + "/controller.out", ""}));
+      std::vector<std::string> argv = {std::string(ZIMP_BINARY_DIR) + "/controller/zimp-controller", "--config",
+                                       kConfigs + "/controller.yaml", "--lcm-url", pub_.url()};
+      controller_.emplace(Process::start({"controller", argv, dir_ + "/controller.out", ""}));
       std::this_thread::sleep_for(std::chrono::milliseconds(300));  // subscribed before the first state
     }
     bridge_.emplace(Process::start({"bridge",
@@ -222,7 +227,7 @@ TEST(BridgeFault, ControllerKilledMidWalk) {
   ASSERT_TRUE(live.until_sim(kInjectAt));
   const int64_t at = live.seen().sim_utime;
   live.controller()->signal(SIGKILL);
-  expect_safe_landing(live, at, "stale_command", 0.02 + 0.02);  // the 20 ms timeout and a tick or so of bus
+  expect_safe_landing(live, at, "stale_command", 0.035 + 0.02);  // the (test's) 35 ms timeout and a tick or so of bus
 }
 
 TEST(BridgeFault, NanCommand) {
@@ -259,7 +264,7 @@ TEST(BridgeFault, BusStall50ms) {
   live.controller()->signal(SIGSTOP);
   std::this_thread::sleep_for(std::chrono::milliseconds(50));
   live.controller()->signal(SIGCONT);
-  expect_safe_landing(live, at, "stale_command", 0.02 + 0.02);
+  expect_safe_landing(live, at, "stale_command", 0.035 + 0.02);
 }
 
 // The robot's link freezes: the sim stops (SIGSTOP) and the test repeats its last state on the
