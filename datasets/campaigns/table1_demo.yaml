@@ -1,5 +1,6 @@
 # scripts/demo: Table I reduced to short runs (12 s instead of 20 s; 5 impulses instead of 8):
-# nominal MPC, 2 kg, CD arm, back-diagonal crawl at 0.1 m/s, flat / impulse / sinusoid.
+# the nominal MPC and the ARMPC on the observer, 2 kg, CD arm, back-diagonal crawl at 0.1 m/s,
+# flat / impulse / sinusoid.
 #   zimp campaign datasets/campaigns/table1_demo.yaml
 campaign:
   name: table1_demo
@@ -13,7 +14,8 @@ campaign:
     scenario.duration: 12.0           # reduced: 10 s of walking (5 of the 8 impulses)
     checks: {window_start_s: 2.0}
   axes:
-    - {name: controller, key: scenario.controller, values: [../configs/controller.yaml], labels: [nominal]}
+    - {name: controller, key: scenario.controller, values: [../configs/controller.yaml, ../configs/controller_armpc_observer.yaml],
+       labels: [nominal, armpc-observer]}
     - name: disturbance
       key: scenario.disturbances
       values:
