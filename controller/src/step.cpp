@@ -69,7 +69,7 @@ void handle_requests(const ControllerParams& p, ControllerState& state, const Co
     } else if (tp.command == teleop_t::COMMAND_STOP) {
       stop_walking(p, state, t, out, s);
     } else if (tp.command == teleop_t::COMMAND_NONE && v.allFinite() && state.mode == Mode::Walk) {
-      state.walk.velocity_target = v;
+      set_walk_velocity(p, state, t, v, out, s);
     }
   }
   if (p.walk.autostart_after_s >= 0 && !state.autostart_done && state.mode == Mode::Stand &&

@@ -236,11 +236,36 @@ Disturbance disturbance_from(const ControllerParams& p, const BodyState& body, c
   return d;
 }
 
+namespace {
+
+// The leg sequence a command walks with: reversed backward, forward ahead; a command without a
+// forward part (turn, sideways, stand) keeps the current one.
+bool wants_reversed(const Vec3& velocity, bool current) {
+  if (velocity.x() < 0) return true;
+  if (velocity.x() > 0) return false;
+  return current;
+}
+
+// While stepping, a command that needs the other sequence: stop (the ramp down, the swings under
+// way finish) and walk again with it from four feet down (walk_tick).
+bool change_sequence_later(const ControllerParams& p, ControllerState& state, double t, const Vec3& velocity,
+                           ControllerOutputs& out, const aliengo_state_t& s) {
+  WalkState& w = state.walk;
+  if (wants_reversed(velocity, w.clock.reversed) == w.clock.reversed) return false;
+  if (!w.restart_velocity) stop_walking(p, state, t, out, s);
+  w.restart_velocity = velocity;
+  return true;
+}
+
+}  // namespace
+
 void start_walking(const ControllerParams& p, ControllerState& state, const BodyState& body, double t, const Vec3& velocity,
                    ControllerOutputs& out, const aliengo_state_t& s) {
   WalkState& w = state.walk;
-  w.velocity_target = velocity;
   const bool standing = state.mode == Mode::Stand || gait_finished(p.gait, w.clock, t);
+  if (!standing && change_sequence_later(p, state, t, velocity, out, s)) return;
+  w.restart_velocity.reset();
+  w.velocity_target = velocity;
   if (state.mode == Mode::Stand) {
     w = WalkState{};
     w.velocity_target = velocity;
@@ -252,6 +277,7 @@ void start_walking(const ControllerParams& p, ControllerState& state, const Body
   if (standing) {
     w.clock.start_time = t + p.walk.start_delay_s;
     w.clock.stop_time = std::numeric_limits<double>::infinity();
+    w.clock.reversed = wants_reversed(velocity, w.clock.reversed);
   } else {
     w.clock.stop_time = std::numeric_limits<double>::infinity();  // a pending stop is cancelled
   }
@@ -272,10 +298,23 @@ Vec2 velocity_trim(const WalkParams& p, const Vec3& target, const Vec3& ramped, 
   return next.cwiseMax(-p.velocity_trim_limit).cwiseMin(p.velocity_trim_limit);
 }
 
+void set_walk_velocity(const ControllerParams& p, ControllerState& state, double t, const Vec3& velocity,
+                       ControllerOutputs& out, const aliengo_state_t& s) {
+  WalkState& w = state.walk;
+  if (gait_finished(p.gait, w.clock, t) || !change_sequence_later(p, state, t, velocity, out, s)) {
+    if (w.restart_velocity) {
+      w.restart_velocity = velocity;  // still changing sequence: the newest command is the one to start with
+    } else {
+      w.velocity_target = velocity;
+    }
+  }
+}
+
 void stop_walking(const ControllerParams& p, ControllerState& state, double t, ControllerOutputs& out,
                   const aliengo_state_t& s) {
   if (state.mode != Mode::Walk && state.mode != Mode::Hold) return;
   WalkState& w = state.walk;
+  w.restart_velocity.reset();
   w.velocity_target = Vec3::Zero();
   // Ramp the velocity down first; swings already started finish, no new ones start after that.
   w.clock.stop_time = t + w.velocity_ramped.head<2>().norm() / p.walk.max_acceleration;
@@ -287,6 +326,10 @@ void walk_tick(const ControllerParams& p, ControllerState& state, const BodyStat
                const WalkInputs& in, const MpcSolver& solver, double t, ControllerOutputs& out,
                std::vector<input_ref_t>& refs) {
   WalkState& w = state.walk;
+  if (w.restart_velocity && gait_finished(p.gait, w.clock, t)) {
+    const Vec3 v = *w.restart_velocity;
+    start_walking(p, state, body, t, v, out, s);  // four feet down: the other sequence from here
+  }
   const double dt_tick = std::max(0.0, t - w.last_time);
   w.last_time = t;
   const SrbdState x_now = srbd_state_from(p, body);

@@ -34,6 +34,23 @@ TEST(Gait, BackDiagonalSwingOrderIsLfRhRfLh) {
   EXPECT_EQ(pattern(g, kFromZero, 2.2), "1011");   // next cycle
 }
 
+TEST(Gait, ReversedSequenceRunsTheCycleBackwardFromARearLeg) {
+  // Walking backward: the forward cycle mirrored front to back.
+  GaitClock backward = kFromZero;
+  backward.reversed = true;
+  const GaitParams diagonal = crawl(GaitType::BackDiagonalCrawl, 0.8);
+  EXPECT_EQ(pattern(diagonal, backward, 0.2), "1110");  // LH = RL first
+  EXPECT_EQ(pattern(diagonal, backward, 0.45), "1111");
+  EXPECT_EQ(pattern(diagonal, backward, 0.7), "0111");  // RF
+  EXPECT_EQ(pattern(diagonal, backward, 1.2), "1101");  // RH
+  EXPECT_EQ(pattern(diagonal, backward, 1.7), "1011");  // LF
+  const GaitParams circular = crawl(GaitType::CircularCrawl, 0.8);
+  EXPECT_EQ(pattern(circular, backward, 0.2), "1110");  // LH
+  EXPECT_EQ(pattern(circular, backward, 0.7), "1101");  // RH
+  EXPECT_EQ(pattern(circular, backward, 1.2), "0111");  // RF
+  EXPECT_EQ(pattern(circular, backward, 1.7), "1011");  // LF
+}
+
 TEST(Gait, CircularSwingOrderIsLfRfRhLh) {
   const GaitParams g = crawl(GaitType::CircularCrawl, 0.8);
   EXPECT_EQ(pattern(g, kFromZero, 0.2), "1011");  // LF

@@ -40,6 +40,21 @@ TEST(ClosedLoopWalk, CircularCrawlWithThreeAndAHalfKilogramsWalksForward) {
   EXPECT_GT(r.min_base_height, 0.28);
 }
 
+// Backward: the crawl's sequence runs backward in time (GaitClock::reversed); with the forward
+// order this walk fell 1.5 s after its first lift-off.
+TEST(ClosedLoopWalk, BackDiagonalCrawlWalksBackward) {
+  WalkRun run;
+  run.gait_file = "gait_back_diagonal_crawl_df08.yaml";
+  run.speed = -0.1;
+  run.duration_s = 5.0;
+  const WalkResult r = run_walk(stock_controller(run.gait_file), run);
+  EXPECT_FALSE(r.fell) << r.safe_mode << " at " << r.fell_at_s << " s";
+  EXPECT_EQ(r.solve_failures, 0);
+  EXPECT_NEAR(r.mean_forward_speed, -0.1, 0.03);
+  EXPECT_LT(r.max_abs_roll_deg, 10.0);
+  EXPECT_LT(r.max_abs_pitch_deg, 10.0);
+}
+
 // The ARMPC (controller_armpc.yaml): the same walk with the arm's joints in the MPC's state.
 TEST(ClosedLoopWalk, ArmpcWalksTheBackDiagonalCrawlWithTwoKilograms) {
   WalkRun run;

@@ -23,11 +23,17 @@ using Contacts = std::array<bool, kNumLegs>;
 // Lift-off phase of each leg in FR, FL, RR, RL order (paper: LF=FL, RF=FR, LH=RL, RH=RR).
 // back-diagonal LF, RH, RF, LH: FL 0, RR 1/4, FR 1/2, RL 3/4.
 // circular      LF, RF, RH, LH: FL 0, FR 1/4, RR 1/2, RL 3/4.
-std::array<double, kNumLegs> gait_phase_offsets(GaitType type);
+// Reversed (GaitClock::reversed): the same cycle backward in time from the mirrored leg,
+// offset 3/4 - forward offset: back-diagonal LH, RF, RH, LF; circular LH, RH, RF, LF.
+std::array<double, kNumLegs> gait_phase_offsets(GaitType type, bool reversed = false);
 
 struct GaitClock {
   double start_time = std::numeric_limits<double>::infinity();  // s; infinity: standing
   double stop_time = std::numeric_limits<double>::infinity();   // s; no lift-off after this
+  // The crawl's leg sequence run backward in time, for walking backward: the forward sequence
+  // mirrored front to back (a rear leg first). With the forward order a backward walk fell 1.5 s
+  // after its first lift-off, with or without a payload.
+  bool reversed = false;
 };
 
 struct LegTiming {

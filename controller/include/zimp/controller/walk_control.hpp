@@ -18,6 +18,9 @@ struct WalkInputs {
 
 void start_walking(const ControllerParams& p, ControllerState& state, const BodyState& body, double t, const Vec3& velocity,
                    ControllerOutputs& out, const aliengo_state_t& s);
+// ZIMP_TELEOP NONE while walking: the new target, or a sequence change (start_walking).
+void set_walk_velocity(const ControllerParams& p, ControllerState& state, double t, const Vec3& velocity,
+                       ControllerOutputs& out, const aliengo_state_t& s);
 void stop_walking(const ControllerParams& p, ControllerState& state, double t, ControllerOutputs& out,
                   const aliengo_state_t& s);
 void walk_tick(const ControllerParams& p, ControllerState& state, const BodyState& body, const aliengo_state_t& s,
