@@ -238,12 +238,13 @@ Disturbance disturbance_from(const ControllerParams& p, const BodyState& body, c
 
 namespace {
 
-// The leg sequence a command walks with: reversed backward, forward ahead; a command without a
-// forward part (turn, sideways, stand) keeps the current one.
-bool wants_reversed(const Vec3& velocity, bool current) {
-  if (velocity.x() < 0) return true;
-  if (velocity.x() > 0) return false;
-  return current;
+// The direction a command steps in: its larger horizontal component's (base frame); a command
+// without one (a turn in place, stand) keeps the current one.
+StepDirection step_direction(const Vec3& velocity, StepDirection current) {
+  const double vx = velocity.x(), vy = velocity.y();
+  if (vx == 0.0 && vy == 0.0) return current;
+  if (std::abs(vx) >= std::abs(vy)) return vx > 0 ? StepDirection::Forward : StepDirection::Backward;
+  return vy > 0 ? StepDirection::Left : StepDirection::Right;
 }
 
 // While stepping, a command that needs the other sequence: stop (the ramp down, the swings under
@@ -251,7 +252,7 @@ bool wants_reversed(const Vec3& velocity, bool current) {
 bool change_sequence_later(const ControllerParams& p, ControllerState& state, double t, const Vec3& velocity,
                            ControllerOutputs& out, const aliengo_state_t& s) {
   WalkState& w = state.walk;
-  if (wants_reversed(velocity, w.clock.reversed) == w.clock.reversed) return false;
+  if (step_direction(velocity, w.clock.direction) == w.clock.direction) return false;
   if (!w.restart_velocity) stop_walking(p, state, t, out, s);
   w.restart_velocity = velocity;
   return true;
@@ -277,7 +278,7 @@ void start_walking(const ControllerParams& p, ControllerState& state, const Body
   if (standing) {
     w.clock.start_time = t + p.walk.start_delay_s;
     w.clock.stop_time = std::numeric_limits<double>::infinity();
-    w.clock.reversed = wants_reversed(velocity, w.clock.reversed);
+    w.clock.direction = step_direction(velocity, w.clock.direction);
   } else {
     w.clock.stop_time = std::numeric_limits<double>::infinity();  // a pending stop is cancelled
   }

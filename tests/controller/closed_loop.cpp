@@ -91,9 +91,10 @@ WalkResult run_walk(const controller::ControllerParams& given, const WalkRun& ru
   start.seq = 0;
   start.command = teleop_t::COMMAND_START;
   start.base_velocity[0] = run.speed;
+  start.base_velocity[1] = run.lateral_speed;
   const int ticks_stand = static_cast<int>(run.stand_s * 500);
   const int ticks = ticks_stand + static_cast<int>(run.duration_s * 500);
-  double x_measure_start = 0, t_measure_start = -1;
+  double x_measure_start = 0, y_measure_start = 0, t_measure_start = -1;
   double roll_sq = 0, pitch_sq = 0, margin_sum = 0;
   int walk_ticks = 0, violations = 0, margin_ticks = 0;
   const auto wall0 = std::chrono::steady_clock::now();
@@ -169,9 +170,11 @@ WalkResult run_walk(const controller::ControllerParams& given, const WalkRun& ru
     if (t_walk >= 2.0 && t_measure_start < 0) {
       t_measure_start = t_walk;
       x_measure_start = p.x();
+      y_measure_start = p.y();
     }
     if (t_measure_start >= 0 && t_walk > t_measure_start) {
       r.mean_forward_speed = (p.x() - x_measure_start) / (t_walk - t_measure_start);
+      r.mean_lateral_speed = (p.y() - y_measure_start) / (t_walk - t_measure_start);
     }
     r.min_base_height = std::min(r.min_base_height, p.z());
     r.max_base_height = std::max(r.max_base_height, p.z());

@@ -18,6 +18,7 @@ struct WalkRun {
   double payload_kg = 2.0;
   ArmRegime regime = ArmRegime::CD;
   double speed = 0.1;         // m/s forward
+  double lateral_speed = 0.0; // m/s to the left
   double duration_s = 60.0;   // of walking, after `stand_s`
   double stand_s = 1.0;       // standing before the start command
   double trace_every_s = 0.0; // > 0: one line to stderr this often (debugging)
@@ -32,6 +33,7 @@ struct WalkResult {
   std::string safe_mode;      // the controller's safe-mode cause, if it entered one
   double walked_s = 0.0;
   double mean_forward_speed = 0.0;  // base x over the walk after the start ramp (2 s), m/s
+  double mean_lateral_speed = 0.0;  // base y, the same way
   double min_base_height = 1e9, max_base_height = -1e9;  // above the ground, m
   double max_abs_roll_deg = 0.0, max_abs_pitch_deg = 0.0;
   double rms_roll_deg = 0.0, rms_pitch_deg = 0.0;

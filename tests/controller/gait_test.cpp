@@ -37,7 +37,7 @@ TEST(Gait, BackDiagonalSwingOrderIsLfRhRfLh) {
 TEST(Gait, ReversedSequenceRunsTheCycleBackwardFromARearLeg) {
   // Walking backward: the forward cycle mirrored front to back.
   GaitClock backward = kFromZero;
-  backward.reversed = true;
+  backward.direction = StepDirection::Backward;
   const GaitParams diagonal = crawl(GaitType::BackDiagonalCrawl, 0.8);
   EXPECT_EQ(pattern(diagonal, backward, 0.2), "1110");  // LH = RL first
   EXPECT_EQ(pattern(diagonal, backward, 0.45), "1111");
@@ -49,6 +49,23 @@ TEST(Gait, ReversedSequenceRunsTheCycleBackwardFromARearLeg) {
   EXPECT_EQ(pattern(circular, backward, 0.7), "1101");  // RH
   EXPECT_EQ(pattern(circular, backward, 1.2), "0111");  // RF
   EXPECT_EQ(pattern(circular, backward, 1.7), "1011");  // LF
+}
+
+TEST(Gait, SidewaysTheLegsLeadingTheStepGoFirst) {
+  // Left: the forward sequence LF, RH, RF, LH of a robot turned a quarter to the left.
+  GaitClock left = kFromZero;
+  left.direction = StepDirection::Left;
+  const GaitParams diagonal = crawl(GaitType::BackDiagonalCrawl, 0.8);
+  EXPECT_EQ(pattern(diagonal, left, 0.2), "1110");  // LH
+  EXPECT_EQ(pattern(diagonal, left, 0.7), "0111");  // RF
+  EXPECT_EQ(pattern(diagonal, left, 1.2), "1011");  // LF
+  EXPECT_EQ(pattern(diagonal, left, 1.7), "1101");  // RH
+  GaitClock right = kFromZero;
+  right.direction = StepDirection::Right;
+  EXPECT_EQ(pattern(diagonal, right, 0.2), "0111");  // RF
+  EXPECT_EQ(pattern(diagonal, right, 0.7), "1110");  // LH
+  EXPECT_EQ(pattern(diagonal, right, 1.2), "1101");  // RH
+  EXPECT_EQ(pattern(diagonal, right, 1.7), "1011");  // LF
 }
 
 TEST(Gait, CircularSwingOrderIsLfRfRhLh) {

@@ -40,7 +40,7 @@ TEST(ClosedLoopWalk, CircularCrawlWithThreeAndAHalfKilogramsWalksForward) {
   EXPECT_GT(r.min_base_height, 0.28);
 }
 
-// Backward: the crawl's sequence runs backward in time (GaitClock::reversed); with the forward
+// Backward: the crawl's sequence as seen walking backward (GaitClock::direction); with the forward
 // order this walk fell 1.5 s after its first lift-off.
 TEST(ClosedLoopWalk, BackDiagonalCrawlWalksBackward) {
   WalkRun run;
@@ -53,6 +53,22 @@ TEST(ClosedLoopWalk, BackDiagonalCrawlWalksBackward) {
   EXPECT_NEAR(r.mean_forward_speed, -0.1, 0.03);
   EXPECT_LT(r.max_abs_roll_deg, 10.0);
   EXPECT_LT(r.max_abs_pitch_deg, 10.0);
+}
+
+// Sideways, each way: the sequence as seen stepping to that side.
+TEST(ClosedLoopWalk, BackDiagonalCrawlWalksSidewaysBothWays) {
+  for (double side : {0.05, -0.05}) {
+    WalkRun run;
+    run.gait_file = "gait_back_diagonal_crawl_df08.yaml";
+    run.speed = 0.0;
+    run.lateral_speed = side;
+    run.duration_s = 5.0;
+    const WalkResult r = run_walk(stock_controller(run.gait_file), run);
+    EXPECT_FALSE(r.fell) << side << ": " << r.safe_mode << " at " << r.fell_at_s << " s";
+    EXPECT_EQ(r.solve_failures, 0);
+    EXPECT_NEAR(r.mean_lateral_speed, side, 0.02) << side;
+    EXPECT_LT(r.max_abs_roll_deg, 10.0);
+  }
 }
 
 // The ARMPC (controller_armpc.yaml): the same walk with the arm's joints in the MPC's state.

@@ -20,20 +20,23 @@ namespace zimp::controller {
 
 using Contacts = std::array<bool, kNumLegs>;
 
+// Which way the crawl steps: its leg sequence is the forward one as seen in the direction of
+// travel (gait_phase_offsets). With the forward order, walking backward fell 1.5 s after the
+// first lift-off and sideways 2.9 s, with or without a payload.
+enum class StepDirection { Forward, Backward, Left, Right };
+
 // Lift-off phase of each leg in FR, FL, RR, RL order (paper: LF=FL, RF=FR, LH=RL, RH=RR).
 // back-diagonal LF, RH, RF, LH: FL 0, RR 1/4, FR 1/2, RL 3/4.
 // circular      LF, RF, RH, LH: FL 0, FR 1/4, RR 1/2, RL 3/4.
-// Reversed (GaitClock::reversed): the same cycle backward in time from the mirrored leg,
-// offset 3/4 - forward offset: back-diagonal LH, RF, RH, LF; circular LH, RH, RF, LF.
-std::array<double, kNumLegs> gait_phase_offsets(GaitType type, bool reversed = false);
+// Other directions relabel the legs as seen in the direction of travel: backward mirrors front
+// and rear (back-diagonal LH, RF, RH, LF), left turns the robot a quarter (its left legs lead:
+// LH, RF, LF, RH), right the other way (RF, LH, RH, LF).
+std::array<double, kNumLegs> gait_phase_offsets(GaitType type, StepDirection direction = StepDirection::Forward);
 
 struct GaitClock {
   double start_time = std::numeric_limits<double>::infinity();  // s; infinity: standing
   double stop_time = std::numeric_limits<double>::infinity();   // s; no lift-off after this
-  // The crawl's leg sequence run backward in time, for walking backward: the forward sequence
-  // mirrored front to back (a rear leg first). With the forward order a backward walk fell 1.5 s
-  // after its first lift-off, with or without a payload.
-  bool reversed = false;
+  StepDirection direction = StepDirection::Forward;
 };
 
 struct LegTiming {

@@ -40,8 +40,8 @@ struct WalkState {
   CurrentPlan plan;
   int solver_failures = 0;
   int late_solves = 0;  // consecutive solves over safety.solve_deadline_s
-  // A command that needs the other leg sequence (walking backward after forward, or back): the
-  // gait stops, and walking starts again with it from four feet down.
+  // A command that needs another leg sequence (GaitClock::direction: backward after forward,
+  // sideways...): the gait stops, and walking starts again with it from four feet down.
   std::optional<Vec3> restart_velocity;
 };
 
