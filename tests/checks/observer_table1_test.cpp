@@ -7,33 +7,17 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
-#include "../cli/run_command.hpp"
+#include "reduced_campaign.hpp"
 
 namespace zimp::test {
 namespace {
 
-const std::string kSource = ZIMP_SOURCE_DIR;
-
-void replace_once(std::string& text, const std::string& from, const std::string& to) {
-  const auto at = text.find(from);
-  ASSERT_NE(at, std::string::npos) << from;
-  text.replace(at, from.size(), to);
-}
-
 TEST(ObserverTable1, RmsErrorInTheImpulseAndSinusoidScenariosIsTheReadmesFigure) {
-  std::string text = slurp(kSource + "/datasets/campaigns/table1.yaml");
-  replace_once(text,
-               "values: [../configs/controller.yaml, ../configs/controller_observer.yaml, ../configs/controller_armpc.yaml, "
-               "../configs/controller_armpc_observer.yaml],\n       labels: [nominal, nominal_observer, armpc, armpc_observer]",
-               "values: [../configs/controller.yaml], labels: [nominal]");
-  replace_once(text, "{name: seed, key: scenario.noise.seed, values: [1, 2, 3]}", "{name: seed, key: scenario.noise.seed, values: [1]}");
-  for (std::size_t at; (at = text.find("../configs/")) != std::string::npos;) {
-    text.replace(at, 11, kSource + "/datasets/configs/");
-  }
-  const std::string dir = scratch_dir("observer_table1");
-  write_file(dir + "/table1.yaml", text);
-  const CommandResult r =
-      run_command(std::string(ZIMP_BINARY) + " campaign " + dir + "/table1.yaml --jobs 2 --out " + dir + "/out --json");
+  const CommandResult r = run_reduced_campaign(
+      "table1", {{"values: [../configs/controller.yaml, ../configs/controller_observer.yaml, ../configs/controller_armpc.yaml, "
+                  "../configs/controller_armpc_observer.yaml],\n       labels: [nominal, nominal_observer, armpc, armpc_observer]",
+                  "values: [../configs/controller.yaml], labels: [nominal]"},
+                 {"{name: seed, key: scenario.noise.seed, values: [1, 2, 3]}", "{name: seed, key: scenario.noise.seed, values: [1]}"}});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
   std::map<std::string, double> error;

@@ -8,18 +8,23 @@
 namespace zimp::test {
 namespace {
 
+// Upright the whole way at the commanded 0.1 m/s (walking starts 1 s after the command, four feet
+// down, and the speed is measured from 2 s).
+void expect_walked_forward(const WalkResult& r) {
+  EXPECT_FALSE(r.fell) << r.safe_mode << " at " << r.fell_at_s << " s";
+  EXPECT_EQ(r.solve_failures, 0);
+  EXPECT_NEAR(r.mean_forward_speed, 0.1, 0.03);
+  EXPECT_LT(r.max_abs_roll_deg, 10.0);
+  EXPECT_LT(r.max_abs_pitch_deg, 10.0);
+  EXPECT_GT(r.min_base_height, 0.28);
+}
+
 TEST(ClosedLoopWalk, BackDiagonalCrawlWithTheArmAndTwoKilogramsWalksForward) {
   WalkRun run;
   run.gait_file = "gait_back_diagonal_crawl_df08.yaml";
   run.duration_s = 5.0;
   const WalkResult r = run_walk(stock_controller(run.gait_file), run);
-  EXPECT_FALSE(r.fell) << r.safe_mode << " at " << r.fell_at_s << " s";
-  EXPECT_EQ(r.solve_failures, 0);
-  // Walking starts 1 s after the command (four feet down) and the speed is measured from 2 s.
-  EXPECT_NEAR(r.mean_forward_speed, 0.1, 0.03);
-  EXPECT_LT(r.max_abs_roll_deg, 10.0);
-  EXPECT_LT(r.max_abs_pitch_deg, 10.0);
-  EXPECT_GT(r.min_base_height, 0.28);
+  expect_walked_forward(r);
 }
 
 // The circular crawl at the lab's duty 0.8 with the heaviest payload of the paper's springs (3.5 kg):
@@ -32,12 +37,7 @@ TEST(ClosedLoopWalk, CircularCrawlWithThreeAndAHalfKilogramsWalksForward) {
   run.payload_kg = 3.5;
   run.duration_s = 6.0;
   const WalkResult r = run_walk(stock_controller(run.gait_file), run);
-  EXPECT_FALSE(r.fell) << r.safe_mode << " at " << r.fell_at_s << " s";
-  EXPECT_EQ(r.solve_failures, 0);
-  EXPECT_NEAR(r.mean_forward_speed, 0.1, 0.03);
-  EXPECT_LT(r.max_abs_roll_deg, 10.0);
-  EXPECT_LT(r.max_abs_pitch_deg, 10.0);
-  EXPECT_GT(r.min_base_height, 0.28);
+  expect_walked_forward(r);
 }
 
 // Backward: the crawl's sequence as seen walking backward (GaitClock::direction); with the forward
@@ -80,12 +80,7 @@ TEST(ClosedLoopWalk, ArmpcWalksTheBackDiagonalCrawlWithTwoKilograms) {
       controller::load_controller_params(stock_config("controller_armpc.yaml"), "", stock_config(run.gait_file));
   ASSERT_EQ(params.mpc.model, controller::MpcModel::Armpc);
   const WalkResult r = run_walk(params, run);
-  EXPECT_FALSE(r.fell) << r.safe_mode << " at " << r.fell_at_s << " s";
-  EXPECT_EQ(r.solve_failures, 0);
-  EXPECT_NEAR(r.mean_forward_speed, 0.1, 0.03);
-  EXPECT_LT(r.max_abs_roll_deg, 10.0);
-  EXPECT_LT(r.max_abs_pitch_deg, 10.0);
-  EXPECT_GT(r.min_base_height, 0.28);
+  expect_walked_forward(r);
 }
 
 }  // namespace
