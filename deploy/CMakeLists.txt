@@ -22,3 +22,19 @@ zimp_defaults(zimp-bridge)
 if(TARGET zimp-sim)
   add_dependencies(zimp-bridge zimp-sim)  # the sim link starts it
 endif()
+
+# The promotion gate (README.md "Promotion"): hashing, the record, matching; `zimp promote` runs
+# the golden suite and a campaign as `zimp` children; `zimp live`'s checks and its session.
+add_library(zimp_deploy_promotion src/promotion.cpp src/promote.cpp src/live.cpp src/live_session.cpp)
+target_include_directories(zimp_deploy_promotion PUBLIC include)
+target_link_libraries(zimp_deploy_promotion PUBLIC zimp_common nlohmann_json::nlohmann_json
+  PRIVATE zimp_deploy_bridge zimp_controller_config zimp_replay yaml-cpp::yaml-cpp)
+target_compile_definitions(zimp_deploy_promotion PRIVATE ZIMP_BRIDGE_BINARY="$<TARGET_FILE:zimp-bridge>")
+zimp_defaults(zimp_deploy_promotion)
+
+# deploy/'s `zimp` verbs (promote, live): options and printing over zimp_deploy_promotion.
+add_library(zimp_deploy_verbs src/verbs.cpp)
+target_include_directories(zimp_deploy_verbs PUBLIC include)
+target_link_libraries(zimp_deploy_verbs PUBLIC zimp_deploy_promotion PRIVATE zimp_replay CLI11::CLI11)
+zimp_defaults(zimp_deploy_verbs)
+add_dependencies(zimp_deploy_verbs zimp-bridge)  # zimp live starts it

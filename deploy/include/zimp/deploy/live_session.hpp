@@ -1,0 +1,36 @@
+#pragma once
+// `zimp live` without --dry-run, after every check passed (live.hpp): zimp-controller (the
+// promoted binary and config), zimp-observer and zimp-bridge on a private LCM URL with the
+// recorder in process, through replay's harness: every node watched, none outliving zimp, a node
+// that dies named. Only the sim link exists, so the robot is zimp-sim in realtime under the bridge.
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "zimp/deploy/live.hpp"
+
+namespace zimp::deploy {
+
+struct LiveSessionOptions {
+  LiveOptions checked;   // what run_live_checks passed
+  std::string out_dir;   // empty: out/live/<UTC time>
+  double stall_timeout_s = 5.0;
+};
+
+struct LiveSessionResult {
+  std::string out_dir, log, lcm_url;
+  double wall_time_s = 0.0;
+  long recorder_drops = 0, recorder_gaps = 0;
+  nlohmann::json processes = nlohmann::json::array();
+  std::string failure;  // empty: the bridge ended with the scenario
+  nlohmann::json to_json() const;
+};
+
+// zimp-bridge: $ZIMP_BRIDGE_BIN, the build tree's, PATH.
+std::string bridge_binary();
+
+// Throws InputError when a node cannot start (nothing is left running).
+LiveSessionResult run_live_session(const LiveSessionOptions& o);
+
+}  // namespace zimp::deploy

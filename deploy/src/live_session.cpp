@@ -1,0 +1,113 @@
+// The live session (live_session.hpp): the nodes of DESIGN.md's data flow with the bridge in
+// the sim's place, through the one harness `zimp session` uses.
+#include "zimp/deploy/live_session.hpp"
+
+#include <cstdlib>
+#include <ctime>
+#include <filesystem>
+#include <iostream>
+
+#include "zimp/common/build_id.hpp"
+#include "zimp/common/error.hpp"
+#include "zimp/common/files.hpp"
+#include "zimp/channels.hpp"
+#include "zimp/replay/harness.hpp"
+#include "zimp/replay/session.hpp"
+
+namespace zimp::deploy {
+namespace fs = std::filesystem;
+
+namespace {
+
+#ifdef ZIMP_BRIDGE_BINARY
+constexpr const char* kBuiltBridge = ZIMP_BRIDGE_BINARY;
+#else
+constexpr const char* kBuiltBridge = nullptr;
+#endif
+
+constexpr double kStartupPause = 0.5;  // s for a node to subscribe before the next starts
+
+std::string utc_stamp() {
+  const std::time_t t = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y%m%dT%H%M%SZ", &tm);
+  return buf;
+}
+
+}  // namespace
+
+std::string bridge_binary() {
+  if (const char* e = std::getenv("ZIMP_BRIDGE_BIN"); e != nullptr && *e != '\0') return e;
+  if (kBuiltBridge != nullptr && fs::exists(kBuiltBridge)) return kBuiltBridge;
+  return "zimp-bridge";
+}
+
+nlohmann::json LiveSessionResult::to_json() const {
+  nlohmann::json j = {{"out", out_dir},           {"log", log},       {"lcm_url", lcm_url},
+                      {"wall_time_s", wall_time_s}, {"recorder_drops", recorder_drops},
+                      {"recorder_gaps", recorder_gaps}, {"processes", processes}};
+  if (!failure.empty()) j["failure"] = failure;
+  return j;
+}
+
+LiveSessionResult run_live_session(const LiveSessionOptions& o) {
+  const LiveOptions& c = o.checked;
+  if (c.link != "sim") throw InputError("zimp live: --link " + c.link + ": not written (deploy/README.md)");
+  const replay::ScenarioFacts sc = replay::describe_scenario(replay::sim_binary(), c.scenario);
+  LiveSessionResult r;
+  r.out_dir = o.out_dir.empty() ? "out/live/" + utc_stamp() : o.out_dir;
+  make_directories(r.out_dir);
+  r.log = (fs::path(r.out_dir) / "live.lcmlog").string();
+
+  replay::HarnessOptions h;
+  h.out_dir = r.out_dir;
+  h.stall_timeout_s = o.stall_timeout_s;
+  h.time_limit_s = 60.0 + 2.0 * sc.duration_s;  // realtime: the scenario's duration
+  recorder::RecorderOptions& ro = h.recorder;
+  ro.output = r.log;
+  ro.config_paths = {c.config, c.bridge_config};
+  for (const std::string& f : sc.config_files) ro.config_paths.push_back(f);
+  ro.scenario = sc.name;
+  ro.source = "sim";  // the sim link: the bridge's robot is zimp-sim
+  ro.robot = sc.robot;
+  ro.session_id = "live-" + sc.name + "-" + utc_stamp();
+  ro.note = "zimp live --link sim";
+  // The promoted config as promoted (its own robot and gait files); the scenario says the load.
+  const replay::NodeSpec ctl{"controller",
+                             {c.controller, "--config", c.config, "--payload", sc.role("payload"), "--regime", sc.regime},
+                             channel::kAliengoCommand, false, kStartupPause};
+  const replay::NodeSpec bridge{"bridge",
+                                {bridge_binary(), "--config", c.bridge_config, "--link", "sim", "--scenario", c.scenario},
+                                channel::kAliengoState, true, 0.0};
+  if (!sc.observer_config.empty()) {
+    const replay::NodeSpec obs{"observer",
+                               {replay::observer_binary(), "--config", sc.observer_config, "--arm", sc.arm_config, "--payload",
+                                sc.role("payload"), "--regime", sc.regime},
+                               channel::kWrench, false, kStartupPause};
+    h.nodes = {ctl, obs, bridge};
+  } else {
+    h.nodes = {ctl, bridge};
+  }
+  for (const replay::NodeSpec& n : h.nodes) ro.builds.push_back({n.argv[0], project_version(), git_commit()});
+  std::cerr << "zimp live: controller, " << (sc.observer_config.empty() ? "" : "observer, ") << "bridge (sim link, " << c.scenario
+            << ", " << sc.duration_s << " s) and the recorder into " << r.log << "\n";
+
+  const replay::HarnessResult hr = replay::run_harness(h);
+  r.lcm_url = hr.lcm_url;
+  r.wall_time_s = hr.wall_time_s;
+  r.failure = hr.failure;
+  r.recorder_drops = static_cast<long>(hr.recorder.drops);
+  r.recorder_gaps = static_cast<long>(hr.recorder.gaps);
+  for (const replay::NodeRecord& n : hr.nodes) {
+    r.processes.push_back({{"name", n.name}, {"argv", n.argv}, {"pid", n.pid},
+                           {"exit", n.status ? n.status->describe() : std::string("not started")}});
+  }
+  write_text_file((fs::path(r.out_dir) / "live.json").string(), r.to_json().dump(2) + "\n");
+  std::cerr << "zimp live: " << (r.failure.empty() ? "the session ended with its scenario" : "FAILED: " + r.failure) << "; log "
+            << r.log << "\n";
+  return r;
+}
+
+}  // namespace zimp::deploy
