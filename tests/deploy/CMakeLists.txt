@@ -14,3 +14,8 @@ zimp_add_test(deploy_bridge_closed_loop_test SOURCES bridge_closed_loop_test.cpp
 # zimp-bridge's bad input through the binary: exit 2, one line naming the file and field.
 zimp_add_test(deploy_bridge_cli_test SOURCES bridge_cli_test.cpp LABELS deploy)
 add_dependencies(deploy_bridge_cli_test zimp-bridge zimp-sim)
+
+# The promotion gate through `zimp promote` and `zimp live --dry-run` (one real promotion, ~12 s),
+# and the record's library.
+zimp_add_test(deploy_promotion_test SOURCES promotion_test.cpp LIBS zimp_deploy_promotion LABELS deploy)
+add_dependencies(deploy_promotion_test zimp zimp-controller zimp-observer zimp-sim zimp-bridge)
