@@ -3,16 +3,17 @@
 #include "zimp/deploy/live_session.hpp"
 
 #include <cstdlib>
-#include <ctime>
 #include <filesystem>
 #include <iostream>
 
 #include "zimp/common/build_id.hpp"
 #include "zimp/common/error.hpp"
 #include "zimp/common/files.hpp"
+#include "zimp/common/json.hpp"
 #include "zimp/channels.hpp"
 #include "zimp/replay/harness.hpp"
 #include "zimp/replay/session.hpp"
+#include "utc_time.hpp"
 
 namespace zimp::deploy {
 namespace fs = std::filesystem;
@@ -27,15 +28,6 @@ constexpr const char* kBuiltBridge = nullptr;
 
 constexpr double kStartupPause = 0.5;  // s for a node to subscribe before the next starts
 
-std::string utc_stamp() {
-  const std::time_t t = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&t, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y%m%dT%H%M%SZ", &tm);
-  return buf;
-}
-
 }  // namespace
 
 std::string bridge_binary() {
@@ -48,6 +40,7 @@ nlohmann::json LiveSessionResult::to_json() const {
   nlohmann::json j = {{"out", out_dir},           {"log", log},       {"lcm_url", lcm_url},
                       {"wall_time_s", wall_time_s}, {"recorder_drops", recorder_drops},
                       {"recorder_gaps", recorder_gaps}, {"processes", processes}};
+  if (!bridge.is_null()) j["bridge"] = bridge;
   if (!failure.empty()) j["failure"] = failure;
   return j;
 }
@@ -57,7 +50,7 @@ LiveSessionResult run_live_session(const LiveSessionOptions& o) {
   if (c.link != "sim") throw InputError("zimp live: --link " + c.link + ": not written (deploy/README.md)");
   const replay::ScenarioFacts sc = replay::describe_scenario(replay::sim_binary(), c.scenario);
   LiveSessionResult r;
-  r.out_dir = o.out_dir.empty() ? "out/live/" + utc_stamp() : o.out_dir;
+  r.out_dir = o.out_dir.empty() ? "out/live/" + utc_now("%Y%m%dT%H%M%SZ") : o.out_dir;
   make_directories(r.out_dir);
   r.log = (fs::path(r.out_dir) / "live.lcmlog").string();
 
@@ -72,14 +65,14 @@ LiveSessionResult run_live_session(const LiveSessionOptions& o) {
   ro.scenario = sc.name;
   ro.source = "sim";  // the sim link: the bridge's robot is zimp-sim
   ro.robot = sc.robot;
-  ro.session_id = "live-" + sc.name + "-" + utc_stamp();
+  ro.session_id = "live-" + sc.name + "-" + utc_now("%Y%m%dT%H%M%SZ");
   ro.note = "zimp live --link sim";
   // The promoted config as promoted (its own robot and gait files); the scenario says the load.
   const replay::NodeSpec ctl{"controller",
                              {c.controller, "--config", c.config, "--payload", sc.role("payload"), "--regime", sc.regime},
                              channel::kAliengoCommand, false, kStartupPause};
   const replay::NodeSpec bridge{"bridge",
-                                {bridge_binary(), "--config", c.bridge_config, "--link", "sim", "--scenario", c.scenario},
+                                {bridge_binary(), "--config", c.bridge_config, "--link", "sim", "--scenario", c.scenario, "--json"},
                                 channel::kAliengoState, true, 0.0};
   if (!sc.observer_config.empty()) {
     const replay::NodeSpec obs{"observer",
@@ -104,9 +97,26 @@ LiveSessionResult run_live_session(const LiveSessionOptions& o) {
     r.processes.push_back({{"name", n.name}, {"argv", n.argv}, {"pid", n.pid},
                            {"exit", n.status ? n.status->describe() : std::string("not started")}});
   }
+  // The bridge's own summary (its --json): how the run ended, the loop's timing, the supervisor.
+  const fs::path summary = fs::path(r.out_dir) / "bridge.out";
+  std::error_code ec;
+  if (fs::exists(summary, ec) && fs::file_size(summary, ec) > 0) {
+    try {
+      r.bridge = parse_json(read_text_file(summary.string()), summary.string());
+    } catch (const InputError&) {
+      // a bridge that died mid-line: the harness's failure names it
+    }
+  }
+  if (r.failure.empty() && r.bridge.is_object() && !r.bridge.value("fault", std::string()).empty()) {
+    r.failure = "supervisor fault: " + r.bridge.value("fault", std::string()) + " (ended " + r.bridge.value("supervisor_mode", "?") + ")";
+  }
   write_text_file((fs::path(r.out_dir) / "live.json").string(), r.to_json().dump(2) + "\n");
-  std::cerr << "zimp live: " << (r.failure.empty() ? "the session ended with its scenario" : "FAILED: " + r.failure) << "; log "
-            << r.log << "\n";
+  std::cerr << "zimp live: "
+            << (r.failure.empty() ? "ran to the end, " + (r.bridge.is_object() ? r.bridge.value("end", std::string("?")) : std::string("?")) +
+                                        ", supervisor " +
+                                        (r.bridge.is_object() ? r.bridge.value("supervisor_mode", std::string("?")) : std::string("?"))
+                                  : "FAILED: " + r.failure)
+            << "; log " << r.log << "\n";
   return r;
 }
 

@@ -6,7 +6,6 @@
 #include <stdlib.h>
 #include <yaml-cpp/yaml.h>
 
-#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -17,6 +16,7 @@
 #include "zimp/common/json.hpp"
 #include "zimp/common/process.hpp"
 #include "zimp/controller/node_config.hpp"
+#include "utc_time.hpp"
 
 namespace zimp::deploy {
 namespace fs = std::filesystem;
@@ -26,15 +26,6 @@ namespace {
 // Sessions as processes: in process, `zimp session` would step its own linked controller, not the
 // binary under test.
 constexpr const char* kSessionCommand = "{zimp} session --scenario {scenario} --out {out} --execution processes --json";
-
-std::string utc_now() {
-  const std::time_t t = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&t, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return buf;
-}
 
 std::string fresh_work_dir(const std::string& base) {
   const fs::path parent = base.empty() ? fs::temp_directory_path() : fs::path(base);
@@ -211,7 +202,7 @@ PromotionRecord run_promote(const PromoteOptions& o) {
   std::error_code ec;
   if (!fs::is_directory(o.suite, ec)) throw InputError("--suite '" + o.suite + "': not a folder");
   if (!fs::is_regular_file(o.campaign, ec)) throw InputError(o.campaign + ": cannot read (no such file)");
-  rec.created_utc = utc_now();
+  rec.created_utc = utc_now("%Y-%m-%dT%H:%M:%SZ");
 
   const std::string work = fresh_work_dir(o.work_dir);
   const std::string env = "ZIMP_CONTROLLER_BIN=" + binary;
@@ -242,7 +233,7 @@ PromotionRecord run_promote(const PromoteOptions& o) {
   rec.passed = std::all_of(rec.verdicts.begin(), rec.verdicts.end(), [](const Verdict& v) { return v.pass; });
   rec.extra["work_dir"] = work;
   rec.extra["commands"] = {suite_argv, campaign_argv};
-  rec.extra["finished_utc"] = utc_now();
+  rec.extra["finished_utc"] = utc_now("%Y-%m-%dT%H:%M:%SZ");
   write_record(o.records_dir, rec);
   std::cerr << "zimp promote: " << (rec.passed ? "PROMOTED" : "NOT PROMOTED") << ": record " << record_path(o.records_dir, rec.subject)
             << "\n";

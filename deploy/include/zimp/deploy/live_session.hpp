@@ -23,7 +23,8 @@ struct LiveSessionResult {
   double wall_time_s = 0.0;
   long recorder_drops = 0, recorder_gaps = 0;
   nlohmann::json processes = nlohmann::json::array();
-  std::string failure;  // empty: the bridge ended with the scenario
+  nlohmann::json bridge;  // zimp-bridge's --json summary (end, loop timing, supervisor mode, fault)
+  std::string failure;    // empty: every node ended as it should and the supervisor saw no fault
   nlohmann::json to_json() const;
 };
 
