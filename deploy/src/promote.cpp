@@ -64,12 +64,12 @@ std::string last_line(const std::string& path) {
   return last;
 }
 
-// Strings naming a file relative to `dir` made absolute, so the copy stands alone elsewhere.
+// Strings naming a file relative to `dir` made absolute (as zimp campaign would resolve them), so the copy stands alone elsewhere.
 void absolutize(YAML::Node node, const fs::path& dir) {
   if (node.IsScalar()) {
     const std::string s = node.Scalar();
     std::error_code ec;
-    if (!s.empty() && !fs::path(s).is_absolute() && fs::exists(dir / s, ec)) node = fs::absolute(dir / s).lexically_normal().string();
+    if (!s.empty() && !fs::path(s).is_absolute() && fs::is_regular_file(dir / s, ec)) node = fs::absolute(dir / s).lexically_normal().string();
   } else if (node.IsSequence()) {
     for (std::size_t i = 0; i < node.size(); ++i) absolutize(node[i], dir);
   } else if (node.IsMap()) {
