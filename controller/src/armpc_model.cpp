@@ -7,14 +7,6 @@
 namespace zimp::controller {
 namespace {
 
-Mat3 skew(const Vec3& v) {
-  Mat3 m;
-  m << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
-  return m;
-}
-
-Mat3 yaw_rotation(double yaw) { return Eigen::AngleAxisd(yaw, Vec3::UnitZ()).toRotationMatrix(); }
-
 // Rows and columns of the 18 states and of the 9 accelerations the mass matrix relates.
 constexpr int kPos = 0, kRpy = 3, kVel = 6, kOmega = 9, kQ = 12, kDq = 15;
 constexpr int kAccLin = 0, kAccAng = 3, kAccArm = 6;

@@ -7,6 +7,8 @@ namespace {
 
 constexpr double kInf = 1e20;  // Ipopt treats |bound| >= 1e19 as none
 
+}  // namespace
+
 Mat3 skew(const Vec3& v) {
   Mat3 m;
   m << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
@@ -14,8 +16,6 @@ Mat3 skew(const Vec3& v) {
 }
 
 Mat3 yaw_rotation(double yaw) { return Eigen::AngleAxisd(yaw, Vec3::UnitZ()).toRotationMatrix(); }
-
-}  // namespace
 
 Eigen::VectorXd SrbdState::vector() const {
   Eigen::VectorXd x(kSrbdStates);

@@ -39,7 +39,7 @@ struct SafetyParams {
 // Where the disturbance wrench of the nominal MPC comes from: none; the arm and payload's weight
 // at their static pose (the paper's nominal: a fixed external wrench); or that plus the
 // end-effector wrench the observer estimates (ZIMP_WRENCH, the ARMPC's input). Never the plant's
-// truth: a robot has no SIM_TRUTH.
+// truth, which a robot does not have.
 enum class WrenchSource { None, StaticArm, Observer };
 
 // The arm and payload as the nominal MPC knows them: their mass and its centre in the base frame

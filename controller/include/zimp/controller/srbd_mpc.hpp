@@ -55,6 +55,10 @@ struct SrbdStage {
   Vec3 com_linearisation = Vec3::Zero();  // CoM position the moment arms are taken from
 };
 
+// [v]x (so that [v]x w = v x w) and the rotation by `yaw` about z: the models' building blocks.
+Mat3 skew(const Vec3& v);
+Mat3 yaw_rotation(double yaw);
+
 // One stage's continuous model x' = A_c x + B_c u + c_c (the ARMPC grows it by the arm).
 struct ContinuousModel {
   Eigen::MatrixXd a, b;
