@@ -36,8 +36,9 @@ Residuals compute_residuals(Workspace& w);
 bool factor_newton(Workspace& w);
 
 // One Newton direction for the complementarity right-hand sides in each block's `rc`, into the
-// stages' *_dir members and each block's dt, dlam.
-void solve_newton(Workspace& w);
+// stages' *_dir members and each block's dt, dlam; the dynamics' multipliers' (dpi_dir) only
+// `with_multipliers` (the predictor needs the step to the boundary alone).
+void solve_newton(Workspace& w, bool with_multipliers);
 
 // Certificates (structured_certificates.cpp), tested on the current iterate: multipliers that
 // prove no input sequence satisfies the constraints, or a direction along which the cost falls

@@ -1,6 +1,6 @@
 #pragma once
 // The structured solver's products with a stage's A and rows, each through the sparsity found at
-// load time when there is any (structured_workspace.hpp): SparseColumns for A, RowPattern for Du.
+// load time when there is any (structured_workspace.hpp): SparseColumns for A, RowPattern for Du and Dx.
 // Dense Eigen products otherwise.
 
 #include "structured_workspace.hpp"
@@ -163,6 +163,11 @@ inline void find_sparsity(Stage& g, int nx) {
       if (g.du(r, j) != 0.0) g.du_pattern.column[static_cast<std::size_t>(r)][static_cast<std::size_t>(c++)] = j;
     }
     g.du_pattern.count[static_cast<std::size_t>(r)] = c;
+    c = 0;
+    for (int j = 0; j < nx; ++j) {
+      if (g.dx(r, j) != 0.0) g.dx_pattern.column[static_cast<std::size_t>(r)][static_cast<std::size_t>(c++)] = j;
+    }
+    g.dx_pattern.count[static_cast<std::size_t>(r)] = c;
   }
 }
 
@@ -263,6 +268,46 @@ void add_du_weighted_gram_lower(const Stage& g, const VecG& sigma, Out& out) {
       for (int b = 0; b < n; ++b) {
         const int cb = cols[static_cast<std::size_t>(b)];
         if (cb <= ca) out(ca, cb) += da * g.du(r, cb);  // columns are ascending: the lower part
+      }
+    }
+  }
+}
+
+// out += Dx x (the rows' state part)
+inline void add_dx_times(const Stage& g, const VecX& x, VecG& out) {
+  for (int r = 0; r < g.ng; ++r) {
+    const auto& cols = g.dx_pattern.column[static_cast<std::size_t>(r)];
+    for (int c = 0; c < g.dx_pattern.count[static_cast<std::size_t>(r)]; ++c) out[r] += g.dx(r, cols[static_cast<std::size_t>(c)]) * x[cols[static_cast<std::size_t>(c)]];
+  }
+}
+
+// out += scale * Dx' y
+inline void add_dx_transpose_times(const Stage& g, const VecG& y, double scale, VecX& out) {
+  for (int r = 0; r < g.ng; ++r) {
+    const auto& cols = g.dx_pattern.column[static_cast<std::size_t>(r)];
+    const double yr = scale * y[r];
+    for (int c = 0; c < g.dx_pattern.count[static_cast<std::size_t>(r)]; ++c) out[cols[static_cast<std::size_t>(c)]] += g.dx(r, cols[static_cast<std::size_t>(c)]) * yr;
+  }
+}
+
+// What the rows add to W's state blocks: wxu += Dx' diag(sigma) Du and the lower triangle of
+// wxx += Dx' diag(sigma) Dx, over the patterns (dense, these shapes go through Eigen's blocked
+// GEMM with its packing).
+template <typename Xu, typename Xx>
+void add_dx_weighted_products(const Stage& g, const VecG& sigma, Xu&& wxu, Xx&& wxx) {
+  for (int r = 0; r < g.ng; ++r) {
+    const auto& xcols = g.dx_pattern.column[static_cast<std::size_t>(r)];
+    const int nxr = g.dx_pattern.count[static_cast<std::size_t>(r)];
+    if (nxr == 0) continue;
+    const auto& ucols = g.du_pattern.column[static_cast<std::size_t>(r)];
+    const int nur = g.du_pattern.count[static_cast<std::size_t>(r)];
+    for (int a = 0; a < nxr; ++a) {
+      const int ca = xcols[static_cast<std::size_t>(a)];
+      const double da = sigma[r] * g.dx(r, ca);
+      for (int b = 0; b < nur; ++b) wxu(ca, ucols[static_cast<std::size_t>(b)]) += da * g.du(r, ucols[static_cast<std::size_t>(b)]);
+      for (int b = 0; b < nxr; ++b) {
+        const int cb = xcols[static_cast<std::size_t>(b)];
+        if (cb <= ca) wxx(ca, cb) += da * g.dx(r, cb);  // columns are ascending: the lower part
       }
     }
   }

@@ -189,7 +189,7 @@ void unconstrained_guess(Workspace& w) {
   }
   compute_residuals(w);
   if (!factor_newton(w)) return;  // keep the references
-  solve_newton(w);
+  solve_newton(w, false);
   for (int k = 0; k < w.horizon; ++k) {
     Stage& g = w.stages[static_cast<std::size_t>(k)];
     for (int jj = 0; jj < g.m; ++jj) {

@@ -42,12 +42,12 @@ Residuals compute_residuals(Workspace& w) {
     if (k + 1 < n) {
       const Stage& next = w.stages[static_cast<std::size_t>(k + 1)];
       add_a_transpose_times(next, next.pi, g.r_x);
-      if (next.rows_on_state) g.r_x.noalias() -= next.dx.transpose() * next.rows.lam;
+      if (next.rows_on_state) add_dx_transpose_times(next, next.rows.lam, -1.0, g.r_x);
     }
 
     du_times(g, g.u, g.rows.r);
     g.rows.r -= g.d + g.rows.t;
-    if (g.rows_on_state) g.rows.r.noalias() += g.dx * x_prev;
+    if (g.rows_on_state) add_dx_times(g, x_prev, g.rows.r);
     g.box_lo.r = g.box_lo.mask.cwiseProduct(g.u - g.lo - g.box_lo.t);
     g.box_hi.r = g.box_hi.mask.cwiseProduct(g.hi - g.u - g.box_hi.t);
 

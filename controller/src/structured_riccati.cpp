@@ -121,11 +121,7 @@ void fill_state_blocks(Stage& g, const VecX& hx_k, int nx, MatWW& f) {
   }
   wxu.col(mf).setZero();  // the slack
   wxx.diagonal() += hx_k;
-  if (g.rows_on_state) {
-    g.scaled_dx.noalias() = g.rows.sigma.asDiagonal() * g.dx;
-    wxu.noalias() += g.scaled_dx.transpose() * g.du;
-    wxx.triangularView<Eigen::Lower>() += g.dx.transpose() * g.scaled_dx;
-  }
+  if (g.rows_on_state) add_dx_weighted_products(g, g.rows.sigma, wxu, wxx);
 }
 
 bool factor_newton(Workspace& w) {
@@ -186,7 +182,7 @@ void recover(Ineq& q, int n) {
 
 }  // namespace
 
-void solve_newton(Workspace& w) {
+void solve_newton(Workspace& w, bool with_multipliers) {
   const int n = w.horizon, nx = w.nx;
   for (int k = 0; k < n; ++k) {
     Stage& g = w.stages[static_cast<std::size_t>(k)];
@@ -201,7 +197,7 @@ void solve_newton(Workspace& w) {
     g.rho_x = g.r_x;
     if (k + 1 < n) {
       const Stage& next = w.stages[static_cast<std::size_t>(k + 1)];
-      if (next.rows_on_state) g.rho_x.noalias() += next.dx.transpose() * next.rows.w;
+      if (next.rows_on_state) add_dx_transpose_times(next, next.rows.w, 1.0, g.rho_x);
     }
   }
 
@@ -239,13 +235,15 @@ void solve_newton(Workspace& w) {
       g.dx_dir = g.r_pi;
     }
     b_times_add(g, mf, g.du_dir.data(), g.dx_dir.data());
-    g.dpi_dir = g.p_vec;
-    gemv(g.p_mat.data(), g.p_mat.outerStride(), nx, nx, g.dx_dir.data(), 1.0, g.dpi_dir.data());
+    if (with_multipliers) {
+      g.dpi_dir = g.p_vec;
+      gemv(g.p_mat.data(), g.p_mat.outerStride(), nx, nx, g.dx_dir.data(), 1.0, g.dpi_dir.data());
+    }
 
     // Inequalities: rows (Dx dx_k + Du du + r), then the box (+-du + r).
     du_times(g, g.du_dir, g.rows.dt);
     g.rows.dt += g.rows.r;
-    if (dx_prev != nullptr && g.rows_on_state) g.rows.dt.noalias() += g.dx * *dx_prev;
+    if (dx_prev != nullptr && g.rows_on_state) add_dx_times(g, *dx_prev, g.rows.dt);
     g.box_lo.dt = g.box_lo.mask.cwiseProduct(g.du_dir + g.box_lo.r);
     g.box_hi.dt = g.box_hi.mask.cwiseProduct(g.box_hi.r - g.du_dir);
     recover(g.rows, g.ng);

@@ -16,9 +16,10 @@ namespace structured {
 namespace {
 
 constexpr double kFractionToBoundary = 0.995;
+constexpr double kNearlyFullAffineStep = 0.99;
 constexpr int kStallIterations = 3;  // without a better iterate: stop at the best acceptable one
 
-// The largest step in (0, 1] that keeps every t and lam of the block positive.
+// The largest step in (0, alpha] that keeps every t and lam of the block positive.
 template <typename Ineq>
 double max_step(const Ineq& q, int n, const auto& dt, const auto& dlam, double alpha) {
   for (int i = 0; i < n; ++i) {
@@ -29,8 +30,8 @@ double max_step(const Ineq& q, int n, const auto& dt, const auto& dlam, double a
   return alpha;
 }
 
-double step_to_boundary(const Workspace& w, bool affine) {
-  double alpha = 1.0;
+// The largest step in (0, alpha] that keeps every t and lam positive.
+double step_to_boundary(const Workspace& w, bool affine, double alpha) {
   for (int k = 0; k < w.horizon; ++k) {
     const Stage& g = w.stages[static_cast<std::size_t>(k)];
     for (const auto* q : {&g.box_lo, &g.box_hi}) {
@@ -39,6 +40,17 @@ double step_to_boundary(const Workspace& w, bool affine) {
     alpha = max_step(g.rows, g.ng, affine ? g.rows.dt_aff : g.rows.dt, affine ? g.rows.dlam_aff : g.rows.dlam, alpha);
   }
   return alpha;
+}
+
+// How close to the boundary a step may go. 0.995 of the way while the iteration is far from the
+// solution. Once the affine step is nearly full (the active set is found), 1 - the relative gap,
+// Ipopt's tau = max(tau_min, 1 - mu): with a fixed 0.995 the last iterations cut every residual
+// by exactly 200x each (the active slacks' boundary sits at a step of 1), now superlinearly.
+// Measured on the benchmark's 1,133 H20 problems: 8.7 -> 7.8 mean iterations, the same answers.
+// Not from the start: that made 3-5 of each golden walk's 176 plans run to the iteration limit.
+double fraction_to_boundary(const Residuals& res, const Workspace& w, double alpha_aff) {
+  if (alpha_aff < kNearlyFullAffineStep) return kFractionToBoundary;
+  return std::max(kFractionToBoundary, 1.0 - res.gap / (1.0 + w.data_scale));
 }
 
 // Mean complementarity product after a step alpha along the affine direction.
@@ -177,9 +189,9 @@ bool predictor_corrector_step(Workspace& w, const Residuals& res, int it, const 
   if (!factor_newton(w)) return false;
   // Predictor: the affine-scaling direction, and how far it would cut the gap.
   set_complementarity_rhs(w, 0.0, 0.0);
-  solve_newton(w);
+  solve_newton(w, false);
   keep_affine_direction(w);
-  const double alpha_aff = step_to_boundary(w, true);
+  const double alpha_aff = step_to_boundary(w, true, 1.0);
   const double gap_aff = gap_after_affine_step(w, alpha_aff);
   const double centering = res.gap > 0 ? std::pow(std::clamp(gap_aff / res.gap, 0.0, 1.0), 3) : 0.0;
   // Corrector: second-order term and the centring target, on the same factorisation.
@@ -187,8 +199,9 @@ bool predictor_corrector_step(Workspace& w, const Residuals& res, int it, const 
   // (alpha_aff < 0.1) it is a poor model and its correction made the iteration cycle between
   // the friction bounds of a foot whose force is all but free (weight 1e-5).
   set_complementarity_rhs(w, std::max(centering * res.gap, target_floor), alpha_aff < 0.1 ? 0.0 : 1.0);
-  solve_newton(w);
-  const double alpha = std::min(1.0, kFractionToBoundary * step_to_boundary(w, false));
+  solve_newton(w, true);
+  const double tau = fraction_to_boundary(res, w, alpha_aff);  // a full step when the boundary is beyond 1 / tau
+  const double alpha = std::min(1.0, tau * step_to_boundary(w, false, 1.0 / tau));
   if (options.print_level > 0) {
     std::fprintf(stderr,
                  "structured %2d: stat %9.2e dyn %9.2e ineq %9.2e gap %9.2e max %9.2e | aff %6.4f sigma %8.2e alpha %6.4f\n",

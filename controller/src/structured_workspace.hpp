@@ -76,11 +76,12 @@ struct IdentityPlusSparse {
   std::array<double, kMaxX * kMaxX> value{};
 };
 
-// Which columns of each general row are non-zero (a friction row has 2 of 13, a ZMP row 3 to 5):
-// the rows' products cost their non-zeros.
+// Which columns of each general row are non-zero (in Du a friction row has 2 of 13, a ZMP row 3
+// to 5; the SRBD's rows have no state part): the rows' products cost their non-zeros.
+template <int MaxCols>
 struct RowPattern {
   std::array<int, kMaxG> count{};
-  std::array<std::array<int, kMaxU>, kMaxG> column{};
+  std::array<std::array<int, MaxCols>, kMaxG> column{};
 };
 
 // The non-zero rows of each column of B (an SRBD force column has 8 of 12).
@@ -105,7 +106,8 @@ struct Stage {
   MatGX dx;
   MatGU du;
   VecG d;
-  RowPattern du_pattern;
+  RowPattern<kMaxU> du_pattern;
+  RowPattern<kMaxX> dx_pattern;
   bool rows_on_state = false;             // some row has a non-zero state part (never at k = 0)
 
   // ---- iterate ----
@@ -130,8 +132,6 @@ struct Stage {
   MatWW factor;                           // W above, factored: L_uu top left, L_xu below it
   VecU inv_pivot;                         // 1 / diagonal of L_uu
   VecU y;                                 // L_uu^{-1} h_k
-  MatGU scaled_du;                        // Sigma Du (scratch)
-  MatGX scaled_dx;                        // Sigma Dx (scratch)
   VecX tmp_x;
   VecU tmp_u;
 
