@@ -2,10 +2,21 @@
 option(ZIMP_WERROR "Treat warnings as errors in the project's own code" ON)
 option(ZIMP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
+set(ZIMP_EXTRA_COMPILE_OPTIONS "")
 if(ZIMP_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  set(ZIMP_EXTRA_COMPILE_OPTIONS -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_compile_options(${ZIMP_EXTRA_COMPILE_OPTIONS})
   add_link_options(-fsanitize=address,undefined)
 endif()
+
+# The compiler and the flags that decide floating-point results (optimisation, -f and -m), for
+# the builds ZIMP_SESSION lists: a replay on a build that differs here may differ in the last bits.
+string(TOUPPER "${CMAKE_BUILD_TYPE}" zimp_build_type)
+separate_arguments(zimp_flags UNIX_COMMAND "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${zimp_build_type}} ${ZIMP_EXTRA_COMPILE_OPTIONS}")
+list(FILTER zimp_flags INCLUDE REGEX "^-(O|f|m)")
+list(JOIN zimp_flags " " zimp_flags)
+set(ZIMP_FLOAT_FLAGS "${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION} ${CMAKE_SYSTEM_PROCESSOR} ${zimp_flags}")
+string(STRIP "${ZIMP_FLOAT_FLAGS}" ZIMP_FLOAT_FLAGS)
 
 # zimp_defaults(target): warnings (as errors) and the include root for one of our targets.
 function(zimp_defaults target)

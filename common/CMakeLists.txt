@@ -10,6 +10,7 @@ add_library(zimp_common
   src/files.cpp
   src/json.cpp
   src/lcm_url.cpp
+  src/node_ready.cpp
   src/process.cpp
   src/sha256.cpp
   src/stop_signals.cpp)
@@ -24,4 +25,4 @@ if(NOT ZIMP_GIT_COMMIT)
   set(ZIMP_GIT_COMMIT unknown)
 endif()
 set_source_files_properties(src/build_id.cpp PROPERTIES COMPILE_DEFINITIONS
-  "ZIMP_PROJECT_VERSION=\"${PROJECT_VERSION}\";ZIMP_GIT_COMMIT=\"${ZIMP_GIT_COMMIT}\"")
+  "ZIMP_PROJECT_VERSION=\"${PROJECT_VERSION}\";ZIMP_GIT_COMMIT=\"${ZIMP_GIT_COMMIT}\";ZIMP_FLOAT_FLAGS=\"${ZIMP_FLOAT_FLAGS}\"")

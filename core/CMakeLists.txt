@@ -6,6 +6,7 @@ add_library(zimp_core
   src/config.cpp
   src/config_reader.cpp
   src/fall.cpp
+  src/gaussian_noise.cpp
   src/leg_kinematics.cpp
   src/spectrum.cpp
   src/support_polygon.cpp

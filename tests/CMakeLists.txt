@@ -16,6 +16,7 @@ zimp_add_test(core_test
     core/arm_model_test.cpp
     core/arm_modes_test.cpp
     core/config_test.cpp
+    core/gaussian_noise_test.cpp
     core/leg_kinematics_test.cpp
     core/spectrum_test.cpp
     core/support_polygon_test.cpp

@@ -15,6 +15,7 @@
 #include "zimp/checked_subscription.hpp"
 #include "zimp/common/error.hpp"
 #include "zimp/common/lcm_url.hpp"
+#include "zimp/common/node_ready.hpp"
 #include "zimp/controller/node_config.hpp"
 #include "zimp/controller/node.hpp"
 #include "replay_mode.hpp"
@@ -171,6 +172,7 @@ int main(int argc, char** argv) {
                    solve_clock == "wall" ? zimp::controller::SolveClock::Wall : zimp::controller::SolveClock::ThreadCpu,
                    wait_for_wrench);
     shell.subscribe();
+    zimp::announce_ready();  // subscribed: a harness may start the sim now
     while (g_stop == 0) {
       lcm.handleTimeout(100);
       shell.answer_overdue();

@@ -7,7 +7,7 @@ namespace zimp::node_replay {
 
 std::string describe_io(const NodeDescription& d) {
   const nlohmann::json doc = {{"node", d.node},
-                              {"build", {{"version", project_version()}, {"git_commit", git_commit()}}},
+                              {"build", {{"version", project_version()}, {"git_commit", git_commit()}, {"float_flags", float_flags()}}},
                               {"event_source", d.event_source},
                               {"tick", d.tick},
                               {"inputs", d.inputs},

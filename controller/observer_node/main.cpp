@@ -14,6 +14,7 @@
 #include "zimp/checked_subscription.hpp"
 #include "zimp/common/error.hpp"
 #include "zimp/common/lcm_url.hpp"
+#include "zimp/common/node_ready.hpp"
 #include "zimp/controller/messages.hpp"
 #include "zimp/controller/node_config.hpp"
 #include "zimp/controller/observer.hpp"
@@ -106,6 +107,7 @@ int main(int argc, char** argv) {
     std::signal(SIGTERM, on_signal);
     LcmShell shell(lcm, std::move(params));
     shell.subscribe();
+    zimp::announce_ready();  // subscribed: a harness may start the sim now
     while (g_stop == 0) lcm.handleTimeout(100);
     return zimp::kExitOk;
   });

@@ -26,7 +26,6 @@ constexpr const char* kBuiltBridge = ZIMP_BRIDGE_BINARY;
 constexpr const char* kBuiltBridge = nullptr;
 #endif
 
-constexpr double kStartupPause = 0.5;  // s for a node to subscribe before the next starts
 
 }  // namespace
 
@@ -70,7 +69,7 @@ LiveSessionResult run_live_session(const LiveSessionOptions& o) {
   // The promoted config as promoted (its own robot and gait files); the scenario says the load.
   const replay::NodeSpec ctl{"controller",
                              {c.controller, "--config", c.config, "--payload", sc.role("payload"), "--regime", sc.regime},
-                             channel::kAliengoCommand, false, kStartupPause};
+                             channel::kAliengoCommand, false, 0.0, true};
   const replay::NodeSpec bridge{"bridge",
                                 {bridge_binary(), "--config", c.bridge_config, "--link", "sim", "--scenario", c.scenario, "--json"},
                                 channel::kAliengoState, true, 0.0};
@@ -78,12 +77,12 @@ LiveSessionResult run_live_session(const LiveSessionOptions& o) {
     const replay::NodeSpec obs{"observer",
                                {replay::observer_binary(), "--config", sc.observer_config, "--arm", sc.arm_config, "--payload",
                                 sc.role("payload"), "--regime", sc.regime},
-                               channel::kWrench, false, kStartupPause};
+                               channel::kWrench, false, 0.0, true};
     h.nodes = {ctl, obs, bridge};
   } else {
     h.nodes = {ctl, bridge};
   }
-  for (const replay::NodeSpec& n : h.nodes) ro.builds.push_back({n.argv[0], project_version(), git_commit()});
+  for (const replay::NodeSpec& n : h.nodes) ro.builds.push_back({n.argv[0], project_version(), git_commit(), float_flags()});
   std::cerr << "zimp live: controller, " << (sc.observer_config.empty() ? "" : "observer, ") << "bridge (sim link, " << c.scenario
             << ", " << sc.duration_s << " s) and the recorder into " << r.log << "\n";
 

@@ -24,7 +24,7 @@ std::int8_t parse_source(const std::string& name) {
   throw RecorderError("source: '" + name + "' is not one of sim, hardware, replay, unknown");
 }
 
-BuildInfo recorder_build() { return {"zimp record", project_version(), git_commit()}; }
+BuildInfo recorder_build() { return {"zimp record", project_version(), git_commit(), float_flags()}; }
 
 session_t make_session_event(const RecorderOptions& opt, const std::string& session_id,
                              const std::vector<ConfigText>& configs, int piece, std::int64_t utime) {
@@ -43,7 +43,7 @@ session_t make_session_event(const RecorderOptions& opt, const std::string& sess
   s.n_configs = static_cast<int32_t>(s.configs.size());
   std::vector<BuildInfo> builds = opt.builds;
   builds.insert(builds.begin(), recorder_build());
-  for (const BuildInfo& b : builds) s.builds.push_back(build_id_t{b.binary, b.version, b.git_commit});
+  for (const BuildInfo& b : builds) s.builds.push_back(build_id_t{b.binary, b.version, b.git_commit, b.float_flags});
   s.n_builds = static_cast<int32_t>(s.builds.size());
   return s;
 }

@@ -13,6 +13,7 @@
 #include "zimp/common/error.hpp"
 #include "zimp/common/files.hpp"
 #include "zimp/common/lcm_url.hpp"
+#include "zimp/common/node_ready.hpp"
 #include "zimp/common/stop_signals.hpp"
 
 namespace zimp::replay {
@@ -188,6 +189,20 @@ HarnessResult run_harness(const HarnessOptions& o) {
     return "";
   };
 
+  // A node that says when it is subscribed: watched until it does, named when it never does.
+  auto watch_until_ready = [&](std::size_t i) -> std::string {
+    const auto until = Clock::now() + std::chrono::duration<double>(kStartupTimeout);
+    while (!output_says_ready(r.nodes[i].stdout_path)) {
+      if (std::string failure = look(); !failure.empty() || finished) return failure;
+      if (Clock::now() > until) {
+        procs[i].signal(SIGKILL);
+        return with_stderr(procs[i], "never said it was ready in " + std::to_string(kStartupTimeout) + " s; killed");
+      }
+      std::this_thread::sleep_for(std::chrono::duration<double>(kPoll));
+    }
+    return "";
+  };
+
   auto stop_all = [&](double grace_s) {
     for (std::size_t i = procs.size(); i-- > 0;) r.nodes[i].status = procs[i].stop(grace_s);
     watch.reset();
@@ -201,7 +216,7 @@ HarnessResult run_harness(const HarnessOptions& o) {
       procs.push_back(Process::start({o.nodes[i].name, r.nodes[i].argv, r.nodes[i].stdout_path, r.nodes[i].stderr_path}));
       r.nodes[i].pid = procs.back().pid();
       if (i + 1 == o.nodes.size()) all_started = Clock::now();
-      r.failure = watch_for(o.nodes[i].settle_s);
+      r.failure = o.nodes[i].says_ready ? watch_until_ready(i) : watch_for(o.nodes[i].settle_s);
     }
     if (r.failure.empty() && !finished && o.on_started) o.on_started(r.nodes);
     while (r.failure.empty() && !finished) r.failure = watch_for(o.time_limit_s);

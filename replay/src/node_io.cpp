@@ -90,7 +90,9 @@ NodeIo describe_node(const std::string& node) {
   try {
     io.node = j.at("node").get<std::string>();
     io.binary = paths.front();
-    io.build = j.at("build").at("version").get<std::string>() + " " + j.at("build").at("git_commit").get<std::string>();
+    const nlohmann::json& b = j.at("build");
+    io.build = b.at("version").get<std::string>() + " " + b.at("git_commit").get<std::string>() + " (" +
+               b.at("float_flags").get<std::string>() + ")";
     io.event_source = j.at("event_source").get<std::string>();
     io.tick = j.at("tick").get<std::string>();
     io.tick_output = j.at("tick_output").get<std::string>();

@@ -38,7 +38,7 @@ void write_replayed_log(const std::string& path, const std::vector<std::uint8_t>
   if (!session_bytes.empty() && safe_decode(session_bytes.data(), session_bytes.size(), s)) {
     s.source = session_t::SOURCE_REPLAY;
     s.note = "zimp replay of " + r.log + " through " + r.node;
-    s.builds.push_back(build_id_t{r.node, project_version(), git_commit()});
+    s.builds.push_back(build_id_t{r.node, project_version(), git_commit(), float_flags()});
     s.n_builds = static_cast<int32_t>(s.builds.size());
     std::vector<std::uint8_t> buf(static_cast<std::size_t>(s.getEncodedSize()));
     s.encode(buf.data(), 0, static_cast<int>(buf.size()));
@@ -61,7 +61,7 @@ std::string recorded_build(const std::vector<std::uint8_t>& session_bytes, const
   session_t s;
   if (session_bytes.empty() || !safe_decode(session_bytes.data(), session_bytes.size(), s)) return "unknown";
   for (const build_id_t& b : s.builds) {
-    if (fs::path(b.binary).filename() == node) return b.version + " " + b.git_commit;
+    if (fs::path(b.binary).filename() == node) return b.version + " " + b.git_commit + " (" + b.float_flags + ")";
   }
   return "unknown";
 }

@@ -23,7 +23,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr double kStartupPause = 0.5;  // s for the controller to subscribe before the sim starts
 constexpr double kDrainPause = 0.3;    // s for the recorder to receive the sim's last messages
 constexpr const char* kSimNodeName = "zimp-sim";  // the source of the sim's ZIMP_EVENTs
 
@@ -217,7 +216,7 @@ SessionResult run_session(const SessionOptions& o) {
   NodeSpec ctl{"controller",
                {controller, "--config", sc.controller_config, "--robot", sc.robot_config, "--payload", sc.role("payload"),
                 "--regime", sc.regime},
-               channel::kAliengoCommand, false, kStartupPause};
+               channel::kAliengoCommand, false, 0.0, true};
   if (!sc.gait_config.empty()) {
     ctl.argv.push_back("--gait");
     ctl.argv.push_back(sc.gait_config);
@@ -234,12 +233,12 @@ SessionResult run_session(const SessionOptions& o) {
     const NodeSpec obs{"observer",
                        {observer_binary(), "--config", sc.observer_config, "--arm", sc.arm_config, "--payload",
                         sc.role("payload"), "--regime", sc.regime},
-                       channel::kWrench, false, kStartupPause};
+                       channel::kWrench, false, 0.0, true};
     h.nodes = {ctl, obs, sim_node};
   } else {
     h.nodes = {ctl, sim_node};
   }
-  for (const NodeSpec& n : h.nodes) ro.builds.push_back({n.argv[0], project_version(), git_commit()});
+  for (const NodeSpec& n : h.nodes) ro.builds.push_back({n.argv[0], project_version(), git_commit(), float_flags()});
 
   nlohmann::json run = {{"session_id", ro.session_id},
                         {"scenario", o.scenario_path},

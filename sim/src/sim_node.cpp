@@ -37,11 +37,6 @@ event_t make_event(const SimNode& node, SimNodeState& s, const std::string& kind
   return e;
 }
 
-double gauss(SimNodeState& s, double sigma) {
-  if (!(sigma > 0.0)) return 0.0;
-  return std::normal_distribution<double>(0.0, sigma)(s.noise);
-}
-
 std::vector<input_ref_t> applied_inputs(const SimNodeState& s) {
   return s.applied_ref ? std::vector<input_ref_t>{*s.applied_ref} : std::vector<input_ref_t>{};
 }
@@ -58,7 +53,7 @@ SimNodeState make_node_state(const SimNode& node) {
   SimNodeState s;
   s.plant = make_state(node.plant);
   s.applied = limp_command();
-  s.noise.seed(node.scenario.noise.seed);
+  s.noise = make_gaussian_noise(node.scenario.noise.seed);
   return s;
 }
 
@@ -100,8 +95,8 @@ SimOutputs sim_node_observe(const SimNode& node, SimNodeState& s) {
   out.arm.utime = utime;
   out.arm.seq = s.seq_arm++;
   for (int j = 0; j < 3; ++j) {
-    out.arm.q[j] = arm_q[j] + gauss(s, noise.joint_position);
-    out.arm.dq[j] = arm_dq[j] + gauss(s, noise.joint_velocity);
+    out.arm.q[j] = arm_q[j] + gaussian_sample(s.noise, noise.joint_position);
+    out.arm.dq[j] = arm_dq[j] + gaussian_sample(s.noise, noise.joint_velocity);
   }
 
   const FootContacts feet = foot_contacts(p, ps);
@@ -135,13 +130,13 @@ SimOutputs sim_node_observe(const SimNode& node, SimNodeState& s) {
   copy_quat(a.imu_orientation, base_orientation(p, ps));
   const Vec3 gyro = imu_gyro(p, ps), accel = imu_accelerometer(p, ps);
   for (int k = 0; k < 3; ++k) {
-    a.imu_gyro[k] = gyro[k] + gauss(s, noise.gyro);
-    a.imu_accel[k] = accel[k] + gauss(s, noise.accelerometer);
+    a.imu_gyro[k] = gyro[k] + gaussian_sample(s.noise, noise.gyro);
+    a.imu_accel[k] = accel[k] + gaussian_sample(s.noise, noise.accelerometer);
   }
   const LegVector q = leg_positions(p, ps), dq = leg_velocities(p, ps);
   for (std::size_t i = 0; i < kNumLegJoints; ++i) {
-    a.q[i] = q[i] + gauss(s, noise.joint_position);
-    a.dq[i] = dq[i] + gauss(s, noise.joint_velocity);
+    a.q[i] = q[i] + gaussian_sample(s.noise, noise.joint_position);
+    a.dq[i] = dq[i] + gaussian_sample(s.noise, noise.joint_velocity);
     a.tau_est[i] = ps.applied_torque[i];
   }
   for (std::size_t l = 0; l < kNumLegs; ++l) {

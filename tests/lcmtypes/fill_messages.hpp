@@ -30,7 +30,7 @@ inline session_t make_session() {
   m.note = "round trip"; m.piece = 2; m.channel_regex = "^(?!SIM_).*"; m.channel_regex_inverted = true;
   m.configs = {config_file_t{"arm.yaml", "arm:\n  mass: 1.5\n", "ab12"}};
   m.n_configs = 1;
-  m.builds = {build_id_t{"zimp", "0.1.0", "deadbeef"}, build_id_t{"zimp-sim", "0.1.0", "cafe"}};
+  m.builds = {build_id_t{"zimp", "0.1.0", "deadbeef", "GNU 12.2.0 x86_64 -O3"}, build_id_t{"zimp-sim", "0.1.0", "cafe", "GNU 12.2.0 x86_64 -O3"}};
   m.n_builds = 2;
   return m;
 }

@@ -38,6 +38,7 @@ struct BuildInfo {
   std::string binary;
   std::string version;
   std::string git_commit;
+  std::string float_flags;
 };
 
 struct RecorderOptions {

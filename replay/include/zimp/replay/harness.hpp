@@ -34,6 +34,7 @@ struct NodeSpec {
   std::string heartbeat_channel;  // published while it runs ("": not watched for hangs)
   bool finishes_run = false;      // its exit 0 ends the run (zimp-sim at the end of the scenario)
   double settle_s = 0.0;          // wall time after its start before the next node (to subscribe)
+  bool says_ready = false;        // the next node starts once its stdout says "ready" (node_ready.hpp), not after settle_s
 };
 
 struct NodeRecord {

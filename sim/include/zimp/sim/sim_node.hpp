@@ -9,11 +9,11 @@
 
 #include <cstdint>
 #include <optional>
-#include <random>
 #include <string>
 #include <vector>
 
 #include "zimp/channels.hpp"
+#include "zimp/core/gaussian_noise.hpp"
 #include "zimp/sim/plant.hpp"
 #include "zimp/sim/scenario.hpp"
 
@@ -43,7 +43,7 @@ struct SimNodeState {
   bool fell = false;
   std::int64_t commands_accepted = 0;
   std::int64_t commands_rejected = 0;
-  std::mt19937_64 noise;
+  GaussianNoise noise;  // the scenario's seed (core/gaussian_noise.hpp: the same stream on every machine)
 };
 
 SimNodeState make_node_state(const SimNode& node);
