@@ -15,7 +15,7 @@ add_library(zimp_common
   src/sha256.cpp
   src/stop_signals.cpp)
 target_include_directories(zimp_common PUBLIC include)
-target_link_libraries(zimp_common PUBLIC zimp_core nlohmann_json::nlohmann_json PRIVATE OpenSSL::Crypto)
+target_link_libraries(zimp_common PUBLIC zimp_core nlohmann_json::nlohmann_json PRIVATE OpenSSL::Crypto yaml-cpp::yaml-cpp)
 zimp_defaults(zimp_common)
 
 # The build the ZIMP_SESSION event names: the commit as of the last configure.

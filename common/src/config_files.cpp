@@ -1,8 +1,63 @@
 #include "zimp/common/config_files.hpp"
 
+#include <filesystem>
+#include <map>
+
+#include <yaml-cpp/yaml.h>
+
+#include "zimp/common/error.hpp"
 #include "zimp/common/files.hpp"
 
 namespace zimp {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string absolute_normal(const fs::path& p) { return fs::absolute(p).lexically_normal().string(); }
+
+bool is_yaml(const fs::path& p) { return p.extension() == ".yaml" || p.extension() == ".yml"; }
+
+// Every scalar of a YAML document that names an existing file relative to `dir`.
+void collect_named(const YAML::Node& node, const fs::path& dir, std::vector<fs::path>& out) {
+  if (node.IsScalar()) {
+    const std::string& s = node.Scalar();
+    if (s.empty() || s.size() > 4096) return;
+    std::error_code ec;
+    const fs::path p = fs::path(s).is_absolute() ? fs::path(s) : dir / s;
+    if (fs::is_regular_file(p, ec)) out.push_back(p.lexically_normal());
+  } else if (node.IsSequence()) {
+    for (const YAML::Node& n : node) collect_named(n, dir, out);
+  } else if (node.IsMap()) {
+    for (const auto& kv : node) collect_named(kv.second, dir, out);
+  }
+}
+
+// `seen`: absolute path -> the path as named.
+void walk_config(const fs::path& file, std::map<std::string, std::string>& seen) {
+  YAML::Node doc;
+  try {
+    doc = YAML::Load(read_text_file(file.string()));
+  } catch (const YAML::Exception& e) {
+    throw InputError(file.string() + ": not YAML (" + e.msg + ")");
+  }
+  std::vector<fs::path> named;
+  collect_named(doc, file.parent_path(), named);
+  for (const fs::path& p : named) {
+    if (!seen.emplace(absolute_normal(p), p.string()).second) continue;
+    if (is_yaml(p)) walk_config(p, seen);
+  }
+}
+
+}  // namespace
+
+std::vector<std::string> config_files_named_by(const std::string& config_path) {
+  std::map<std::string, std::string> seen;
+  walk_config(config_path, seen);
+  seen.erase(absolute_normal(config_path));
+  std::vector<std::string> out;
+  for (const auto& [absolute, as_named] : seen) out.push_back(as_named);  // sorted by absolute path
+  return out;
+}
 
 ConfigFile read_config_file(const std::string& path) { return {path, read_text_file(path)}; }
 

@@ -1,14 +1,13 @@
 // The promotion record: hashes, its JSON, where it lives, matching (promotion.hpp).
 #include "zimp/deploy/promotion.hpp"
 
-#include <yaml-cpp/yaml.h>
-
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <set>
 
+#include "zimp/common/config_files.hpp"
 #include "zimp/common/error.hpp"
 #include "zimp/common/files.hpp"
 #include "zimp/common/json.hpp"
@@ -24,39 +23,6 @@ constexpr const char* kFormat = "zimp-promotion-record";
 constexpr int kVersion = 1;
 
 std::string normalized(const fs::path& p) { return fs::absolute(p).lexically_normal().string(); }
-
-bool is_yaml(const fs::path& p) { return p.extension() == ".yaml" || p.extension() == ".yml"; }
-
-// Every scalar of a YAML document that names an existing file relative to `dir`.
-void collect_named(const YAML::Node& node, const fs::path& dir, std::vector<fs::path>& out) {
-  if (node.IsScalar()) {
-    const std::string s = node.Scalar();
-    if (s.empty() || s.size() > 4096) return;
-    std::error_code ec;
-    const fs::path p = fs::path(s).is_absolute() ? fs::path(s) : dir / s;
-    if (fs::is_regular_file(p, ec)) out.push_back(p);
-  } else if (node.IsSequence()) {
-    for (const YAML::Node& n : node) collect_named(n, dir, out);
-  } else if (node.IsMap()) {
-    for (const auto& kv : node) collect_named(kv.second, dir, out);
-  }
-}
-
-void walk_config(const fs::path& file, std::set<std::string>& seen) {
-  YAML::Node doc;
-  try {
-    doc = YAML::Load(read_text_file(file.string()));
-  } catch (const YAML::Exception& e) {
-    throw InputError(file.string() + ": not YAML (" + e.msg + ")");
-  }
-  std::vector<fs::path> named;
-  collect_named(doc, file.parent_path(), named);
-  for (const fs::path& p : named) {
-    const std::string n = normalized(p);
-    if (!seen.insert(n).second) continue;
-    if (is_yaml(p)) walk_config(p, seen);
-  }
-}
 
 FileHash hash_file(const std::string& path) { return {normalized(path), sha256_file(path)}; }
 
@@ -114,11 +80,8 @@ std::string shell_quoted(const std::string& s) {
 }  // namespace
 
 std::vector<FileHash> files_named_by(const std::string& config_path) {
-  std::set<std::string> seen;
-  walk_config(config_path, seen);
-  seen.erase(normalized(config_path));
   std::vector<FileHash> out;
-  for (const std::string& p : seen) out.push_back(hash_file(p));  // a std::set: sorted
+  for (const std::string& p : config_files_named_by(config_path)) out.push_back(hash_file(p));  // sorted
   return out;
 }
 

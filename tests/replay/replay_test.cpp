@@ -316,6 +316,27 @@ TEST(ReplayTiming, TheLateSolveDecisionComesFromTheRecordedSolveTime) {
   EXPECT_EQ(j["first_divergence"]["replayed"].get<int>(), int{aliengo_command_t::MODE_HOLD});
 }
 
+// A scenario without `gait:` stands on the gait its controller config names: the session records
+// that file too (every file a recorded config names, in turn), so the log replays and
+// resimulates without anything given.
+TEST(ReplayRecordedConfigs, AScenarioWithoutAGaitReplaysAndResimulates) {
+  const std::string dir = scratch_dir("replay_no_gait");
+  const std::string c = kSource + "/datasets/configs/";
+  write_file(dir + "/stand.yaml", "scenario:\n  name: stand_no_gait\n  robot: " + c + "aliengo.yaml\n  arm: " + c +
+                                      "arm.yaml\n  payload: 2.5\n  regime: cd\n  controller: " + c +
+                                      "controller.yaml\n  observer: " + c +
+                                      "observer.yaml\n  terrain: {type: flat}\n  duration: 1.0\n  timing: lockstep\n");
+  const CommandResult s = run_command(kZimp + " session --scenario " + dir + "/stand.yaml --out " + dir + "/run");
+  ASSERT_EQ(s.exit_code, 0) << s.err;
+  const std::string log = dir + "/run/session.lcmlog";
+  const CommandResult r = run_command(kZimp + " replay " + log + " --json");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(json_of(r).value("identical", false)) << r.out;
+  const CommandResult resim = run_command(kZimp + " replay --resim " + log + " --json");
+  EXPECT_EQ(resim.exit_code, 0) << resim.err;
+  EXPECT_TRUE(json_of(resim).value("identical", false)) << resim.out;
+}
+
 // `--suite --update` rewrites a golden's outputs (here with a changed gain standing in for a
 // changed controller): afterwards the suite passes with the change and fails without it.
 TEST(ReplaySuite, UpdateRewritesTheOutputsAndSaysWhatChanged) {

@@ -4,6 +4,7 @@
 // file and the field, and an unknown key is an error naming the nearest known one.
 
 #include <string>
+#include <vector>
 
 #include "zimp/core/config.hpp"
 #include "zimp/core/params.hpp"
@@ -20,6 +21,13 @@ struct ConfigFile {
 ConfigFile read_config_file(const std::string& path);
 // The file's top-level mapping, for a part's own parser. ConfigError on bad YAML.
 ConfigReader open_config(const ConfigFile& file);
+
+// The files a config names, in turn: every string in it that is the path of an existing file
+// relative to its folder (or absolute), and, for YAML files, what they name. Each once, as named
+// (the naming file's folder joined with the string, lexically normalised: relative when the
+// config's path is), in the order of their absolute paths; the config itself left out.
+// InputError when one of the YAML files is not YAML.
+std::vector<std::string> config_files_named_by(const std::string& config_path);
 
 RobotParams load_robot_config(const std::string& path);
 ArmParams load_arm_config(const std::string& path);
