@@ -11,6 +11,25 @@ namespace {
 constexpr int kPos = 0, kRpy = 3, kVel = 6, kOmega = 9, kQ = 12, kDq = 15;
 constexpr int kAccLin = 0, kAccAng = 3, kAccArm = 6;
 
+using MatArmpc = Eigen::Matrix<double, kArmpcStates, kArmpcStates>;
+
+// T M T' for T = diag(Rz, I, Rz, Rz, I, I) over the 3-blocks (positions, velocities and rates
+// are world vectors): block by block, only the turned ones multiplied. As dense 18 x 18 products
+// these went through Eigen's blocked GEMM with its packing, twice a node.
+MatArmpc turned(const MatArmpc& m, const Mat3& rz) {
+  const auto turns = [](int block) { return block == kPos || block == kVel || block == kOmega; };
+  MatArmpc out;
+  for (int i = 0; i < kArmpcStates; i += 3) {
+    for (int j = 0; j < kArmpcStates; j += 3) {
+      Mat3 b = m.block<3, 3>(i, j);
+      if (turns(i)) b = rz * b;
+      if (turns(j)) b = b * rz.transpose();
+      out.block<3, 3>(i, j) = b;
+    }
+  }
+  return out;
+}
+
 std::array<Vec3, 3> point_positions(const ArmParams& arm, const Vec3& q) {
   const ArmPose pose = arm_forward_kinematics(arm, q);
   return {0.5 * (arm.mount + pose.elbow), 0.5 * (pose.elbow + pose.end_effector), pose.end_effector};
@@ -127,20 +146,19 @@ MpcProblem build_armpc_problem(const MpcParams& mpc, const ArmpcParams& arm, con
   big.topLeftCorner(kArmpcStates, kArmpcStates) = armpc_continuous_model(mpc, arm, level, arm0.q, ee_force).a * mpc.dt;
   big.topRightCorner(kArmpcStates, kArmpcStates) = Eigen::MatrixXd::Identity(kArmpcStates, kArmpcStates) * mpc.dt;
   const Eigen::MatrixXd e = big.exp();
-  const Eigen::MatrixXd phi_level = e.topLeftCorner(kArmpcStates, kArmpcStates);
-  const Eigen::MatrixXd gamma_level = e.topRightCorner(kArmpcStates, kArmpcStates);
-  Eigen::MatrixXd turn = Eigen::MatrixXd::Identity(kArmpcStates, kArmpcStates);
+  const MatArmpc phi_level = e.topLeftCorner(kArmpcStates, kArmpcStates);
+  const MatArmpc gamma_level = e.topRightCorner(kArmpcStates, kArmpcStates);
   for (std::size_t k = 0; k < stages.size(); ++k) {
     const SrbdStage& st = stages[k];
     const ContinuousModel c = armpc_continuous_model(mpc, arm, st, arm0.q, ee_force);
     const Mat3 rz = yaw_rotation(st.reference.rpy.z());
-    for (int block : {kPos, kVel, kOmega}) turn.block<3, 3>(block, block) = rz;
-    const Eigen::MatrixXd phi = turn * phi_level * turn.transpose();
-    const Eigen::MatrixXd gamma = turn * gamma_level * turn.transpose();
+    const MatArmpc gamma = turned(gamma_level, rz);
+    const Eigen::Matrix<double, kArmpcStates, kSrbdInputs> b_c = c.b;
+    const Eigen::Matrix<double, kArmpcStates, 1> c_c = c.c;
     MpcStage& s = prob.stages[k];
-    s.a = phi;
-    s.b = gamma * c.b;
-    s.c = gamma * c.c;
+    s.a = turned(phi_level, rz);
+    s.b = gamma * b_c;
+    s.c = gamma * c_c;
     s.q_diag.conservativeResize(kArmpcStates);
     s.q_diag.segment<3>(kQ) = arm.w_joint;
     s.q_diag.segment<3>(kDq) = arm.w_joint_rate;
