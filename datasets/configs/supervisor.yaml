@@ -10,6 +10,8 @@ supervisor:
   max_tick_gap_s: 0.05           # the bridge's own loop this late (25 ticks): fault (the motors held an old command)
   frozen_state_ticks: 25         # 50 ms of bit-identical joints and IMU: fault (a frozen link)
   max_tilt_rad: 0.5              # the IMU's z axis from vertical (MIT Cheetah's safety checker)
+  max_zmp_outside_m: 0.05        # the ZMP from the IMU this far outside the stance feet's polygon ...
+  zmp_outside_s: 0.2             # ... this long: fault (a crawl's 3-foot triangle, the robot tipping over an edge)
   joint_limit_margin_rad: 0.05   # position targets stay this far inside the joint range
   max_kp: 300.0                  # N m/rad: gains above these are clamped (the stand uses 250)
   max_kd: 20.0                   # N m s/rad

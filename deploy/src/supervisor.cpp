@@ -1,6 +1,7 @@
 #include "zimp/deploy/supervisor.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -8,6 +9,8 @@
 #include "zimp/channels.hpp"
 #include "finite.hpp"
 #include "zimp/core/config.hpp"
+#include "zimp/core/leg_kinematics.hpp"
+#include "zimp/core/support_polygon.hpp"
 
 namespace zimp::deploy {
 namespace {
@@ -95,6 +98,16 @@ std::optional<Fault> find_fault(const SupervisorParams& p, const SupervisorState
     const double tilt = imu_tilt_rad(*in.state);
     if (tilt > p.max_tilt_rad) {
       return Fault{"tilt", "base tilted " + std::to_string(tilt) + " rad (limit " + std::to_string(p.max_tilt_rad) + ")", tilt};
+    }
+    if (s.zmp_outside_since_us) {
+      const int64_t outside_us = in.now_us - *s.zmp_outside_since_us;
+      const double outside = static_cast<double>(outside_us) * us;
+      if (outside_us >= std::llround(p.zmp_outside_s * 1e6)) {  // in whole us: 100 ticks of 2 ms are 0.2 s
+        return Fault{"zmp_margin",
+                     "the ZMP (from the IMU) " + std::to_string(-s.zmp_margin) + " m outside the support polygon for " +
+                         seconds(outside) + " (limit " + std::to_string(p.max_zmp_outside_m) + " m for " + seconds(p.zmp_outside_s) + ")",
+                     s.zmp_margin};
+      }
     }
   }
   if (in.command == nullptr) {
@@ -196,6 +209,8 @@ SupervisorParams parse_supervisor_config(const std::string& yaml_text, const std
   if (frozen != std::floor(frozen) || frozen > 1e6) c.fail("frozen_state_ticks", "must be a whole number of ticks");
   p.frozen_state_ticks = static_cast<int>(frozen);
   p.max_tilt_rad = c.positive("max_tilt_rad");
+  p.max_zmp_outside_m = c.non_negative("max_zmp_outside_m");
+  p.zmp_outside_s = c.positive("zmp_outside_s");
   p.joint_limit_margin_rad = c.non_negative("joint_limit_margin_rad");
   p.max_kp = c.positive("max_kp");
   p.max_kd = c.positive("max_kd");
@@ -253,6 +268,31 @@ double imu_tilt_rad(const aliengo_state_t& state) {
   return std::acos(std::clamp(z.z(), -1.0, 1.0));
 }
 
+std::optional<double> imu_zmp_margin(const RobotParams& robot, const aliengo_state_t& state) {
+  if (!all_finite(state.imu_orientation, 4) || !all_finite(state.imu_accel, 3) || !all_finite(state.q, 12)) return std::nullopt;
+  const Quat o(state.imu_orientation[0], state.imu_orientation[1], state.imu_orientation[2], state.imu_orientation[3]);
+  const Mat3 level = o.normalized().toRotationMatrix();
+  const Vec3 f = level * Vec3(state.imu_accel[0], state.imu_accel[1], state.imu_accel[2]);
+  if (!(f.z() > 0.5 * kGravity)) return std::nullopt;
+  std::array<Vec3, kNumLegs> feet{};
+  std::array<bool, kNumLegs> contact{};
+  int down = 0;
+  double ground = 0.0;
+  for (int i = 0; i < kNumLegs; ++i) {
+    const auto leg = static_cast<std::size_t>(i);
+    feet[leg] = level * leg_foot_position(robot, static_cast<Leg>(i), Vec3(state.q[3 * i], state.q[3 * i + 1], state.q[3 * i + 2]));
+    contact[leg] = state.foot_contact[i];
+    if (contact[leg]) {
+      ++down;
+      ground += feet[leg].z();
+    }
+  }
+  if (down < 3) return std::nullopt;
+  const double height = -ground / down;  // the base origin above the stance feet
+  const Vec2 zmp = -height * f.head<2>() / f.z();
+  return support_polygon_margin(support_polygon(feet, contact), zmp);
+}
+
 SupervisorOutput supervisor_step(const SupervisorParams& p, SupervisorState& s, const SupervisorInput& in) {
   SupervisorOutput out;
   // The state: a new one (by seq) is compared with the last for freezing, and its joints held.
@@ -265,6 +305,13 @@ SupervisorOutput supervisor_step(const SupervisorParams& p, SupervisorState& s, 
     s.last_state_seq = in.state->seq;
     if (!s.first_state_us) s.first_state_us = in.now_us;
     if (all_finite(in.state->q, 12)) std::memcpy(s.hold_q, in.state->q, sizeof s.hold_q);
+    const std::optional<double> margin = imu_zmp_margin(p.robot, *in.state);
+    if (margin && *margin < -p.max_zmp_outside_m) {
+      s.zmp_margin = *margin;
+      if (!s.zmp_outside_since_us) s.zmp_outside_since_us = in.now_us;
+    } else {
+      s.zmp_outside_since_us.reset();
+    }
   }
 
   const bool latched = s.mode != SupervisorMode::Waiting && s.mode != SupervisorMode::Active;

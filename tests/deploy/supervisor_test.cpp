@@ -2,6 +2,8 @@
 // clamp, the soft start, and the way down (damping, lying down, down), on the stock config.
 #include <gtest/gtest.h>
 
+#include <optional>
+
 #include <cmath>
 #include <cstring>
 #include <utility>
@@ -108,6 +110,12 @@ struct Loop {
     return "";
   }
 };
+
+// Every foot down and the IMU's specific force turned sideways by g: tipping over the left feet.
+void tip_sideways(aliengo_state_t& s) {
+  for (auto& c : s.foot_contact) c = 1;
+  s.imu_accel[1] = 9.81;
+}
 
 bool finite_command(const aliengo_command_t& c) {
   for (int j = 0; j < 12; ++j) {
@@ -250,10 +258,48 @@ INSTANTIATE_TEST_SUITE_P(
                                 },
                                 1},
                       FaultCase{"estop", [](Loop& l) { l.estop = true; }, 1},
+                      // Four feet down and a sideways specific force of g: the ZMP a base height
+                      // beyond the feet. 0.2 s at 2 ms a tick: the 101st tick outside faults.
+                      FaultCase{"zmp_margin", [](Loop& l) { tip_sideways(l.state); }, 101},
                       // Fresh packets answering a state more than 50 ms behind: 26 ticks.
                       FaultCase{"stale_command", [](Loop& l) { l.old_answers = true; }, 26},
                       FaultCase{"loop_stall", [](Loop& l) { l.skip_ticks = 30; }, 1}),
     [](const ::testing::TestParamInfo<FaultCase>& p) { return std::string(p.param.kind) + std::to_string(p.index); });
+
+// The ZMP limit's margin: inside on four feet standing still, outside by about the base height
+// under a sideways g, and none with two feet down or in free fall.
+TEST(SupervisorZmp, TheMarginFromTheImuAndTheFeetInContact) {
+  const RobotParams r = robot();
+  aliengo_state_t s = standing(1);
+  EXPECT_FALSE(deploy::imu_zmp_margin(r, s).has_value());  // no foot in contact
+  for (auto& c : s.foot_contact) c = 1;
+  const std::optional<double> still = deploy::imu_zmp_margin(r, s);
+  ASSERT_TRUE(still.has_value());
+  EXPECT_GT(*still, 0.1);  // the base origin over the middle of the four feet
+  tip_sideways(s);
+  const std::optional<double> tipping = deploy::imu_zmp_margin(r, s);
+  ASSERT_TRUE(tipping.has_value());
+  EXPECT_LT(*tipping, -0.1);
+  s.foot_contact[0] = s.foot_contact[1] = false;
+  EXPECT_FALSE(deploy::imu_zmp_margin(r, s).has_value());
+  s = standing(1);
+  for (auto& c : s.foot_contact) c = 1;
+  s.imu_accel[2] = 1.0;  // falling
+  EXPECT_FALSE(deploy::imu_zmp_margin(r, s).has_value());
+}
+
+// A ZMP outside for less than the limit's time is no fault: a touchdown's spike passes.
+TEST(SupervisorZmp, ABriefExcursionIsNoFault) {
+  Loop l;
+  l.run(300);
+  ASSERT_EQ(l.s.mode, SupervisorMode::Active);
+  const aliengo_state_t before = l.state;
+  tip_sideways(l.state);
+  l.run(90);  // 0.18 s
+  l.state = before;
+  l.run(200);
+  EXPECT_EQ(l.s.mode, SupervisorMode::Active) << l.fault_text();
+}
 
 TEST(Supervisor, NoCommandAtAllIsAFaultAfterTheStartupTimeout) {
   Loop l;

@@ -38,6 +38,8 @@ struct SupervisorParams {
   double max_tick_gap_s{};          // the supervisor's own ticks further apart than this: fault
   int frozen_state_ticks{};         // this many states in a row with bit-identical sensors: fault
   double max_tilt_rad{};            // the IMU's z axis from vertical (MIT Cheetah: 0.5)
+  double max_zmp_outside_m{};       // the ZMP from the IMU this far outside the stance feet's polygon ...
+  double zmp_outside_s{};           // ... for this long: fault (the robot tips over an edge of its support)
   double joint_limit_margin_rad{};  // position targets stay this far inside the joint range
   double max_kp{}, max_kd{};        // N m/rad, N m s/rad
   double soft_start_s{};            // gains and feed-forward ramp from 0 to 1 on entering Active
@@ -66,6 +68,8 @@ struct SupervisorState {
   bool have_state = false;
   int64_t last_state_seq = 0;
   int identical_states = 0;
+  double zmp_margin = 0.0;                      // the latest state's (imu_zmp_margin), when it had one
+  std::optional<int64_t> zmp_outside_since_us;  // since when it has been beyond the limit
   double last_sensors[34] = {};             // q, dq, gyro, accel, imu quaternion
   double lie_down_from[12] = {};            // the joints where the move started
   double hold_q[12] = {};                   // the last measured joints (targets when the state stops)
@@ -102,5 +106,13 @@ bool command_finite(const aliengo_command_t& c);
 
 // The IMU's z axis from vertical, rad (NaN for a non-finite quaternion).
 double imu_tilt_rad(const aliengo_state_t& state);
+
+// The signed margin (m, positive inside) of the ZMP to the support polygon of the feet the state
+// says are in contact, from the state alone: the feet by leg kinematics, the base origin standing
+// in for the CoM, the acceleration from the IMU's specific force, all turned level by the IMU's
+// orientation; ZMP = -h f_xy / f_z for a CoM h above the stance feet. Independent of the
+// controller and its plan. nullopt with fewer than three feet down, a non-finite field, or a
+// specific force under half of gravity (airborne: no ZMP).
+std::optional<double> imu_zmp_margin(const RobotParams& robot, const aliengo_state_t& state);
 
 }  // namespace zimp::deploy
