@@ -22,7 +22,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 constexpr double kPoll = 0.02;             // s between looks at the nodes
-constexpr double kStartupTimeout = 120.0;  // s for every heartbeat to appear once (plant builds, solver set-up)
 constexpr double kFailureGrace = 1.0;      // s from SIGINT to SIGKILL for the others when a run fails
 constexpr int kQuotedLines = 5;            // stderr lines a failure quotes
 
@@ -66,6 +65,12 @@ class BusWatch {
   std::atomic<bool> stop_{false};
   std::thread thread_;
 };
+
+std::string format_seconds(double s) {
+  std::ostringstream out;
+  out << s << " s";
+  return out.str();
+}
 
 std::string with_stderr(const Process& p, const std::string& what) {
   const std::string lines = p.last_stderr_lines(kQuotedLines);
@@ -148,12 +153,12 @@ HarnessResult run_harness(const HarnessOptions& o) {
       bool up = true;
       for (const std::string& c : heartbeats) up = up && watch->last_heard(c).has_value();
       if (up) all_up = Clock::now();
-      if (!up && seconds_since(all_started) > kStartupTimeout) {
+      if (!up && seconds_since(all_started) > o.startup_timeout_s) {
         for (std::size_t i = 0; i < procs.size(); ++i) {
           const std::string& c = o.nodes[i].heartbeat_channel;
           if (!c.empty() && !watch->last_heard(c)) {
             procs[i].signal(SIGKILL);
-            return with_stderr(procs[i], "never published " + c + " in " + std::to_string(kStartupTimeout) + " s; killed");
+            return with_stderr(procs[i], "never published " + c + " in " + format_seconds(o.startup_timeout_s) + "; killed");
           }
         }
       }
@@ -191,12 +196,12 @@ HarnessResult run_harness(const HarnessOptions& o) {
 
   // A node that says when it is subscribed: watched until it does, named when it never does.
   auto watch_until_ready = [&](std::size_t i) -> std::string {
-    const auto until = Clock::now() + std::chrono::duration<double>(kStartupTimeout);
+    const auto until = Clock::now() + std::chrono::duration<double>(o.startup_timeout_s);
     while (!output_says_ready(r.nodes[i].stdout_path)) {
       if (std::string failure = look(); !failure.empty() || finished) return failure;
       if (Clock::now() > until) {
         procs[i].signal(SIGKILL);
-        return with_stderr(procs[i], "never said it was ready in " + std::to_string(kStartupTimeout) + " s; killed");
+        return with_stderr(procs[i], "never said it was ready in " + format_seconds(o.startup_timeout_s) + "; killed");
       }
       std::this_thread::sleep_for(std::chrono::duration<double>(kPoll));
     }

@@ -20,3 +20,6 @@ add_dependencies(replay_replay_test zimp zimp-sim zimp-controller zimp-observer)
 add_test(NAME replay_golden_suite COMMAND zimp replay --suite ${PROJECT_SOURCE_DIR}/datasets/sessions
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(replay_golden_suite PROPERTIES LABELS replay)
+
+# The harness's start-up handshake: `ready` on a node's stdout, and a node that never says it.
+zimp_add_test(replay_harness_test SOURCES harness_test.cpp LIBS zimp_replay LABELS replay)

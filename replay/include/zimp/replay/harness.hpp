@@ -52,6 +52,7 @@ struct HarnessOptions {
   std::vector<NodeSpec> nodes;          // started in order, stopped in reverse
   double time_limit_s = 600.0;          // wall time for the whole run
   double stall_timeout_s = 5.0;         // a heartbeat silent this long: the node is hung
+  double startup_timeout_s = 120.0;     // for every heartbeat to appear once, and for a node to say `ready`
   double drain_s = 0.3;                 // after the finishing node: for the recorder's last messages
   double stop_grace_s = 5.0;            // SIGINT to SIGKILL when stopping a node
   // Called once every node runs (their pids known), e.g. to write a record a killed run leaves.
