@@ -59,6 +59,19 @@ std::vector<std::string> config_files_named_by(const std::string& config_path) {
   return out;
 }
 
+std::vector<std::string> configs_and_what_they_name(const std::vector<std::string>& config_paths) {
+  std::vector<std::string> out;
+  std::map<std::string, bool> seen;
+  const auto add = [&](const std::string& p) {
+    if (seen.emplace(absolute_normal(p), true).second) out.push_back(p);
+  };
+  for (const std::string& f : config_paths) add(f);
+  for (const std::string& f : config_paths) {
+    for (const std::string& named : config_files_named_by(f)) add(named);
+  }
+  return out;
+}
+
 ConfigFile read_config_file(const std::string& path) { return {path, read_text_file(path)}; }
 
 ConfigReader open_config(const ConfigFile& file) { return ConfigReader(file.text, file.name); }

@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "zimp/common/build_id.hpp"
+#include "zimp/common/config_files.hpp"
 #include "zimp/common/error.hpp"
 #include "zimp/common/files.hpp"
 #include "zimp/common/json.hpp"
@@ -59,8 +60,9 @@ LiveSessionResult run_live_session(const LiveSessionOptions& o) {
   h.time_limit_s = 60.0 + 2.0 * sc.duration_s;  // realtime: the scenario's duration
   recorder::RecorderOptions& ro = h.recorder;
   ro.output = r.log;
-  ro.config_paths = {c.config, c.bridge_config};
-  for (const std::string& f : sc.config_files) ro.config_paths.push_back(f);
+  std::vector<std::string> configs = {c.config, c.bridge_config};
+  configs.insert(configs.end(), sc.config_files.begin(), sc.config_files.end());
+  ro.config_paths = configs_and_what_they_name(configs);  // as zimp session records them
   ro.scenario = sc.name;
   ro.source = "sim";  // the sim link: the bridge's robot is zimp-sim
   ro.robot = sc.robot;

@@ -8,7 +8,6 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <optional>
-#include <set>
 
 #include "zimp/channels.hpp"
 #include "zimp/common/build_id.hpp"
@@ -121,20 +120,6 @@ HarnessResult run_in_process(const SessionOptions& o, const ScenarioFacts& sc, r
   return hr;
 }
 
-// The files in order, each once (by absolute path), each followed by what it names in turn.
-std::vector<std::string> recorded_config_paths(const std::vector<std::string>& scenario_files) {
-  std::vector<std::string> out;
-  std::set<std::string> seen;
-  const auto add = [&](const std::string& p) {
-    if (seen.insert(fs::absolute(p).lexically_normal().string()).second) out.push_back(p);
-  };
-  for (const std::string& f : scenario_files) add(f);
-  for (const std::string& f : scenario_files) {
-    for (const std::string& named : config_files_named_by(f)) add(named);
-  }
-  return out;
-}
-
 }  // namespace
 
 ScenarioFacts describe_scenario(const std::string& sim, const std::string& scenario) {
@@ -225,7 +210,7 @@ SessionResult run_session(const SessionOptions& o) {
   ro.output = r.log_path;
   // The scenario's configs and, in turn, every file they name (a controller config's gait when
   // the scenario names none): a replay or a resim finds each where its config says.
-  ro.config_paths = recorded_config_paths(sc.config_files);
+  ro.config_paths = configs_and_what_they_name(sc.config_files);
   ro.scenario = sc.name;
   ro.source = "sim";
   ro.robot = sc.robot;

@@ -29,6 +29,10 @@ ConfigReader open_config(const ConfigFile& file);
 // InputError when one of the YAML files is not YAML.
 std::vector<std::string> config_files_named_by(const std::string& config_path);
 
+// The files in order, each once (by absolute path), then what each names in turn: what a session
+// records, so that its replay finds every file where the configs say.
+std::vector<std::string> configs_and_what_they_name(const std::vector<std::string>& config_paths);
+
 RobotParams load_robot_config(const std::string& path);
 ArmParams load_arm_config(const std::string& path);
 GaitParams load_gait_config(const std::string& path);
