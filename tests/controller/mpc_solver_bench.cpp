@@ -9,7 +9,7 @@
 // to trust on a shared machine), the median speed-up, mean iterations, failures, and how far the
 // two answers are apart (cost relative, largest input difference in N, structured violation).
 //
-//   build/release/tests/controller/zimp_mpc_solver_bench [--benchmark_filter=H20]
+//   build/release/tests/controller/zimp_mpc_solver_bench [--benchmark_filter=SolversH20]
 //   ZIMP_BENCH_WALK_S=6 (seconds of walking per session, default 6)
 
 #include <benchmark/benchmark.h>
@@ -117,6 +117,32 @@ void compare(benchmark::State& st, const std::vector<CapturedProblem>& set) {
   st.counters["max_violation"] = violation;
 }
 
+// The structured solver alone, ten passes over the problems: for profiling it (perf record ...
+// --benchmark_filter=StructuredH20), where Ipopt's 45x more samples would bury it. Not the
+// figures to report: the Solvers* ones time both solvers in one pass, each after the other.
+void structured_only(benchmark::State& st, const std::vector<CapturedProblem>& set) {
+  const controller::StructuredMpcSolver structured;
+  structured.reserve(set.front().problem.horizon());
+  std::vector<double> ms;
+  double iterations = 0;
+  std::size_t next = 0;
+  controller::SolveResult s;
+  for (auto _ : st) {
+    const CapturedProblem& c = set[next++ % set.size()];
+    const double t0 = thread_cpu_ms();
+    structured.solve_into(c.problem, c.warm, s);
+    ms.push_back(thread_cpu_ms() - t0);
+    iterations += s.iterations;
+    benchmark::DoNotOptimize(s);
+  }
+  st.counters["structured_median_ms"] = percentile(ms, 0.5);
+  st.counters["structured_p99_ms"] = percentile(ms, 0.99);
+  st.counters["structured_iterations"] = iterations / static_cast<double>(ms.size());
+}
+
+void BM_StructuredH20(benchmark::State& st) { structured_only(st, problems(20)); }
+void BM_StructuredArmpc18(benchmark::State& st) { structured_only(st, armpc_problems()); }
+
 void BM_SolversH10(benchmark::State& st) { compare(st, problems(10)); }
 void BM_SolversH20(benchmark::State& st) { compare(st, problems(20)); }
 void BM_SolversH30(benchmark::State& st) { compare(st, problems(30)); }
@@ -137,6 +163,11 @@ int main(int argc, char** argv) {
   benchmark::RegisterBenchmark("SolversH30", BM_SolversH30)->Iterations(count(30))->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("SolversArmpc18", BM_SolversArmpc18)
       ->Iterations(static_cast<int>(armpc_problems().size()))
+      ->Unit(benchmark::kMillisecond);
+  constexpr int kStructuredPasses = 10;
+  benchmark::RegisterBenchmark("StructuredH20", BM_StructuredH20)->Iterations(kStructuredPasses * count(20))->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("StructuredArmpc18", BM_StructuredArmpc18)
+      ->Iterations(kStructuredPasses * static_cast<int>(armpc_problems().size()))
       ->Unit(benchmark::kMillisecond);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
