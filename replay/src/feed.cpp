@@ -1,9 +1,8 @@
 #include "zimp/replay/feed.hpp"
 
-#include <map>
+#include <algorithm>
 #include <optional>
-#include <tuple>
-#include <unordered_map>
+#include <vector>
 
 #include "wire.hpp"
 #include "zimp/channels.hpp"
@@ -14,12 +13,50 @@
 namespace zimp::replay {
 namespace {
 
-using Key = std::tuple<std::string, std::int64_t, std::int64_t>;  // channel, seq, utime
-struct KeyHash {
-  std::size_t operator()(const Key& k) const {
-    const std::size_t h = std::hash<std::string>{}(std::get<0>(k));
-    return h ^ (std::hash<std::int64_t>{}(std::get<1>(k)) * 0x9e3779b97f4a7c15ULL) ^ std::hash<std::int64_t>{}(std::get<2>(k) << 1);
+// An input message as outputs name it: the node's input channel (its index in NodeIo::inputs),
+// seq and utime.
+struct Key {
+  int channel = -1;
+  std::int64_t seq = 0, utime = 0;
+  auto operator<=>(const Key&) const = default;
+};
+
+int input_index(const NodeIo& io, std::string_view channel) {
+  for (std::size_t i = 0; i < io.inputs.size(); ++i) {
+    if (io.inputs[i].channel == channel) return static_cast<int>(i);
   }
+  return -1;
+}
+
+// Every input message of the log, by what names it: its bytes in one arena. Sorted once read
+// (a realtime log need not hold a channel's messages in seq order); of two with the same name,
+// the later one in the log.
+class InputIndex {
+ public:
+  InputIndex() { arena_.reserve(std::size_t{64} << 20); }  // an hour-long log grows it; a minute's fits
+  void add(const Key& k, const std::uint8_t* data, std::size_t size) {
+    entries_.push_back({k, entries_.size(), arena_.size(), size});
+    arena_.insert(arena_.end(), data, data + size);
+  }
+  void sort() {
+    std::sort(entries_.begin(), entries_.end(), [](const Entry& a, const Entry& b) {
+      return a.key != b.key ? a.key < b.key : a.order < b.order;
+    });
+  }
+  // The bytes of the message named k, or nullopt when the log does not hold it.
+  std::optional<std::pair<const std::uint8_t*, std::size_t>> find(const Key& k) const {
+    auto it = std::upper_bound(entries_.begin(), entries_.end(), k, [](const Key& key, const Entry& e) { return key < e.key; });
+    if (it == entries_.begin() || (--it)->key != k) return std::nullopt;
+    return std::pair{arena_.data() + it->offset, it->size};
+  }
+
+ private:
+  struct Entry {
+    Key key;
+    std::size_t order, offset, size;
+  };
+  std::vector<Entry> entries_;
+  std::vector<std::uint8_t> arena_;
 };
 
 std::string hex(std::int64_t v) {
@@ -40,13 +77,15 @@ void check_hash(const std::string& log, const recorder::LogEvent& ev) {
   }
 }
 
-std::optional<Output> output_of(const NodeIo& io, std::string_view channel, const std::uint8_t* data, std::size_t size) {
-  const auto h = decode_header(channel, data, size);
+// The output (its bytes only `with_bytes`), and when `inputs` is given what it names.
+std::optional<Output> output_of(const NodeIo& io, std::string_view channel, const std::uint8_t* data, std::size_t size,
+                                bool with_bytes = true, std::vector<input_ref_t>* inputs = nullptr) {
+  auto h = decode_header(channel, data, size);
   if (!h) return std::nullopt;
   if (channel == channel::kEvent && h->source != io.event_source) return std::nullopt;  // another node's
   Output o;
   o.channel = std::string(channel);
-  o.bytes.assign(data, data + size);
+  if (with_bytes) o.bytes.assign(data, data + size);
   o.utime = h->utime;
   o.seq = h->seq;
   for (const input_ref_t& r : h->inputs) {
@@ -56,7 +95,14 @@ std::optional<Output> output_of(const NodeIo& io, std::string_view channel, cons
       break;
     }
   }
+  if (inputs != nullptr) *inputs = std::move(h->inputs);
   return o;
+}
+
+// Whether the channel's messages carry a machine measurement (fed as data, RECORDED/CHANNEL).
+bool carries_measurement(const NodeIo& io, const std::string& channel) {
+  return std::any_of(io.machine_measurements.begin(), io.machine_measurements.end(),
+                     [&](const std::string& field) { return field.rfind(channel + ".", 0) == 0; });
 }
 
 std::string describe_damage(const recorder::LogReader& r) {
@@ -69,13 +115,16 @@ std::string describe_damage(const recorder::LogReader& r) {
 
 RecordedLog build_feed(const std::string& log, const NodeIo& io, const std::string& feed) {
   RecordedLog rec;
-  // Every input message, by what names it: its bytes in one arena (offset, size).
-  std::vector<std::uint8_t> arena;
-  std::unordered_map<Key, std::pair<std::size_t, std::size_t>, KeyHash> inputs;
-  arena.reserve(std::size_t{64} << 20);  // an hour-long log grows it; a minute's fits
+  InputIndex inputs;
+  // The node's outputs, their bytes only where the feed carries them (machine measurements):
+  // the comparison reads them again (recorded_outputs), while the node runs.
+  std::vector<Output> outputs;
+  std::vector<std::vector<input_ref_t>> named;  // what each output names
+  const int tick = input_index(io, io.tick);
   long tick_messages = 0;
   {
     recorder::LogReader reader(log);
+    std::vector<input_ref_t> names;
     while (const recorder::LogEvent* ev = reader.next()) {
       if (reader.damaged_bytes() > 0) {
         rec.damage = describe_damage(reader);
@@ -86,23 +135,24 @@ RecordedLog build_feed(const std::string& log, const NodeIo& io, const std::stri
         rec.session.assign(ev->data, ev->data + ev->size);
         continue;
       }
-      const bool in = io.is_input(ch), out = io.is_output(ch);
-      if (!in && !out) continue;
+      const int in = input_index(io, ch);
+      const bool out = io.is_output(ch);
+      if (in < 0 && !out) continue;
       check_hash(log, *ev);
-      if (in) {
+      if (in >= 0) {
         if (const auto h = utime_seq(ch, ev->data, ev->size)) {
-          inputs[{ch, h->seq, h->utime}] = {arena.size(), ev->size};
-          arena.insert(arena.end(), ev->data, ev->data + ev->size);
-          if (ch == io.tick) ++tick_messages;
+          inputs.add({in, h->seq, h->utime}, ev->data, ev->size);
+          if (in == tick) ++tick_messages;
         }
       }
       if (out) {
-        auto o = output_of(io, ch, ev->data, ev->size);
+        auto o = output_of(io, ch, ev->data, ev->size, carries_measurement(io, ch), &names);
         if (!o) continue;
         if (o->tick_seq < 0) {
           ++rec.unreplayable_outputs;
         } else {
-          rec.outputs.push_back(std::move(*o));
+          outputs.push_back(std::move(*o));
+          named.push_back(std::move(names));
         }
       }
     }
@@ -111,78 +161,100 @@ RecordedLog build_feed(const std::string& log, const NodeIo& io, const std::stri
   if (tick_messages == 0) {
     throw NoInputsError(log + ": no " + io.tick + " (the channel " + io.node + " steps on): not a log of " + io.node + "'s inputs");
   }
+  inputs.sort();
   // The steps, in the recorded order of their outputs (one node publishes a step's outputs
   // together); what each step's outputs name. A step without a tick output is one the node
   // answered with other outputs only (an observer refusing a tick: an event, no wrench), fed like
   // the others; the last step without one is where the log ended inside a step, not compared.
-  using StepKey = std::pair<std::int64_t, std::int64_t>;
-  std::vector<StepKey> steps;
-  std::map<StepKey, std::vector<std::size_t>> step_outputs;
-  std::map<StepKey, std::size_t> tick_output_of;
-  for (std::size_t i = 0; i < rec.outputs.size(); ++i) {
-    const Output& o = rec.outputs[i];
-    const StepKey k{o.tick_seq, o.tick_utime};
-    auto& members = step_outputs[k];
-    if (members.empty()) steps.push_back(k);
-    members.push_back(i);
-    if (o.channel == io.tick_output) tick_output_of[k] = i;
+  // Grouped by sorting the outputs by step (then by their order), not by a map of steps.
+  const auto step_of = [&](std::size_t i) { return Key{tick, outputs[i].tick_seq, outputs[i].tick_utime}; };
+  std::vector<std::size_t> by_step(outputs.size());
+  for (std::size_t i = 0; i < by_step.size(); ++i) by_step[i] = i;
+  std::sort(by_step.begin(), by_step.end(), [&](std::size_t a, std::size_t b) {
+    const Key ka = step_of(a), kb = step_of(b);
+    return ka != kb ? ka < kb : a < b;
+  });
+  struct Step {
+    std::size_t first = 0, count = 0;  // its outputs: by_step[first .. first + count)
+    std::optional<std::size_t> tick_output;
+  };
+  std::vector<Step> steps;
+  for (std::size_t j = 0; j < by_step.size(); ++j) {
+    if (j == 0 || step_of(by_step[j]) != step_of(by_step[j - 1])) steps.push_back({j, 0, std::nullopt});
+    Step& st = steps.back();
+    ++st.count;
+    if (outputs[by_step[j]].channel == io.tick_output) st.tick_output = by_step[j];
   }
-  if (tick_output_of.empty()) {
+  // Recorded order: by each step's first output.
+  std::sort(steps.begin(), steps.end(), [&](const Step& a, const Step& b) { return by_step[a.first] < by_step[b.first]; });
+  if (std::none_of(steps.begin(), steps.end(), [](const Step& st) { return st.tick_output.has_value(); })) {
     throw NoInputsError(log + ": no " + io.tick_output + " from " + io.node + " to replay against (a log recorded without " +
                         io.node + ")");
   }
-  if (!steps.empty() && tick_output_of.count(steps.back()) == 0) steps.pop_back();
+  rec.compared_outputs = static_cast<long>(outputs.size());
+  if (!steps.empty() && !steps.back().tick_output) {
+    const Output& o = outputs[by_step[steps.back().first]];
+    rec.unfed_step = {o.tick_seq, o.tick_utime};
+    rec.compared_outputs -= static_cast<long>(steps.back().count);
+    steps.pop_back();
+  }
 
   recorder::LogWriter writer(feed);
-  std::map<std::string, Key> last_fed;
+  std::vector<std::optional<Key>> last_fed(io.inputs.size());
   auto feed_input = [&](const Key& k, const Output& named_by) {
-    const auto it = inputs.find(k);
-    if (it == inputs.end()) {
-      throw InputError(log + ": " + named_by.channel + " seq " + std::to_string(named_by.seq) + " names " + std::get<0>(k) +
-                       " seq " + std::to_string(std::get<1>(k)) + ", which the log does not hold");
+    const auto bytes = inputs.find(k);
+    if (!bytes) {
+      throw InputError(log + ": " + named_by.channel + " seq " + std::to_string(named_by.seq) + " names " +
+                       io.inputs[static_cast<std::size_t>(k.channel)].channel + " seq " + std::to_string(k.seq) +
+                       ", which the log does not hold");
     }
-    writer.write(std::get<2>(k), std::get<0>(k), arena.data() + it->second.first, it->second.second);
+    writer.write(k.utime, io.inputs[static_cast<std::size_t>(k.channel)].channel, bytes->first, bytes->second);
   };
-  std::map<StepKey, bool> fed;
-  for (const StepKey& step : steps) {
-    const auto& members = step_outputs[step];
-    for (std::size_t m : members) {
-      const Output& o = rec.outputs[m];
-      const auto h = decode_header(o.channel, o.bytes.data(), o.bytes.size());
-      for (const input_ref_t& r : h->inputs) {
-        if (r.channel == io.tick || !io.is_input(r.channel)) continue;
-        const Key k{r.channel, r.seq, r.utime};
-        auto last = last_fed.find(r.channel);
-        if (last != last_fed.end() && last->second == k) continue;
-        feed_input(k, o);
-        last_fed[r.channel] = k;
+  for (const Step& step : steps) {
+    for (std::size_t j = step.first; j < step.first + step.count; ++j) {
+      const std::size_t m = by_step[j];
+      for (const input_ref_t& r : named[m]) {
+        const int in = input_index(io, r.channel);
+        if (in < 0 || in == tick) continue;
+        const Key k{in, r.seq, r.utime};
+        auto& last = last_fed[static_cast<std::size_t>(in)];
+        if (last == k) continue;
+        feed_input(k, outputs[m]);
+        last = k;
       }
     }
-    for (std::size_t m : members) {
-      const Output& o = rec.outputs[m];
-      for (const std::string& field : io.machine_measurements) {
-        if (field.rfind(o.channel + ".", 0) == 0) {
-          writer.write(o.utime, io.recorded_prefix + o.channel, o.bytes.data(), o.bytes.size());
-          break;
-        }
-      }
+    for (std::size_t j = step.first; j < step.first + step.count; ++j) {
+      const Output& o = outputs[by_step[j]];
+      if (!o.bytes.empty()) writer.write(o.utime, io.recorded_prefix + o.channel, o.bytes.data(), o.bytes.size());
     }
-    const auto t = tick_output_of.find(step);
-    feed_input({io.tick, step.first, step.second}, rec.outputs[t != tick_output_of.end() ? t->second : members.front()]);
-    fed[step] = true;
-    if (rec.steps == 0) rec.first_tick_utime = step.second;
-    rec.last_tick_utime = step.second;
+    const Output& ticked = outputs[step.tick_output.value_or(by_step[step.first])];
+    feed_input({tick, ticked.tick_seq, ticked.tick_utime}, ticked);
+    if (rec.steps == 0) rec.first_tick_utime = ticked.tick_utime;
+    rec.last_tick_utime = ticked.tick_utime;
     ++rec.steps;
   }
   writer.close();
-  // Outputs of a step not fed (the log ends inside it) are not compared.
-  std::vector<Output> kept;
-  kept.reserve(rec.outputs.size());
-  for (Output& o : rec.outputs) {
-    if (fed.count({o.tick_seq, o.tick_utime}) != 0) kept.push_back(std::move(o));
-  }
-  rec.outputs = std::move(kept);
   return rec;
+}
+
+std::vector<Output> recorded_outputs(const std::string& log, const NodeIo& io, const RecordedLog& rec) {
+  std::vector<Output> out;
+  out.reserve(static_cast<std::size_t>(rec.compared_outputs));
+  recorder::LogReader reader(log);
+  while (const recorder::LogEvent* ev = reader.next()) {
+    if (reader.damaged_bytes() > 0) break;  // where build_feed stopped
+    const std::string ch(ev->channel);
+    if (!io.is_output(ch)) continue;
+    auto o = output_of(io, ch, ev->data, ev->size);
+    if (!o || o->tick_seq < 0) continue;
+    if (rec.unfed_step && rec.unfed_step->first == o->tick_seq && rec.unfed_step->second == o->tick_utime) continue;
+    out.push_back(std::move(*o));
+  }
+  if (static_cast<long>(out.size()) != rec.compared_outputs) {
+    throw InputError(log + ": changed while it was replayed (" + std::to_string(out.size()) + " outputs of " + io.node +
+                     " on the second read, " + std::to_string(rec.compared_outputs) + " on the first)");
+  }
+  return out;
 }
 
 std::vector<Output> read_outputs(const std::string& log, const NodeIo& io) {

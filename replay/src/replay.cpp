@@ -87,6 +87,9 @@ ReplayResult run_replay(const ReplayOptions& o) {
 
   const auto t_node = Clock::now();
   Process p = Process::start({io.node, argv, work / "node.out", work / "node.err"});
+  // The recorded outputs are read while the node runs (a second read of the log; feed.hpp). On
+  // an error here, p's destructor stops the node.
+  std::vector<Output> recorded = recorded_outputs(o.log, io, rec);
   const ExitStatus status = p.wait();
   ReplayResult r;
   r.node_time_s = since(t_node);
@@ -111,9 +114,9 @@ ReplayResult run_replay(const ReplayOptions& o) {
   }
   rules.insert(rules.end(), o.rules.begin(), o.rules.end());
   if (const std::string note = build_note(r); !note.empty() && o.notes != nullptr) *o.notes << "zimp replay: note: " << note << "\n";
-  r.comparison = compare_outputs(rec.outputs, r.replayed, rules);
+  r.comparison = compare_outputs(recorded, r.replayed, rules);
   r.compare_time_s = since(t_compare);
-  r.recorded = std::move(rec.outputs);
+  r.recorded = std::move(recorded);
   if (!o.out.empty()) write_replayed_log(o.out, rec.session, r);
   r.wall_time_s = since(t0);
   return r;

@@ -7,6 +7,8 @@
 // RECORDED/CHANNEL), then the tick message. The feed is a plain LCM log.
 
 #include <cstdint>
+#include <optional>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -32,8 +34,9 @@ struct Output {
 
 struct RecordedLog {
   std::vector<std::uint8_t> session;  // the ZIMP_SESSION event's bytes (empty: none)
-  std::vector<Output> outputs;        // the node's outputs of the steps fed, in recorded order
   long steps = 0;
+  long compared_outputs = 0;          // the node's outputs of the steps fed
+  std::optional<std::pair<std::int64_t, std::int64_t>> unfed_step;  // (tick seq, utime): the log ends inside it
   long unreplayable_outputs = 0;      // the node's outputs that name no tick (a refused packet's event)
   std::int64_t first_tick_utime = 0, last_tick_utime = 0;
   std::string damage;                 // empty, or where reading stopped and why
@@ -43,6 +46,12 @@ struct RecordedLog {
 // log and the channel for a log without the node's inputs or outputs, a type hash that is not
 // this build's, or an input an output names that the log does not hold.
 RecordedLog build_feed(const std::string& log, const NodeIo& io, const std::string& feed);
+
+// The node's recorded outputs of the steps the feed holds, in recorded order: what the replayed
+// ones are compared with. A second read of LOG, up to the same damage, so that it can run while
+// the node steps over the feed (zimp and the node then share the machine's cores); throws
+// InputError when it does not find the outputs build_feed found (the log changed in between).
+std::vector<Output> recorded_outputs(const std::string& log, const NodeIo& io, const RecordedLog& rec);
 
 // The node's outputs in a (replayed) log, in order.
 std::vector<Output> read_outputs(const std::string& log, const NodeIo& io);
