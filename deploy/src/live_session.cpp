@@ -6,7 +6,6 @@
 #include <filesystem>
 #include <iostream>
 
-#include "zimp/common/build_id.hpp"
 #include "zimp/common/config_files.hpp"
 #include "zimp/common/error.hpp"
 #include "zimp/common/files.hpp"
@@ -84,7 +83,7 @@ LiveSessionResult run_live_session(const LiveSessionOptions& o) {
   } else {
     h.nodes = {ctl, bridge};
   }
-  for (const replay::NodeSpec& n : h.nodes) ro.builds.push_back({n.argv[0], project_version(), git_commit(), float_flags()});
+  for (const replay::NodeSpec& n : h.nodes) ro.builds.push_back(recorder::this_build(n.argv[0]));
   std::cerr << "zimp live: controller, " << (sc.observer_config.empty() ? "" : "observer, ") << "bridge (sim link, " << c.scenario
             << ", " << sc.duration_s << " s) and the recorder into " << r.log << "\n";
 

@@ -24,7 +24,9 @@ std::int8_t parse_source(const std::string& name) {
   throw RecorderError("source: '" + name + "' is not one of sim, hardware, replay, unknown");
 }
 
-BuildInfo recorder_build() { return {"zimp record", project_version(), git_commit(), float_flags()}; }
+BuildInfo this_build(std::string binary) { return {std::move(binary), project_version(), git_commit(), float_flags()}; }
+
+BuildInfo recorder_build() { return this_build("zimp record"); }
 
 session_t make_session_event(const RecorderOptions& opt, const std::string& session_id,
                              const std::vector<ConfigText>& configs, int piece, std::int64_t utime) {

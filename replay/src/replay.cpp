@@ -16,7 +16,7 @@
 #include "work_dir.hpp"
 #include "wire.hpp"
 #include "zimp/channels.hpp"
-#include "zimp/common/build_id.hpp"
+#include "zimp/recorder/recorder.hpp"
 #include "zimp/common/error.hpp"
 #include "zimp/common/process.hpp"
 #include "zimp/recorder/log_reader.hpp"
@@ -38,7 +38,8 @@ void write_replayed_log(const std::string& path, const std::vector<std::uint8_t>
   if (!session_bytes.empty() && safe_decode(session_bytes.data(), session_bytes.size(), s)) {
     s.source = session_t::SOURCE_REPLAY;
     s.note = "zimp replay of " + r.log + " through " + r.node;
-    s.builds.push_back(build_id_t{r.node, project_version(), git_commit(), float_flags()});
+    const recorder::BuildInfo b = recorder::this_build(r.node);
+    s.builds.push_back(build_id_t{b.binary, b.version, b.git_commit, b.float_flags});
     s.n_builds = static_cast<int32_t>(s.builds.size());
     std::vector<std::uint8_t> buf(static_cast<std::size_t>(s.getEncodedSize()));
     s.encode(buf.data(), 0, static_cast<int>(buf.size()));

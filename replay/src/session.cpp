@@ -10,7 +10,6 @@
 #include <optional>
 
 #include "zimp/channels.hpp"
-#include "zimp/common/build_id.hpp"
 #include "zimp/common/config_files.hpp"
 #include "zimp/common/error.hpp"
 #include "zimp/common/files.hpp"
@@ -241,7 +240,7 @@ SessionResult run_session(const SessionOptions& o) {
   } else {
     h.nodes = {ctl, sim_node};
   }
-  for (const NodeSpec& n : h.nodes) ro.builds.push_back({n.argv[0], project_version(), git_commit(), float_flags()});
+  for (const NodeSpec& n : h.nodes) ro.builds.push_back(recorder::this_build(n.argv[0]));
 
   nlohmann::json run = {{"session_id", ro.session_id},
                         {"scenario", o.scenario_path},

@@ -41,6 +41,10 @@ struct BuildInfo {
   std::string float_flags;
 };
 
+// `binary` as this build: the project version, git commit and floating-point flags
+// (common/build_id.hpp). Every binary a session lists was built with the recorder's build.
+BuildInfo this_build(std::string binary);
+
 struct RecorderOptions {
   // Empty: no bus; the messages come from record() (a session that runs its nodes in process).
   std::string lcm_url = default_lcm_url();
