@@ -22,6 +22,7 @@ add_library(zimp_controller
   src/structured_solver.cpp
   src/swing.cpp
   src/terrain_map.cpp
+  src/walk_contacts.cpp
   src/walk_control.cpp
   src/walk_footholds.cpp
   src/walk_horizon.cpp

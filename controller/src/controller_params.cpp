@@ -165,6 +165,10 @@ ControllerParams parse_controller_config(const std::string& yaml_text, const std
   p.swing.foothold_zmp_shift = swing.non_negative("foothold_zmp_shift");
   if (p.swing.foothold_zmp_shift > 1.0) swing.fail("foothold_zmp_shift", "must be within [0, 1]");
   p.swing.max_reach = swing.positive("max_reach");
+  p.swing.early_touchdown_phase = swing.non_negative("early_touchdown_phase");
+  if (p.swing.early_touchdown_phase > 1.0) swing.fail("early_touchdown_phase", "must be within [0, 1]");
+  p.swing.late_touchdown_max_s = swing.non_negative("late_touchdown_max_s");
+  p.swing.late_reach_speed = swing.non_negative("late_reach_speed");
 
   p.stance.gains = parse_gains(r.child("stance"));
 

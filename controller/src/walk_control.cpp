@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "zimp/controller/walk_contacts.hpp"
 #include "walk_footholds.hpp"
 #include "walk_horizon.hpp"
 #include "walk_legs.hpp"
@@ -179,6 +180,8 @@ void command_legs(const ControllerParams& p, ControllerState& state, const BodyS
     const Leg leg = static_cast<Leg>(i);
     if (contact[idx(i)]) {
       set_leg_command(c, leg, stance_leg_command(p, body, leg, u.segment<3>(3 * i)));
+    } else if (const auto& late = w.late_since[idx(i)]) {
+      set_leg_command(c, leg, swing_leg_command(p, body, leg, late_reach_point(p, w.legs[idx(i)], t - *late)));
     } else {
       const LegTiming lt = leg_timing(p.gait, w.clock, leg, t);
       const SwingLeg& sw = w.legs[idx(i)];
@@ -339,7 +342,7 @@ void walk_tick(const ControllerParams& p, ControllerState& state, const BodyStat
   input_ref_t wrench_used;
   const Disturbance d = disturbance_from(p, body, in, wrench_used);
 
-  const Contacts contact = contacts_at(p.gait, w.clock, t);
+  const Contacts contact = sensed_contacts(p, w, contacts_at(p.gait, w.clock, t), reported_contacts(s), t);
   const bool changed = update_swing_legs(p, state, body, d, contact, t);
   if (changed) state.ground_height = ground_estimate(p.robot, body, contact);
   w.contacts = contact;

@@ -33,7 +33,7 @@ Horizon plan_horizon(const ControllerParams& p, const ControllerState& state, co
   for (int i = 0; i < kNumLegs; ++i) {
     feet[idx(i)] = w.legs[idx(i)].swinging ? w.legs[idx(i)].foothold : body.foot_world[idx(i)];
     swing_seen[idx(i)] = w.legs[idx(i)].swinging ? leg_timing(p.gait, w.clock, static_cast<Leg>(i), t).swing_start
-                                                 : -std::numeric_limits<double>::infinity();
+                                                 : w.early_swing_start[idx(i)].value_or(-std::numeric_limits<double>::infinity());
   }
   Vec2 sway = x0.position.head<2>() - w.reference_position.head<2>();
   if (sway.norm() > p.mpc.max_position_lead) sway *= p.mpc.max_position_lead / sway.norm();
@@ -45,6 +45,11 @@ Horizon plan_horizon(const ControllerParams& p, const ControllerState& state, co
     for (int i = 0; i < kNumLegs; ++i) {
       const LegTiming lt = leg_timing(p.gait, w.clock, static_cast<Leg>(i), t_mid);
       st.contact[idx(i)] = lt.contact;
+      // Off the schedule (zimp/controller/walk_contacts.hpp): a foot down early is down for the rest of its
+      // swing; a late one carries nothing in the first node.
+      const auto& early = w.early_swing_start[idx(i)];
+      if (!lt.contact && early && lt.swing_start == *early) st.contact[idx(i)] = true;
+      if (k == 0 && w.late_since[idx(i)]) st.contact[idx(i)] = false;
       if (!lt.contact && lt.swing_start > swing_seen[idx(i)] + kTimeEps) {
         swing_seen[idx(i)] = lt.swing_start;
         const double t_td = lt.swing_start + lt.swing_duration;

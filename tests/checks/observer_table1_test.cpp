@@ -25,10 +25,10 @@ TEST(ObserverTable1, RmsErrorInTheImpulseAndSinusoidScenariosIsTheReadmesFigure)
     ASSERT_TRUE(row.at("observer_rms_error_n").is_number()) << row.dump();
     error[row.at("disturbance").get<std::string>()] = row.at("observer_rms_error_n").get<double>();
   }
-  // README: 3.91 N (impulse) and 3.15 N (sinusoid), means of seeds 1-3 that differ by < 0.01 N.
-  EXPECT_NEAR(error.at("impulse"), 3.91, 0.03);
-  EXPECT_NEAR(error.at("sinusoid"), 3.15, 0.03);
-  EXPECT_NEAR(error.at("flat"), 2.14, 0.03);
+  // README: 3.50 N (impulse), 2.66 N (sinusoid) and 1.60 N (flat), means of seeds 1-3 that differ by < 0.01 N.
+  EXPECT_NEAR(error.at("impulse"), 3.50, 0.03);
+  EXPECT_NEAR(error.at("sinusoid"), 2.66, 0.03);
+  EXPECT_NEAR(error.at("flat"), 1.60, 0.03);
 }
 
 }  // namespace

@@ -18,7 +18,7 @@ TEST(SessionSanitized, ShortWalkingLockstepSessionRunsClean) {
   const std::string dir = scratch_dir("session_sanitized");
   std::ofstream(dir + "/walk.yaml") << "scenario:\n  name: sanitized\n  robot: " << kConfigs << "/aliengo.yaml\n  arm: "
                                     << kConfigs << "/arm.yaml\n  controller: " << kConfigs << "/controller.yaml\n  gait: "
-                                    << kConfigs << "/gait_back_diagonal_crawl_df07.yaml\n  payload: 2.0\n  regime: cd\n"
+                                    << kConfigs << "/gait_back_diagonal_crawl_df08.yaml\n  payload: 2.0\n  regime: cd\n"
                                     << "  forward_speed: 0.1\n  walk_start: 0.5\n  duration: 3.0\n  timing: lockstep\n";
   // The sanitizers slow the nodes several times over: a generous stall timeout.
   const CommandResult r = run_command(std::string(ZIMP_BINARY) + " session --scenario " + dir + "/walk.yaml --out " + dir +

@@ -67,6 +67,11 @@ struct SwingParams {
   double foothold_zmp_shift{};  // 0..1: share of the static ZMP offset the footholds move by
   double touchdown_depth{};  // m below the ground at the end of swing, for a firm contact
   double max_reach{};  // m: a foothold stays this close (xy) to its hip at touchdown
+  // Touchdown as the feet report it (ALIENGO_STATE.foot_contact), not only as the gait schedules
+  // it (walk_contacts.hpp):
+  double early_touchdown_phase{};  // 0..1: a swing foot down past this phase is in stance from then on (1: never)
+  double late_touchdown_max_s{};   // s: a foot not down when its swing ends reaches down this long at most (0: never)
+  double late_reach_speed{};       // m/s: how fast it reaches down meanwhile
 };
 
 struct StanceParams {

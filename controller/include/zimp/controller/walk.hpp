@@ -33,7 +33,12 @@ struct WalkState {
   Vec3 velocity_command = Vec3::Zero();  // what the MPC tracks: ramped plus the trim
   Vec3 reference_position = Vec3::Zero();  // world, integrates the command (CoM xy, yaw in z)
   std::array<SwingLeg, kNumLegs> legs{};
-  Contacts contacts{true, true, true, true};  // of the previous tick
+  Contacts contacts{true, true, true, true};  // of the previous tick, as the tick acted on them
+  // Touchdowns off the schedule (walk_contacts.hpp), per leg: the lift-off time of a swing that
+  // ended early (the foot is down, the schedule still swings), and the time a scheduled
+  // touchdown came without the foot down (it still reaches down).
+  std::array<std::optional<double>, kNumLegs> early_swing_start{};
+  std::array<std::optional<double>, kNumLegs> late_since{};
   double last_time = 0.0;                     // s, of the previous walking tick
   int64_t ticks_since_solve = 0;
   bool force_solve = false;                   // solve at the next tick (after a start)
