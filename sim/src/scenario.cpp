@@ -87,6 +87,19 @@ TerrainSpec parse_terrain(const ConfigReader& s, const std::string& base_dir, st
     if (r.has("size")) t.half_size = 0.5 * r.positive("size");
     if (r.has("cell")) t.cell = r.positive("cell");
     if (t.wavelength < 2 * t.cell) r.fail("wavelength", "must be at least two cells");
+  } else if (type == "blocks") {
+    t.kind = TerrainKind::Blocks;
+    const double seed = r.non_negative("seed");
+    t.seed = static_cast<std::uint64_t>(seed);
+    if (static_cast<double>(t.seed) != seed) r.fail("seed", "must be a whole number");
+    t.block_size = r.positive("block_size");
+    t.block_height = r.non_negative("block_height");
+    t.block_tilt_deg = r.non_negative("block_tilt_deg");
+    if (t.block_tilt_deg >= 45.0) r.fail("block_tilt_deg", "must be below 45");
+    if (r.has("size")) t.half_size = 0.5 * r.positive("size");
+    if (r.has("cell")) t.cell = r.positive("cell");
+    if (r.has("flat_radius")) t.flat_radius = r.non_negative("flat_radius");
+    if (t.block_size < 2 * t.cell) r.fail("block_size", "must be at least two cells");
   } else if (type == "file") {
     t.kind = TerrainKind::File;
     if (r.has("cell")) t.cell = r.positive("cell");
@@ -94,7 +107,7 @@ TerrainSpec parse_terrain(const ConfigReader& s, const std::string& base_dir, st
     t.file = f.name;
     files.push_back(f);
   } else {
-    r.fail("type", "unknown terrain type '" + type + "' (expected flat, rough or file)");
+    r.fail("type", "unknown terrain type '" + type + "' (expected flat, rough, blocks or file)");
   }
   return t;
 }

@@ -26,7 +26,25 @@ double control_value(std::uint64_t seed, std::int64_t i, std::int64_t j) {
   return 2.0 * static_cast<double>(h >> 11) * 0x1.0p-53 - 1.0;
 }
 
+// Uniform in [0, 1) for block (i, j), the k-th of its random numbers.
+double block_value(std::uint64_t seed, std::int64_t i, std::int64_t j, std::uint64_t k) {
+  return 0.5 * (control_value(mix(seed ^ mix(k)), i, j) + 1.0);
+}
+
 double smooth(double t) { return t * t * (3.0 - 2.0 * t); }
+
+// The top of the block under (x, y): its height at its centre, tilted by up to block_tilt_deg in
+// a random direction, within [0, block_height].
+double block_height_at(const TerrainSpec& s, double x, double y) {
+  const double fi = std::floor(x / s.block_size), fj = std::floor(y / s.block_size);
+  const auto i = static_cast<std::int64_t>(fi), j = static_cast<std::int64_t>(fj);
+  const double centre_height = s.block_height * block_value(s.seed, i, j, 1);
+  const double tilt = s.block_tilt_deg * M_PI / 180.0 * block_value(s.seed, i, j, 2);
+  const double heading = 2.0 * M_PI * block_value(s.seed, i, j, 3);
+  const double dx = x - (fi + 0.5) * s.block_size, dy = y - (fj + 0.5) * s.block_size;
+  const double h = centre_height + std::tan(tilt) * (std::cos(heading) * dx + std::sin(heading) * dy);
+  return std::clamp(h, 0.0, s.block_height);
+}
 
 // Value noise: random heights on a grid of spacing `wavelength`, smoothly interpolated.
 double value_noise(const TerrainSpec& s, double x, double y) {
@@ -84,6 +102,7 @@ const char* to_string(TerrainKind k) {
   switch (k) {
     case TerrainKind::Flat: return "flat";
     case TerrainKind::Rough: return "rough";
+    case TerrainKind::Blocks: return "blocks";
     case TerrainKind::File: return "file";
   }
   return "?";
@@ -113,7 +132,8 @@ HeightMap make_height_map(const TerrainSpec& spec) {
     for (int c = 0; c < map.cols; ++c) {
       const double x = -map.half_size + c * map.cell, y = -map.half_size + r * map.cell;
       const double blend = smooth(std::clamp((std::hypot(x, y) - spec.flat_radius) / kBlendWidth, 0.0, 1.0));
-      map.heights[static_cast<std::size_t>(r * map.cols + c)] = blend * spec.amplitude * value_noise(spec, x, y);
+      const double h = spec.kind == TerrainKind::Blocks ? block_height_at(spec, x, y) : spec.amplitude * value_noise(spec, x, y);
+      map.heights[static_cast<std::size_t>(r * map.cols + c)] = blend * h;
     }
   }
   return map;
@@ -163,6 +183,10 @@ std::string describe(const TerrainSpec& s) {
   std::ostringstream d;
   d << "sim:" << to_string(s.kind);
   if (s.kind == TerrainKind::Rough) d << " seed=" << s.seed << " amplitude=" << s.amplitude << " wavelength=" << s.wavelength;
+  if (s.kind == TerrainKind::Blocks) {
+    d << " seed=" << s.seed << " block_size=" << s.block_size << " block_height=" << s.block_height
+      << " block_tilt_deg=" << s.block_tilt_deg;
+  }
   if (s.kind == TerrainKind::File) d << " file=" << s.file;
   return d.str();
 }

@@ -32,3 +32,8 @@ add_dependencies(checks_observer_table1_test zimp zimp-sim zimp-controller zimp-
 zimp_add_test(checks_pull_release_test SOURCES pull_release_test.cpp LIBS nlohmann_json::nlohmann_json LABELS checks)
 target_compile_definitions(checks_pull_release_test PRIVATE ZIMP_BINARY="$<TARGET_FILE:zimp>")
 add_dependencies(checks_pull_release_test zimp zimp-sim zimp-controller zimp-observer)
+
+# The lab's task set (controller/README.md "The lab's tasks"): four sessions (110 s of sim), about 8 s.
+zimp_add_test(checks_lab_tasks_test SOURCES lab_tasks_test.cpp LIBS nlohmann_json::nlohmann_json LABELS checks)
+target_compile_definitions(checks_lab_tasks_test PRIVATE ZIMP_BINARY="$<TARGET_FILE:zimp>")
+add_dependencies(checks_lab_tasks_test zimp zimp-sim zimp-controller zimp-observer)

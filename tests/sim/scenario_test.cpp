@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <octomap/OcTree.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -22,6 +23,8 @@ std::string scenario_text(const std::string& extra, const std::string& arm = "ar
   return "scenario:\n  name: t\n  robot: aliengo.yaml\n  arm: " + arm +
          "\n  controller: controller.yaml\n  payload: 2.5\n  regime: cd\n  duration: 5\n" + extra;
 }
+
+TerrainKind load_scenario_text_kind(const std::string& text) { return parse_scenario(text, "s.yaml", kConfigs).terrain.kind; }
 
 std::string error_of(const std::string& text, const std::string& dir = kConfigs) {
   try {
@@ -170,6 +173,65 @@ TEST(Terrain, SeedDecidesTheMapAndTheOctreeHoldsIt) {
   EXPECT_TRUE(tree.isNodeOccupied(below));
   octomap::OcTreeNode* above = tree.search(x, y, h + 0.2);
   EXPECT_TRUE(above == nullptr || !tree.isNodeOccupied(above));
+}
+
+TEST(Terrain, BlocksAreTiltedPlanesBetweenTheGroundAndTheirHeightFromTheSeed) {
+  TerrainSpec spec;
+  spec.kind = TerrainKind::Blocks;
+  spec.seed = 1;
+  spec.block_size = 0.3;
+  spec.block_height = 0.1;
+  spec.block_tilt_deg = 10.0;
+  spec.flat_radius = 0.35;
+  spec.half_size = 2.0;
+  spec.cell = 0.02;
+  const HeightMap a = make_height_map(spec), b = make_height_map(spec);
+  EXPECT_EQ(a.heights, b.heights);
+  spec.seed = 2;
+  EXPECT_NE(make_height_map(spec).heights, a.heights);
+  EXPECT_GE(a.min(), 0.0);
+  EXPECT_LE(a.max(), 0.1 + 1e-12);
+  EXPECT_GT(a.max(), 0.09);  // some block is nearly as high as allowed
+  EXPECT_DOUBLE_EQ(a.height_at(0.0, 0.0), 0.0);  // flat where the robot stands up
+  // Inside a block (away from its edges and outside the blend to the flat start), neighbouring
+  // cells lie on one plane tilted by at most 10 degrees; across an edge the step can be anything.
+  const double max_slope = std::tan(10.0 * M_PI / 180.0);
+  int interior = 0, steps = 0;
+  for (int r = 1; r + 1 < a.rows; ++r) {
+    for (int c = 1; c + 1 < a.cols; ++c) {
+      const auto at_x = [&](int col) { return -a.half_size + col * a.cell; };  // as make_height_map places them
+      const auto at_y = [&](int row) { return -a.half_size + row * a.cell; };
+      const double x = at_x(c), y = at_y(r);
+      if (std::hypot(x, y) < 0.35 + 0.3 + 0.05) continue;
+      const bool same_block = std::floor(at_x(c - 1) / 0.3) == std::floor(at_x(c + 1) / 0.3) &&
+                              std::floor(at_y(r - 1) / 0.3) == std::floor(at_y(r + 1) / 0.3);
+      const double h = a.at(r, c), hx = a.at(r, c + 1) - a.at(r, c - 1), hy = a.at(r + 1, c) - a.at(r - 1, c);
+      const double slope = std::hypot(hx, hy) / (2 * a.cell);
+      if (same_block && h > 1e-9 && h < 0.1 - 1e-9 && a.at(r, c + 1) > 1e-9 && a.at(r, c - 1) > 1e-9 &&
+          a.at(r + 1, c) > 1e-9 && a.at(r - 1, c) > 1e-9 && a.at(r, c + 1) < 0.1 - 1e-9 && a.at(r, c - 1) < 0.1 - 1e-9 &&
+          a.at(r + 1, c) < 0.1 - 1e-9 && a.at(r - 1, c) < 0.1 - 1e-9) {
+        ++interior;
+        EXPECT_LE(slope, max_slope + 1e-9) << "x " << x << " y " << y;
+      }
+      if (!same_block && slope > 0.5) ++steps;
+    }
+  }
+  EXPECT_GT(interior, 1000);
+  EXPECT_GT(steps, 100) << "the blocks are blocks: steps at their edges";
+}
+
+TEST(Terrain, BlocksKeysAreChecked) {
+  const std::string blocks = "  terrain: {type: blocks, seed: 1, block_size: 0.3, block_height: 0.1, block_tilt_deg: 10";
+  EXPECT_EQ(error_of(scenario_text(blocks + "}\n")), "");
+  EXPECT_EQ(load_scenario_text_kind(scenario_text(blocks + ", flat_radius: 0.35}\n")), TerrainKind::Blocks);
+  EXPECT_NE(error_of(scenario_text(blocks + ", amplitude: 0.1}\n")).find("amplitude"), std::string::npos);
+  EXPECT_NE(error_of(scenario_text("  terrain: {type: blocks, seed: 1, block_size: 0.3, block_height: 0.1}\n")).find("block_tilt_deg"),
+            std::string::npos);
+  EXPECT_NE(error_of(scenario_text(blocks.substr(0, blocks.size() - 2) + "45}\n")).find("block_tilt_deg: must be below 45"),
+            std::string::npos);
+  EXPECT_NE(error_of(scenario_text("  terrain: {type: blocks, seed: 1, block_size: 0.01, block_height: 0.1, block_tilt_deg: 5}\n"))
+                .find("block_size: must be at least two cells"),
+            std::string::npos);
 }
 
 }  // namespace

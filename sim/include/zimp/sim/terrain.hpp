@@ -1,5 +1,6 @@
 #pragma once
-// The ground under the simulated robot: flat, rough from a seed, or a height map from a file.
+// The ground under the simulated robot: flat, rough from a seed, tilted blocks from a seed (the
+// lab's rough-terrain task), or a height map from a file.
 // One HeightMap feeds both the MuJoCo height field and the OctoMap the controller and checks see.
 
 #include <cstdint>
@@ -8,7 +9,7 @@
 
 namespace zimp::sim {
 
-enum class TerrainKind { Flat, Rough, File };
+enum class TerrainKind { Flat, Rough, Blocks, File };
 const char* to_string(TerrainKind k);
 
 struct TerrainSpec {
@@ -16,9 +17,12 @@ struct TerrainSpec {
   std::uint64_t seed = 0;      // rough
   double amplitude = 0.0;      // rough: peak height above or below the mean, m
   double wavelength = 0.5;     // rough: spacing of the random control points, m
+  double block_size = 0.3;     // blocks: side of each square block, m
+  double block_height = 0.1;   // blocks: a block's top is between 0 and this high at its centre, m
+  double block_tilt_deg = 10;  // blocks: a block's top is tilted by up to this, in a random direction
   double half_size = 6.0;      // the map covers [-half_size, half_size]^2 around the start, m
   double cell = 0.04;          // grid spacing, m (finer gives more contacts per foot and a slower plant)
-  double flat_radius = 0.6;    // rough: blended to flat within this radius of the start (standing up)
+  double flat_radius = 0.6;    // rough, blocks: blended to flat within this radius of the start (standing up)
   std::string file;            // file: CSV of heights (rows along y, columns along x), m
 };
 
@@ -37,8 +41,10 @@ struct HeightMap {
   double height_at(double x, double y) const;  // bilinear, clamped to the map
 };
 
-// Flat: nullopt-like empty map (rows == 0). Rough: smooth value noise from the seed (the same seed
-// gives the same map on every machine: our own integer generator, no std distributions).
+// Flat: nullopt-like empty map (rows == 0). Rough: smooth value noise from the seed. Blocks: a
+// grid of square blocks, each a plane at a random height and tilt, clipped to [0, block_height]
+// (its edges are one cell wide). The same seed gives the same map on every machine (our own
+// integer generator, no std distributions).
 // File: reads the CSV; throws std::runtime_error "FILE: ..." when it cannot.
 HeightMap make_height_map(const TerrainSpec& spec);
 

@@ -1,0 +1,51 @@
+// The lab's task set (controller/README.md "The lab's tasks"): each lab_* scenario as shipped,
+// through `zimp session` and `zimp check`, against the README's figures.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "../cli/run_command.hpp"
+
+namespace zimp::test {
+namespace {
+
+const std::string kScenarios = std::string(ZIMP_SOURCE_DIR) + "/datasets/configs/scenarios/";
+
+nlohmann::json run_session(const std::string& name, const std::string& dir) {
+  const CommandResult r =
+      run_command(std::string(ZIMP_BINARY) + " session --scenario " + kScenarios + name + ".yaml --out " + dir + " --json");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  return nlohmann::json::parse(r.out);
+}
+
+TEST(LabTasks, RoughTerrainWalksOverTheBlocks) {
+  const std::string dir = scratch_dir("lab_rough_terrain");
+  const nlohmann::json s = run_session("lab_rough_terrain", dir + "/out");
+  EXPECT_EQ(s.at("fell"), false);
+  // README: 3.30 m travelled in the 40 s (0.1 m/s commanded for 34 s).
+  EXPECT_NEAR(s.at("mean_forward_speed_mps").get<double>() * s.at("sim_time_s").get<double>(), 3.30, 0.05);
+  const CommandResult c = run_command(std::string(ZIMP_BINARY) + " check " + dir + "/out/session.lcmlog --json");
+  ASSERT_TRUE(c.exit_code == 0 || c.exit_code == 1) << c.err;  // 1: an invariant failed (the README says which)
+  const nlohmann::json v = nlohmann::json::parse(c.out);
+  EXPECT_TRUE(v.at("metrics").at("fall_time_s").is_null());
+  EXPECT_NEAR(v.at("metrics").at("violation_percent").get<double>(), 0.72, 0.05);
+}
+
+// The three disturbance tasks with the stock nominal: no fall, and the README's violation share.
+TEST(LabTasks, DisturbanceTasksStandOrWalkThroughTheirDisturbances) {
+  for (const auto& [name, violation_percent] :
+       std::vector<std::pair<std::string, double>>{{"lab_disturbance_rejection", 0.94}, {"lab_disturbance_sinusoidal", 0.39}, {"lab_pull_release", 0.0}}) {
+    const std::string dir = scratch_dir(name);
+    const nlohmann::json s = run_session(name, dir + "/out");
+    EXPECT_EQ(s.at("fell"), false) << name;
+    const CommandResult c = run_command(std::string(ZIMP_BINARY) + " check " + dir + "/out/session.lcmlog --json");
+    ASSERT_EQ(c.exit_code, 0) << name << ": " << c.out << c.err;
+    EXPECT_NEAR(nlohmann::json::parse(c.out).at("metrics").at("violation_percent").get<double>(), violation_percent, 0.05) << name;
+  }
+}
+
+}  // namespace
+}  // namespace zimp::test
