@@ -203,6 +203,7 @@ ControllerParams parse_controller_config(const std::string& yaml_text, const std
   p.mpc.sway_gain = mpc.non_negative("sway_gain");
   if (p.mpc.sway_gain > 1.0) mpc.fail("sway_gain", "must be within [0, 1]");
   p.mpc.sway_lead_s = mpc.non_negative("sway_lead_s");
+  p.mpc.sway_lead_turn_s = mpc.non_negative("sway_lead_turn_s");
   p.mpc.max_sway_onto_segment = mpc.non_negative("max_sway_onto_segment");
   p.mpc.sway_centering = mpc.non_negative("sway_centering");
   if (p.mpc.sway_centering > 1.0) mpc.fail("sway_centering", "must be within [0, 1]");

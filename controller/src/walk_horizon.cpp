@@ -35,6 +35,7 @@ Horizon plan_horizon(const ControllerParams& p, const ControllerState& state, co
     swing_seen[idx(i)] = w.legs[idx(i)].swinging ? leg_timing(p.gait, w.clock, static_cast<Leg>(i), t).swing_start
                                                  : w.early_swing_start[idx(i)].value_or(-std::numeric_limits<double>::infinity());
   }
+  const double lead = sway_lead(p, w.velocity_target);
   Vec2 sway = x0.position.head<2>() - w.reference_position.head<2>();
   if (sway.norm() > p.mpc.max_position_lead) sway *= p.mpc.max_position_lead / sway.norm();
   Horizon h;
@@ -71,7 +72,7 @@ Horizon plan_horizon(const ControllerParams& p, const ControllerState& state, co
     const double h_com = z_ref - state.ground_height;
     const Vec2 static_cop = xy - (com_for_cop(p, d, xy, h_com) - xy);
     std::vector<SupportPolygon> polys;
-    for (const Contacts& c : sway_supports(p, w.clock, feet, st.contact, t_mid)) polys.push_back(support_polygon(feet, c));
+    for (const Contacts& c : sway_supports(p, w.clock, feet, st.contact, t_mid, lead)) polys.push_back(support_polygon(feet, c));
     std::erase_if(polys, [](const SupportPolygon& poly) { return poly.vertices.empty(); });
     const Vec2 target = p.mpc.sway_gain * sway_target(p, polys, static_cop);
     // The sway moves from where the body is now toward each node's target with a first-order

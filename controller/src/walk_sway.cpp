@@ -53,13 +53,18 @@ Vec2 into_polygons(const std::vector<SupportPolygon>& polys, Vec2 p, double inse
 // end, in the air), both of those supports instead: they overlap in a triangle on that side,
 // which keeps the margin, and sway_target decides how far toward the segment to aim. A diagonal
 // segment (the supports on opposite sides: no overlap) is kept as it is: it runs under the body.
+double sway_lead(const ControllerParams& p, const Vec3& velocity_target) {
+  const bool turning_in_place = velocity_target.z() != 0.0 && velocity_target.head<2>().isZero();
+  return turning_in_place ? p.mpc.sway_lead_turn_s : p.mpc.sway_lead_s;
+}
+
 std::vector<Contacts> sway_supports(const ControllerParams& p, const GaitClock& clock, const Feet& feet,
-                                    const Contacts& now, double t) {
+                                    const Contacts& now, double t, double lead_s) {
   const double dt = p.mpc.dt;
   const double cycle = 1.0 / p.gait.step_frequency_hz;
   const double half_cycle = 0.5 / p.gait.step_frequency_hz;
   Contacts staying = now;
-  for (double ahead = dt; ahead <= p.mpc.sway_lead_s + kTimeEps; ahead += dt) {
+  for (double ahead = dt; ahead <= lead_s + kTimeEps; ahead += dt) {
     const Contacts later = contacts_at(p.gait, clock, t + ahead);
     for (int i = 0; i < kNumLegs; ++i) staying[idx(i)] = staying[idx(i)] && later[idx(i)];
   }

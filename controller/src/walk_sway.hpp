@@ -12,9 +12,13 @@
 namespace zimp::controller {
 
 // The supports the sway reference aims the static ZMP into, for a node at time t with contacts
-// `now` (one support, or the two three-foot supports around a two-leg segment).
+// `now` (one support, or the two three-foot supports around a two-leg segment): the feet that
+// stay down for `lead_s` (mpc.sway_lead_s, or sway_lead_turn_s: sway_lead).
 std::vector<Contacts> sway_supports(const ControllerParams& p, const GaitClock& clock, const Feet& feet,
-                                    const Contacts& now, double t);
+                                    const Contacts& now, double t, double lead_s);
+
+// The sway's lead for a velocity command (forward, lateral, yaw rate).
+double sway_lead(const ControllerParams& p, const Vec3& velocity_target);
 
 // How far to move the CoM so that the static ZMP, now at `static_cop`, sits inside `polys`.
 Vec2 sway_target(const ControllerParams& p, const std::vector<SupportPolygon>& polys, const Vec2& static_cop);

@@ -63,6 +63,7 @@ controller:
     max_yaw_lead: 0.1            # rad the yaw reference may run ahead of the measured yaw (turns)
     sway_gain: 1.0               # 0..1: how far the reference moves the static ZMP into the coming support
     sway_lead_s: 0.2             # s: that support is the feet that stay down this long
+    sway_lead_turn_s: 0.3        # s: the same while turning in place (0.2 falls 3.7 s into a 0.2 rad/s turn)
     max_sway_onto_segment: 0.34  # m: a two-leg segment nearer the static ZMP is aimed at; a farther one: the middle of the supports around it
     sway_time_constant_s: 0.15   # s: first-order lag of the sway reference along the horizon
     sway_centering: 1.0          # 0..1: aim the static ZMP this far toward the support's centroid (load sharing)

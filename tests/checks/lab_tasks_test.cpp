@@ -34,6 +34,17 @@ TEST(LabTasks, RoughTerrainWalksOverTheBlocks) {
   EXPECT_NEAR(v.at("metrics").at("violation_percent").get<double>(), 0.72, 0.05);
 }
 
+// Forward, turn in place, backward, stop: no fall, every invariant holds.
+TEST(LabTasks, LocomotionWalksEverySegment) {
+  const std::string dir = scratch_dir("lab_locomotion");
+  const nlohmann::json s = run_session("lab_locomotion", dir + "/out");
+  EXPECT_EQ(s.at("fell"), false);
+  EXPECT_DOUBLE_EQ(s.at("sim_time_s").get<double>(), 34.0);
+  const CommandResult c = run_command(std::string(ZIMP_BINARY) + " check " + dir + "/out/session.lcmlog --json");
+  ASSERT_EQ(c.exit_code, 0) << c.out << c.err;
+  EXPECT_NEAR(nlohmann::json::parse(c.out).at("metrics").at("violation_percent").get<double>(), 0.38, 0.05);
+}
+
 // The three disturbance tasks with the stock nominal: no fall, and the README's violation share.
 TEST(LabTasks, DisturbanceTasksStandOrWalkThroughTheirDisturbances) {
   for (const auto& [name, violation_percent] :

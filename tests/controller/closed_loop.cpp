@@ -92,9 +92,11 @@ WalkResult run_walk(const controller::ControllerParams& given, const WalkRun& ru
   start.command = teleop_t::COMMAND_START;
   start.base_velocity[0] = run.speed;
   start.base_velocity[1] = run.lateral_speed;
+  start.base_velocity[2] = run.yaw_rate;
   const int ticks_stand = static_cast<int>(run.stand_s * 500);
   const int ticks = ticks_stand + static_cast<int>(run.duration_s * 500);
   double x_measure_start = 0, y_measure_start = 0, t_measure_start = -1;
+  double yaw_unwrapped = 0, last_yaw = 0, yaw_measure_start = 0;
   double roll_sq = 0, pitch_sq = 0, margin_sum = 0;
   int walk_ticks = 0, violations = 0, margin_ticks = 0;
   const auto wall0 = std::chrono::steady_clock::now();
@@ -165,16 +167,20 @@ WalkResult run_walk(const controller::ControllerParams& given, const WalkRun& ru
     const double t_walk = (k - ticks_stand) * 0.002;
     const Vec3 p = sim::base_position(plant, ps);
     const Vec3 rpy = controller::rpy_from_rotation(sim::base_orientation(plant, ps).toRotationMatrix());
+    yaw_unwrapped += walk_ticks == 0 ? 0.0 : std::remainder(rpy.z() - last_yaw, 2 * M_PI);
+    last_yaw = rpy.z();
     ++walk_ticks;
     r.walked_s = t_walk;
     if (t_walk >= 2.0 && t_measure_start < 0) {
       t_measure_start = t_walk;
       x_measure_start = p.x();
       y_measure_start = p.y();
+      yaw_measure_start = yaw_unwrapped;
     }
     if (t_measure_start >= 0 && t_walk > t_measure_start) {
       r.mean_forward_speed = (p.x() - x_measure_start) / (t_walk - t_measure_start);
       r.mean_lateral_speed = (p.y() - y_measure_start) / (t_walk - t_measure_start);
+      r.mean_yaw_rate = (yaw_unwrapped - yaw_measure_start) / (t_walk - t_measure_start);
     }
     r.min_base_height = std::min(r.min_base_height, p.z());
     r.max_base_height = std::max(r.max_base_height, p.z());

@@ -19,6 +19,7 @@ struct WalkRun {
   ArmRegime regime = ArmRegime::CD;
   double speed = 0.1;         // m/s forward
   double lateral_speed = 0.0; // m/s to the left
+  double yaw_rate = 0.0;      // rad/s, counter-clockwise
   double duration_s = 60.0;   // of walking, after `stand_s`
   double stand_s = 1.0;       // standing before the start command
   double trace_every_s = 0.0; // > 0: one line to stderr this often (debugging)
@@ -34,6 +35,7 @@ struct WalkResult {
   double walked_s = 0.0;
   double mean_forward_speed = 0.0;  // base x over the walk after the start ramp (2 s), m/s
   double mean_lateral_speed = 0.0;  // base y, the same way
+  double mean_yaw_rate = 0.0;       // base yaw (unwrapped), the same way
   double min_base_height = 1e9, max_base_height = -1e9;  // above the ground, m
   double max_abs_roll_deg = 0.0, max_abs_pitch_deg = 0.0;
   double rms_roll_deg = 0.0, rms_pitch_deg = 0.0;

@@ -17,7 +17,7 @@ const std::string kMinimal = R"(controller:
   swing: {kp: [1, 1, 1], kd: [1, 1, 1], foothold_velocity_gain: 0.05, foothold_lateral_offset: 0, touchdown_depth: 0, foothold_zmp_shift: 0.5, max_reach: 0.15, early_touchdown_phase: 0.5, late_touchdown_max_s: 0.1, late_reach_speed: 0.2}
   stance: {kp: [0, 0, 0], kd: [1, 1, 1]}
   mpc: {solver: structured, dt: 0.05, horizon: 20, update_every: 25, mass: 24.64, inertia: [0.2, 0.9, 0.9], com_offset: [0, 0, 0],
-        mu: 0.5, fz_min: 5, fz_max: 250, zmp_margin: 0.04, zmp_backoff: 0.01, base_height: 0.35, max_position_lead: 0.1, max_yaw_lead: 0.1, sway_gain: 1, sway_lead_s: 0.3, max_sway_onto_segment: 0.25, sway_time_constant_s: 0.15, sway_centering: 0.5, sway_extra_inset: 0.01,
+        mu: 0.5, fz_min: 5, fz_max: 250, zmp_margin: 0.04, zmp_backoff: 0.01, base_height: 0.35, max_position_lead: 0.1, max_yaw_lead: 0.1, sway_gain: 1, sway_lead_s: 0.3, sway_lead_turn_s: 0.3, max_sway_onto_segment: 0.25, sway_time_constant_s: 0.15, sway_centering: 0.5, sway_extra_inset: 0.01,
         weights: {rpy: [1, 1, 1], position: [1, 1, 1], angular_velocity: [1, 1, 1], linear_velocity: [1, 1, 1],
                   force: 1.0e-5, slack_linear: 1, slack_quadratic: 1}}
   wrench_source: static_arm

@@ -39,6 +39,7 @@ inline controller::MpcParams reference_mpc_params() {
   m.sway_gain = 1.0;
   m.sway_time_constant_s = 0.15;
   m.sway_lead_s = 0.3;
+  m.sway_lead_turn_s = 0.3;
   m.max_sway_onto_segment = 0.25;
   m.sway_centering = 0.5;
   m.sway_extra_inset = 0.01;

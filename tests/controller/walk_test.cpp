@@ -55,6 +55,23 @@ TEST(ClosedLoopWalk, BackDiagonalCrawlWalksBackward) {
   EXPECT_LT(r.max_abs_pitch_deg, 10.0);
 }
 
+// Turning in place at the lab's 0.2 rad/s, each way (the sway's longer lead, mpc.sway_lead_turn_s:
+// with sway_lead_s this turn fell 3.7 s after its start).
+TEST(ClosedLoopWalk, BackDiagonalCrawlTurnsInPlaceBothWays) {
+  for (double yaw_rate : {0.2, -0.2}) {
+    WalkRun run;
+    run.gait_file = "gait_back_diagonal_crawl_df08.yaml";
+    run.speed = 0.0;
+    run.yaw_rate = yaw_rate;
+    run.duration_s = 8.0;
+    const WalkResult r = run_walk(stock_controller(run.gait_file), run);
+    EXPECT_FALSE(r.fell) << yaw_rate << ": " << r.safe_mode << " at " << r.fell_at_s << " s";
+    EXPECT_NEAR(r.mean_yaw_rate, yaw_rate, 0.04) << yaw_rate;
+    EXPECT_LT(std::abs(r.mean_forward_speed), 0.02);
+    EXPECT_LT(std::abs(r.mean_lateral_speed), 0.02);
+  }
+}
+
 // Sideways, each way: the sequence as seen stepping to that side.
 TEST(ClosedLoopWalk, BackDiagonalCrawlWalksSidewaysBothWays) {
   for (double side : {0.05, -0.05}) {

@@ -1,7 +1,7 @@
 # The lab's locomotion task (reference/aliengo.md "Their task set"): 2 kg, CD arm, back-diagonal
 # crawl at duty 0.8; 0.1 m/s forward 2-14 s, turn in place at 0.2 rad/s 14-22 s, 0.1 m/s backward
-# 22-30 s, stop (zero command: four feet down), 34 s. Today the nominal walks the forward segment
-# (0.101 m/s) and falls 3.7 s into the turn in place: controller/README.md "The lab's tasks".
+# 22-30 s, stop (zero command: four feet down), 34 s. The nominal walks every segment:
+# controller/README.md "The lab's tasks".
 scenario:
   name: lab_locomotion
   robot: ../aliengo.yaml

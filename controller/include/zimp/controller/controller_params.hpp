@@ -116,7 +116,10 @@ struct MpcParams {
   double max_yaw_lead{};  // rad: nor the yaw reference further from the measured yaw
   double sway_gain{};  // 0..1: how far the position reference moves the static ZMP into the support
   double sway_time_constant_s{};  // s: lag of the sway reference along the horizon
-  double sway_lead_s{};
+  double sway_lead_s{};  // s: the sway aims into the feet that stay down this long
+  // s: the same while turning in place (a yaw rate and no horizontal velocity commanded): without
+  // forward motion to carry it, the body needs the longer lead to cross between diagonal supports.
+  double sway_lead_turn_s{};
   double max_sway_onto_segment{};  // m: aim at a two-foot segment's middle only if the static ZMP is this close
   double sway_centering{};  // 0..1: how far the static ZMP is aimed from where it is toward the support's centroid
   double sway_extra_inset{};  // m: the sway aims the static ZMP this much deeper inside the support than zmp_margin
