@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <functional>
+#include <optional>
 
 #include "zimp/checks/thresholds.hpp"
 #include "zimp/common/error.hpp"
@@ -95,35 +96,62 @@ CampaignFile parse_campaign(const std::string& yaml_text, const std::string& sou
   CampaignFile f;
   f.path = source;
   f.name = c.text("name");
-  const fs::path base = fs::path(base_dir) / c.text("base_scenario");
-  f.base_scenario = fs::weakly_canonical(base).string();
-  try {
-    f.base_text = read_text_file(f.base_scenario);
-  } catch (const InputError& e) {
-    c.fail("base_scenario", e.what());
-  }
-  YAML::Node base_doc;
-  try {
-    base_doc = YAML::Load(f.base_text);
-  } catch (const YAML::Exception& e) {
-    c.fail("base_scenario", f.base_scenario + ": malformed YAML at line " + std::to_string(e.mark.line + 1));
-  }
   const YAML::Node doc = YAML::Load(yaml_text)["campaign"];
+  const YAML::Node ax = doc["axes"];
+  const std::vector<ConfigReader> axis_readers = c.has("axes") && ax.IsSequence() ? c.child("axes").items() : std::vector<ConfigReader>{};
+  // The bases: the one base_scenario, or each value of a base_scenario axis.
+  struct Base {
+    std::string path, text;
+    YAML::Node doc;
+  };
+  std::vector<Base> bases;
+  const auto read_base = [](const ConfigReader& at, const std::string& field, const std::string& path) {
+    Base b{path, "", {}};
+    try {
+      b.text = read_text_file(path);
+    } catch (const InputError& e) {
+      at.fail(field, e.what());
+    }
+    try {
+      b.doc = YAML::Load(b.text);
+    } catch (const YAML::Exception& e) {
+      at.fail(field, path + ": malformed YAML at line " + std::to_string(e.mark.line + 1));
+    }
+    return b;
+  };
+  std::optional<std::size_t> base_axis;
+  for (std::size_t i = 0; i < axis_readers.size(); ++i) {
+    if (!ax[i].IsMap() || !ax[i]["key"] || ax[i]["key"].as<std::string>() != kBaseScenarioAxisKey) continue;
+    const std::string field = "axes[" + std::to_string(i) + "]";
+    if (base_axis) c.fail(field + ".key", "a second base_scenario axis (one is allowed)");
+    base_axis = i;
+    const YAML::Node values = ax[i]["values"];
+    if (!values.IsSequence() || values.size() == 0) c.fail(field, "needs name, key and a non-empty list of values");
+    for (std::size_t k = 0; k < values.size(); ++k) {
+      const std::string path = fs::weakly_canonical(fs::path(base_dir) / values[k].as<std::string>()).string();
+      bases.push_back(read_base(axis_readers[i], "values[" + std::to_string(k) + "]", path));
+    }
+  }
+  if (base_axis && c.has("base_scenario")) c.fail("base_scenario", "given beside a base_scenario axis: one or the other");
+  if (!base_axis) bases.push_back(read_base(c, "base_scenario", fs::weakly_canonical(fs::path(base_dir) / c.text("base_scenario")).string()));
+  if (axis_readers.empty() || ax.size() == 0) c.fail("axes", "needs a non-empty list of axes");
+  f.base_scenario = bases.front().path;
+  f.base_text = bases.front().text;
+  const auto check_names_bases = [&](const std::string& dotted, const ConfigReader& at, const std::string& field) {
+    for (const Base& b : bases) check_names_base(b.doc, dotted, b.path, at, field);
+  };
   if (c.has("set")) {
     if (!doc["set"].IsMap()) c.fail("set", "must be a mapping of dotted keys to values");
     const ConfigReader set = c.child("set");
     for (auto it = doc["set"].begin(); it != doc["set"].end(); ++it) {
       const std::string key = it->first.as<std::string>();
       set.allow(key);
-      check_names_base(base_doc, key, f.base_scenario, set, key);
+      check_names_bases(key, set, key);
       YAML::Node v = YAML::Clone(it->second);
       absolutise_paths(v, base_dir);
       f.set.push_back({key, flow(v)});
     }
   }
-  const YAML::Node ax = doc["axes"];
-  if (!c.has("axes") || !ax.IsSequence() || ax.size() == 0) c.fail("axes", "needs a non-empty list of axes");
-  const std::vector<ConfigReader> axis_readers = c.child("axes").items();
   for (std::size_t i = 0; i < ax.size(); ++i) {
     const std::string field = "axes[" + std::to_string(i) + "]";
     const YAML::Node a = ax[i];
@@ -134,15 +162,23 @@ CampaignFile parse_campaign(const std::string& yaml_text, const std::string& sou
     CampaignAxis axis;
     axis.name = ar.text("name");
     axis.key = ar.text("key");
-    check_names_base(base_doc, axis.key, f.base_scenario, ar, "key");
+    if (base_axis == i) {
+      for (const Base& b : bases) {
+        axis.values.push_back(b.path);
+        axis.labels.push_back(fs::path(b.path).stem().string());
+        axis.base_texts.push_back(b.text);
+      }
+    } else {
+      check_names_bases(axis.key, ar, "key");
+      for (std::size_t k = 0; k < a["values"].size(); ++k) {
+        YAML::Node v = YAML::Clone(a["values"][k]);
+        absolutise_paths(v, base_dir);
+        axis.values.push_back(flow(v));
+        axis.labels.push_back(v.IsScalar() && looks_like_path(v.Scalar()) ? fs::path(v.Scalar()).stem().string() : flow(v));
+      }
+    }
     for (const auto& existing : f.axes) {
       if (existing.name == axis.name) c.fail(field + ".name", "'" + axis.name + "' is used twice");
-    }
-    for (std::size_t k = 0; k < a["values"].size(); ++k) {
-      YAML::Node v = YAML::Clone(a["values"][k]);
-      absolutise_paths(v, base_dir);
-      axis.values.push_back(flow(v));
-      axis.labels.push_back(v.IsScalar() && looks_like_path(v.Scalar()) ? fs::path(v.Scalar()).stem().string() : flow(v));
     }
     if (ar.has("labels")) {
       if (!a["labels"].IsSequence() || a["labels"].size() != axis.values.size()) {
@@ -200,23 +236,35 @@ CampaignFile load_campaign(const std::string& path) {
 }
 
 std::vector<CampaignRun> expand_campaign(const CampaignFile& f) {
-  YAML::Node base;
-  try {
-    base = YAML::Load(f.base_text);
-  } catch (const YAML::Exception& e) {
-    throw ConfigError(f.base_scenario, "(document)", std::string("malformed YAML: ") + e.what());
+  // Each base (the one, or each value of the base_scenario axis), its paths absolute, `set:` applied.
+  const auto base_axis = std::find_if(f.axes.begin(), f.axes.end(), [](const CampaignAxis& a) { return a.key == kBaseScenarioAxisKey; });
+  std::vector<YAML::Node> bases;
+  const auto load_base = [&f](const std::string& path, const std::string& text) {
+    YAML::Node base;
+    try {
+      base = YAML::Load(text);
+    } catch (const YAML::Exception& e) {
+      throw ConfigError(path, "(document)", std::string("malformed YAML: ") + e.what());
+    }
+    absolutise_paths(base, fs::path(path).parent_path());
+    for (const auto& [key, value] : f.set) set_path(base, key, YAML::Load(value));
+    return base;
+  };
+  if (base_axis == f.axes.end()) {
+    bases.push_back(load_base(f.base_scenario, f.base_text));
+  } else {
+    for (std::size_t k = 0; k < base_axis->values.size(); ++k) bases.push_back(load_base(base_axis->values[k], base_axis->base_texts[k]));
   }
-  absolutise_paths(base, fs::path(f.base_scenario).parent_path());
-  for (const auto& [key, value] : f.set) set_path(base, key, YAML::Load(value));
+  const auto base_axis_index = static_cast<std::size_t>(base_axis - f.axes.begin());
 
   std::vector<CampaignRun> runs;
   std::vector<std::size_t> index(f.axes.size(), 0);
   while (true) {
-    YAML::Node doc = YAML::Clone(base);
+    YAML::Node doc = YAML::Clone(bases[base_axis == f.axes.end() ? 0 : index[base_axis_index]]);
     CampaignRun run;
     for (std::size_t a = 0; a < f.axes.size(); ++a) {
       const CampaignAxis& axis = f.axes[a];
-      set_path(doc, axis.key, YAML::Load(axis.values[index[a]]));
+      if (axis.key != kBaseScenarioAxisKey) set_path(doc, axis.key, YAML::Load(axis.values[index[a]]));
       run.labels.push_back(axis.labels[index[a]]);
       if (a) run.id.push_back('_');
       run.id.append(sanitise(axis.name)).append("-").append(sanitise(axis.labels[index[a]]));

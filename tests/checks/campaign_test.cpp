@@ -36,6 +36,53 @@ TEST(CampaignFile, ExpandsTheGridInOrderWithOverridesAndAbsolutePaths) {
   EXPECT_EQ(s.text("robot"), fs::weakly_canonical(dir + "/robot.yaml").string());
 }
 
+// A task set: an axis over whole scenario files (key base_scenario), each run starting from its
+// own, the other axes and set: applied to every one (datasets/campaigns/lab.yaml).
+TEST(CampaignFile, BaseScenarioAxisStartsEachRunFromItsOwnScenario) {
+  const std::string dir = test::scratch_dir("campaign_base_axis");
+  test::write_file(dir + "/robot.yaml", "robot: {}\n");
+  test::write_file(dir + "/walk.yaml", "scenario:\n  name: walk\n  robot: robot.yaml\n  controller: a.yaml\n  forward_speed: 0.1\n  duration: 5\n");
+  test::write_file(dir + "/stand.yaml", "scenario:\n  name: stand\n  robot: robot.yaml\n  controller: a.yaml\n  duration: 9\n");
+  test::write_file(dir + "/a.yaml", "a\n");
+  test::write_file(dir + "/b.yaml", "b\n");
+  const std::string campaign = "campaign:\n  name: tasks\n  set: {scenario.duration: 2}\n  axes:\n"
+                               "    - {name: task, key: base_scenario, values: [walk.yaml, stand.yaml]}\n"
+                               "    - {name: controller, key: scenario.controller, values: [a.yaml, b.yaml]}\n";
+  test::write_file(dir + "/tasks.yaml", campaign);
+  const auto runs = checks::expand_campaign(checks::load_campaign(dir + "/tasks.yaml"));
+  ASSERT_EQ(runs.size(), 4u);
+  EXPECT_EQ(runs[0].id, "task-walk_controller-a");
+  EXPECT_EQ(runs[3].id, "task-stand_controller-b");
+  const ConfigReader walk = ConfigReader(runs[1].scenario_yaml, "run").child("scenario");
+  EXPECT_EQ(walk.text("name"), "walk");
+  EXPECT_DOUBLE_EQ(walk.number("forward_speed"), 0.1);
+  EXPECT_DOUBLE_EQ(walk.number("duration"), 2.0);
+  EXPECT_EQ(walk.text("controller"), fs::weakly_canonical(dir + "/b.yaml").string());
+  const ConfigReader stand = ConfigReader(runs[2].scenario_yaml, "run").child("scenario");
+  EXPECT_EQ(stand.text("name"), "stand");
+  EXPECT_FALSE(stand.has("forward_speed"));
+  EXPECT_EQ(stand.text("robot"), fs::weakly_canonical(dir + "/robot.yaml").string());
+  // A key one of the bases lacks is an error naming that base; so is base_scenario beside the axis.
+  test::write_file(dir + "/bad.yaml", "campaign:\n  name: tasks\n  axes:\n"
+                                      "    - {name: task, key: base_scenario, values: [walk.yaml, stand.yaml]}\n"
+                                      "    - {name: v, key: scenario.forward_speed, values: [0.1, 0.2]}\n");
+  try {
+    checks::load_campaign(dir + "/bad.yaml");
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("stand.yaml"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("campaign.axes[1].key"), std::string::npos) << e.what();
+  }
+  test::write_file(dir + "/both.yaml", "campaign:\n  name: tasks\n  base_scenario: walk.yaml\n  axes:\n"
+                                       "    - {name: task, key: base_scenario, values: [walk.yaml, stand.yaml]}\n");
+  try {
+    checks::load_campaign(dir + "/both.yaml");
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("campaign.base_scenario"), std::string::npos) << e.what();
+  }
+}
+
 TEST(CampaignFile, ErrorsNameTheField) {
   const std::string dir = test::scratch_dir("campaign_errors");
   try {

@@ -105,7 +105,7 @@ TEST(ConfigKeys, CampaignFileAndKeysThatNameNothingInTheBaseScenario) {
   write_file(dir + "/item.yaml", head + "  axes:\n    - {name: regime, key: scenario.regime, values: [ud, cd], lables: [u, c]}\n");
   expect_refused(kZimp + " campaign " + dir + "/item.yaml --list", "item.yaml: campaign.axes[0].lables: unknown key, did you mean labels?");
   // The shipped campaigns expand.
-  for (const char* c : {"damping", "table1", "table1_demo", "gaits", "walking"}) {
+  for (const char* c : {"damping", "table1", "table1_demo", "gaits", "walking", "pull_release", "lab"}) {
     const CommandResult r = run_command(kZimp + " campaign " + std::string(ZIMP_SOURCE_DIR) + "/datasets/campaigns/" + c + ".yaml --list");
     EXPECT_EQ(r.exit_code, 0) << c << ": " << r.err;
   }

@@ -18,17 +18,22 @@
 
 namespace zimp::checks {
 
+// The key of an axis whose values are scenario files: each run starts from its own base (a task
+// set: datasets/campaigns/lab.yaml), the other axes and `set:` vary what every one of them says.
+inline constexpr const char* kBaseScenarioAxisKey = "base_scenario";
+
 struct CampaignAxis {
   std::string name;
-  std::string key;                  // dotted path in the scenario ("scenario.payload")
-  std::vector<std::string> values;  // YAML text of each value (flow style)
+  std::string key;                  // dotted path in the scenario ("scenario.payload"), or kBaseScenarioAxisKey
+  std::vector<std::string> values;  // YAML text of each value (flow style); resolved paths for a base_scenario axis
   std::vector<std::string> labels;  // short names for ids and tables (default: the values)
+  std::vector<std::string> base_texts;  // a base_scenario axis: each value's text
 };
 
 struct CampaignFile {
   std::string name;
   std::string path;              // of the campaign file
-  std::string base_scenario;     // resolved path
+  std::string base_scenario;     // resolved path (with a base_scenario axis: its first value)
   std::string base_text;         // its text
   std::vector<std::pair<std::string, std::string>> set;  // key, YAML value
   std::vector<CampaignAxis> axes;
