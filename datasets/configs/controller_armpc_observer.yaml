@@ -35,7 +35,7 @@ controller:
     foothold_lateral_offset: 0.0 # m outward from the hip
     touchdown_depth: 0.005       # m below the ground at the end of the swing
     foothold_zmp_shift: 0.0      # 0..1: footholds move by this share of the arm's static ZMP offset
-    max_reach: 0.17              # m: footholds stay this close (xy) to the hip where the plan puts it at touchdown
+    max_reach: 0.2               # m: footholds stay this close (xy) to the hip where the plan puts it at touchdown (0.17: the circular 5 kg crawl fell)
     early_touchdown_phase: 0.5   # a swing foot down past this phase is in stance from then on (1: never)
     late_touchdown_max_s: 0.1    # s: a foot not down when its swing ends reaches down this long at most
     late_reach_speed: 0.2        # m/s: how fast it reaches down meanwhile

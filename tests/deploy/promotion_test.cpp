@@ -140,7 +140,7 @@ TEST(Promotion, LiveRefusesUnpromotedThenPassesAfterPromoteAndRefusesAChangedByt
 
   // One byte of the config: another config, never promoted.
   const std::string original = slurp(config);
-  replace_in(config, "max_reach: 0.17", "max_reach: 0.18");
+  replace_in(config, "max_reach: 0.2 ", "max_reach: 0.21 ");
   r = run_command(live(config, records));
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("no promotion record"), std::string::npos) << r.err;
