@@ -30,7 +30,7 @@ TEST(ClosedLoopWalk, BackDiagonalCrawlWithTheArmAndTwoKilogramsWalksForward) {
 // The circular crawl at the lab's duty 0.8 with the heaviest payload of the paper's springs (3.5 kg):
 // the static ZMP sits well ahead of the trunk and the nominal knows only the arm's static weight.
 // (At duty 0.7 the front pair swings together for 0.1 s: with the static arm wrench that falls with
-// 3.5 kg, and 5 kg falls at duty 0.8 too: controller/README.md "Known limits".)
+// 3.5 kg: controller/README.md.)
 TEST(ClosedLoopWalk, CircularCrawlWithThreeAndAHalfKilogramsWalksForward) {
   WalkRun run;
   run.gait_file = "gait_circular_crawl_df08.yaml";
@@ -38,6 +38,20 @@ TEST(ClosedLoopWalk, CircularCrawlWithThreeAndAHalfKilogramsWalksForward) {
   run.duration_s = 6.0;
   const WalkResult r = run_walk(stock_controller(run.gait_file), run);
   expect_walked_forward(r);
+}
+
+// With 5 kg both crawls walk at 0.1 m/s within 10 % (controller/README.md's 60 s table). The
+// circular one fell at 6.6 s with footholds clamped to 0.17 m of the planned hip (swing.max_reach).
+TEST(ClosedLoopWalk, BothCrawlsWalkWithFiveKilograms) {
+  for (const char* gait : {"gait_back_diagonal_crawl_df08.yaml", "gait_circular_crawl_df08.yaml"}) {
+    WalkRun run;
+    run.gait_file = gait;
+    run.payload_kg = 5.0;
+    run.duration_s = 12.0;
+    const WalkResult r = run_walk(stock_controller(run.gait_file), run);
+    EXPECT_FALSE(r.fell) << gait << ": " << r.safe_mode << " at " << r.fell_at_s << " s";
+    EXPECT_NEAR(r.mean_forward_speed, 0.1, 0.01) << gait;
+  }
 }
 
 // Backward: the crawl's sequence as seen walking backward (GaitClock::direction); with the forward
