@@ -99,10 +99,15 @@ std::optional<Output> output_of(const NodeIo& io, std::string_view channel, cons
   return o;
 }
 
-// Whether the channel's messages carry a machine measurement (fed as data, RECORDED/CHANNEL).
-bool carries_measurement(const NodeIo& io, const std::string& channel) {
-  return std::any_of(io.machine_measurements.begin(), io.machine_measurements.end(),
-                     [&](const std::string& field) { return field.rfind(channel + ".", 0) == 0; });
+// The output channels whose messages carry a machine measurement (fed as data, RECORDED/CHANNEL).
+std::vector<std::string> measured_channels(const NodeIo& io) {
+  std::vector<std::string> out;
+  for (const NodeChannel& c : io.outputs) {
+    const bool measured = std::any_of(io.machine_measurements.begin(), io.machine_measurements.end(),
+                                      [&](const std::string& field) { return field.rfind(c.channel + ".", 0) == 0; });
+    if (measured) out.push_back(c.channel);
+  }
+  return out;
 }
 
 std::string describe_damage(const recorder::LogReader& r) {
@@ -121,6 +126,7 @@ RecordedLog build_feed(const std::string& log, const NodeIo& io, const std::stri
   std::vector<Output> outputs;
   std::vector<std::vector<input_ref_t>> named;  // what each output names
   const int tick = input_index(io, io.tick);
+  const std::vector<std::string> measured = measured_channels(io);
   long tick_messages = 0;
   {
     recorder::LogReader reader(log);
@@ -146,7 +152,8 @@ RecordedLog build_feed(const std::string& log, const NodeIo& io, const std::stri
         }
       }
       if (out) {
-        auto o = output_of(io, ch, ev->data, ev->size, carries_measurement(io, ch), &names);
+        const bool with_bytes = std::find(measured.begin(), measured.end(), ch) != measured.end();
+        auto o = output_of(io, ch, ev->data, ev->size, with_bytes, &names);
         if (!o) continue;
         if (o->tick_seq < 0) {
           ++rec.unreplayable_outputs;

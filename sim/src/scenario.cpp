@@ -70,6 +70,16 @@ Disturbance parse_disturbance(const ConfigReader& r) {
   return d;
 }
 
+// What the seeded terrains (rough, blocks) share: the seed, the map's size and cell, the flat start.
+void parse_seeded_grid(const ConfigReader& r, TerrainSpec& t) {
+  const double seed = r.non_negative("seed");
+  t.seed = static_cast<std::uint64_t>(seed);
+  if (static_cast<double>(t.seed) != seed) r.fail("seed", "must be a whole number");
+  if (r.has("size")) t.half_size = 0.5 * r.positive("size");
+  if (r.has("cell")) t.cell = r.positive("cell");
+  if (r.has("flat_radius")) t.flat_radius = r.non_negative("flat_radius");
+}
+
 TerrainSpec parse_terrain(const ConfigReader& s, const std::string& base_dir, std::vector<ConfigFile>& files) {
   TerrainSpec t;
   if (!s.has("terrain")) return t;
@@ -79,26 +89,17 @@ TerrainSpec parse_terrain(const ConfigReader& s, const std::string& base_dir, st
     t.kind = TerrainKind::Flat;
   } else if (type == "rough") {
     t.kind = TerrainKind::Rough;
-    const double seed = r.non_negative("seed");
-    t.seed = static_cast<std::uint64_t>(seed);
-    if (static_cast<double>(t.seed) != seed) r.fail("seed", "must be a whole number");
+    parse_seeded_grid(r, t);
     t.amplitude = r.non_negative("amplitude");
     t.wavelength = r.positive("wavelength");
-    if (r.has("size")) t.half_size = 0.5 * r.positive("size");
-    if (r.has("cell")) t.cell = r.positive("cell");
     if (t.wavelength < 2 * t.cell) r.fail("wavelength", "must be at least two cells");
   } else if (type == "blocks") {
     t.kind = TerrainKind::Blocks;
-    const double seed = r.non_negative("seed");
-    t.seed = static_cast<std::uint64_t>(seed);
-    if (static_cast<double>(t.seed) != seed) r.fail("seed", "must be a whole number");
+    parse_seeded_grid(r, t);
     t.block_size = r.positive("block_size");
     t.block_height = r.non_negative("block_height");
     t.block_tilt_deg = r.non_negative("block_tilt_deg");
     if (t.block_tilt_deg >= 45.0) r.fail("block_tilt_deg", "must be below 45");
-    if (r.has("size")) t.half_size = 0.5 * r.positive("size");
-    if (r.has("cell")) t.cell = r.positive("cell");
-    if (r.has("flat_radius")) t.flat_radius = r.non_negative("flat_radius");
     if (t.block_size < 2 * t.cell) r.fail("block_size", "must be at least two cells");
   } else if (type == "file") {
     t.kind = TerrainKind::File;
