@@ -1,6 +1,7 @@
 #include "zimp/lcm_schema.hpp"
 
 #include <array>
+#include <charconv>
 #include <cctype>
 #include <cstdio>
 #include <cstring>
@@ -161,30 +162,38 @@ std::string format_double(double v) {
   return buf;
 }
 
-// The text of the primitive at `p` (the walk has already proved its bytes are there); `len` is
-// the bytes it took.
-std::string primitive_text(WireKind k, const std::uint8_t* p, std::size_t& len) {
-  len = wire_bytes(k);
+// The primitive at `p` into `v` (the walk has already proved its bytes are there); returns the
+// bytes it took.
+std::size_t read_primitive(WireKind k, const std::uint8_t* p, FieldValue& v) {
   switch (k) {
     case WireKind::kFloat: {
       const std::uint32_t bits = load_be32(p);
       float f;
       std::memcpy(&f, &bits, 4);
-      return format_double(f);
+      v.form = FieldValue::Form::kReal;
+      v.real = f;
+      return 4;
     }
     case WireKind::kDouble: {
       const std::uint64_t bits = load_be64(p);
-      double d;
-      std::memcpy(&d, &bits, 8);
-      return format_double(d);
+      std::memcpy(&v.real, &bits, 8);
+      v.form = FieldValue::Form::kReal;
+      return 8;
     }
     case WireKind::kString: {
       const std::uint32_t n = load_be32(p);  // includes the terminating NUL
-      len = 4 + n;
-      return std::string(reinterpret_cast<const char*>(p + 4), n - 1);
+      v.form = FieldValue::Form::kText;
+      v.text.assign(reinterpret_cast<const char*>(p + 4), n - 1);
+      return 4 + n;
     }
-    case WireKind::kBoolean: return std::to_string(static_cast<std::int8_t>(p[0]));
-    default: return std::to_string(read_integer(k, p));
+    case WireKind::kBoolean:
+      v.form = FieldValue::Form::kInteger;
+      v.integer = static_cast<std::int8_t>(p[0]);
+      return 1;
+    default:
+      v.form = FieldValue::Form::kInteger;
+      v.integer = read_integer(k, p);
+      return wire_bytes(k);
   }
 }
 
@@ -311,52 +320,104 @@ std::optional<std::size_t> SchemaSet::encoded_size(const SchemaStruct& s, const 
   return at;
 }
 
-std::vector<std::pair<std::string, std::string>> SchemaSet::decode(std::string_view name, const std::uint8_t* data,
-                                                                   std::size_t size) const {
+std::optional<double> FieldValue::number() const {
+  switch (form) {
+    case Form::kInteger: return static_cast<double>(integer);
+    case Form::kReal: return real;
+    case Form::kText: return std::nullopt;
+  }
+  return std::nullopt;
+}
+
+std::string FieldValue::to_text() const {
+  switch (form) {
+    case Form::kInteger: return std::to_string(integer);
+    case Form::kReal: return format_double(real);
+    case Form::kText: return text;
+  }
+  return text;
+}
+
+bool FieldValue::same_value(const FieldValue& o) const {
+  if (form != o.form) return false;
+  switch (form) {
+    case Form::kInteger: return integer == o.integer;
+    case Form::kReal: return std::memcmp(&real, &o.real, sizeof real) == 0;
+    case Form::kText: return text == o.text;
+  }
+  return false;
+}
+
+std::vector<FieldValue> SchemaSet::decode_values(std::string_view name, const std::uint8_t* data, std::size_t size) const {
+  std::vector<FieldValue> out;
+  decode_values(name, data, size, out);
+  return out;
+}
+
+void SchemaSet::decode_values(std::string_view name, const std::uint8_t* data, std::size_t size,
+                              std::vector<FieldValue>& out) const {
   const SchemaStruct* s = find(name);
   if (!s) throw std::runtime_error(std::string(name) + ": no such type in the schema");
   const auto exact = encoded_size(name, data, size);
   if (!exact) throw std::runtime_error(std::string(name) + ": message shorter than its schema");
   if (*exact != size) throw std::runtime_error(std::string(name) + ": message longer than its schema");
 
-  std::vector<std::pair<std::string, std::string>> out;
+  std::size_t used = 0;  // out[0, used) are this message's fields
+  auto next_field = [&]() -> FieldValue& {
+    if (used == out.size()) out.emplace_back();
+    FieldValue& v = out[used++];
+    v.text.clear();
+    return v;
+  };
   std::size_t at = 8;
+  std::string path;  // the column being named, built in place: a message has thousands of them
+  auto append_index = [&path](std::int64_t ix) {
+    char digits[24];
+    const auto end = std::to_chars(digits, digits + sizeof digits, ix).ptr;
+    path += '[';
+    path.append(digits, end);
+    path += ']';
+  };
   // Recursive descent over the schema, naming each value by its path. The walk above proved
   // every count and length fits, so no bounds are checked again here.
-  auto decode_struct = [&](auto&& self, const SchemaStruct& st, const std::string& prefix) -> void {
+  auto decode_struct = [&](auto&& self, const SchemaStruct& st) -> void {
+    const std::size_t prefix = path.size();
     MemberInts ints{};
+    std::vector<std::int64_t> dims, index;
     for (std::size_t mi = 0; mi < st.members.size(); ++mi) {
       const SchemaMember& m = st.members[mi];
-      std::vector<std::int64_t> dims;
+      dims.clear();
       for (const SchemaMember::Size& d : m.sizes) dims.push_back(d.member >= 0 ? ints[static_cast<std::size_t>(d.member)] : d.fixed);
+      path.resize(prefix);
+      path += m.name;
       if (m.kind == WireKind::kByte && dims.size() == 1) {  // a blob (an octree): one hex column, not thousands
         static constexpr char kHex[] = "0123456789abcdef";
-        std::string hex;
+        FieldValue& v = next_field();
+        v.column = path;
+        v.form = FieldValue::Form::kText;
+        v.text.reserve(static_cast<std::size_t>(2 * dims[0]));
         for (std::int64_t k = 0; k < dims[0]; ++k, ++at) {
-          hex += kHex[data[at] >> 4];
-          hex += kHex[data[at] & 15];
+          v.text += kHex[data[at] >> 4];
+          v.text += kHex[data[at] & 15];
         }
-        out.emplace_back(prefix + m.name, hex);
         continue;
       }
       // Every element of the (possibly multi-dimensional) array in row-major order.
-      std::vector<std::int64_t> index(dims.size(), 0);
+      index.assign(dims.size(), 0);
+      const std::size_t member_end = path.size();
       std::int64_t count = 1;
       for (std::int64_t d : dims) count *= d;
       for (std::int64_t k = 0; k < count; ++k) {
-        std::string path = prefix + m.name;
-        for (std::int64_t ix : index) {
-          path += '[';
-          path += std::to_string(ix);  // one piece at a time: GCC 12 mis-warns (-Wrestrict) on "[" + s
-          path += ']';
-        }
+        path.resize(member_end);
+        for (std::int64_t ix : index) append_index(ix);
         if (m.kind == WireKind::kStruct) {
-          self(self, *m.nested, path + ".");
+          path += '.';
+          self(self, *m.nested);
         } else {
           if (dims.empty() && is_integer(m.kind)) ints[mi] = read_integer(m.kind, data + at);
-          std::size_t len = 0;
-          out.emplace_back(path, primitive_text(m.kind, data + at, len));
-          at += len;
+          FieldValue& v = next_field();
+          v.column = path;
+          at += read_primitive(m.kind, data + at, v);
         }
         for (std::size_t d = dims.size(); d-- > 0;) {
           if (++index[d] < dims[d]) break;
@@ -364,8 +425,18 @@ std::vector<std::pair<std::string, std::string>> SchemaSet::decode(std::string_v
         }
       }
     }
+    path.resize(prefix);
   };
-  decode_struct(decode_struct, *s, "");
+  decode_struct(decode_struct, *s);
+  out.resize(used);
+}
+
+std::vector<std::pair<std::string, std::string>> SchemaSet::decode(std::string_view name, const std::uint8_t* data,
+                                                                   std::size_t size) const {
+  std::vector<FieldValue> values = decode_values(name, data, size);
+  std::vector<std::pair<std::string, std::string>> out;
+  out.reserve(values.size());
+  for (FieldValue& v : values) out.emplace_back(std::move(v.column), v.to_text());
   return out;
 }
 

@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <map>
+#include <string_view>
 
 #include "wire.hpp"
 #include "zimp/common/error.hpp"
@@ -24,8 +25,8 @@ std::string without_indices(const std::string& column) {
   return s;
 }
 
-const FieldRule* rule_for(const std::vector<FieldRule>& rules, const std::string& channel, const std::string& column) {
-  const std::string bare = without_indices(column);
+const FieldRule* rule_for(const std::vector<FieldRule>& rules, const std::string& channel, const std::string& column,
+                          const std::string& bare) {
   const FieldRule* found = nullptr;
   for (const FieldRule& r : rules) {  // the last rule that matches wins: --tolerance after a default
     if (r.pattern == column || r.pattern == bare || r.pattern == channel + "." + column || r.pattern == channel + "." + bare) {
@@ -43,48 +44,69 @@ std::optional<double> number(const std::string& text) {
   return v;
 }
 
-using Columns = std::vector<std::pair<std::string, std::string>>;
-
-Columns columns_of(const Output& o) {
+void decode_into(const Output& o, std::vector<FieldValue>& fields) {
   const auto type = channel_type(o.channel);
-  return zimp_schemas().decode(type->name, o.bytes.data(), o.bytes.size());
+  zimp_schemas().decode_values(type->name, o.bytes.data(), o.bytes.size(), fields);
 }
 
+// A side's value is null where that side lacks the field; both point into a DiffScratch.
 struct FieldDiff {
-  std::string column, recorded, replayed;
+  const FieldValue* recorded = nullptr;
+  const FieldValue* replayed = nullptr;
+  std::string bare;  // the column without indices: "grf" for "grf[3][2]"
   double abs = 0.0, rel = 0.0;
+  const std::string& column() const { return recorded != nullptr ? recorded->column : replayed->column; }
+};
+
+std::string text_of(const FieldValue* v) { return v != nullptr ? v->to_text() : "absent"; }
+
+// Kept from one message to the next: a plan has a thousand fields, and allocating them anew for
+// every message was most of the time a differing replay took.
+struct DiffScratch {
+  std::vector<FieldValue> recorded, replayed;
+  std::vector<FieldDiff> diffs;
 };
 
 // The fields of a and b that differ beyond their rule, in field order (a field only one side
-// has, from a variable-length array, is "absent" on the other).
-std::vector<FieldDiff> diff_fields(const Output& a, const Output& b, const std::vector<FieldRule>& rules) {
-  const Columns ca = columns_of(a), cb = columns_of(b);
-  std::map<std::string, const std::string*> vb;
-  for (const auto& [k, v] : cb) vb[k] = &v;
-  std::vector<FieldDiff> out;
-  auto consider = [&](const std::string& col, const std::string& ra, const std::string& rb) {
-    if (ra == rb) return;
-    const FieldRule* r = rule_for(rules, a.channel, col);
+// has, from a variable-length array, is "absent" on the other), into s.diffs. Values are compared
+// as numbers, bit for bit unless a rule says otherwise.
+void diff_fields(const Output& a, const Output& b, const std::vector<FieldRule>& rules, DiffScratch& s) {
+  decode_into(a, s.recorded);
+  decode_into(b, s.replayed);
+  s.diffs.clear();
+  auto consider = [&](const FieldValue* x, const FieldValue* y) {
+    if (x != nullptr && y != nullptr && x->same_value(*y)) return;
+    FieldDiff d{x, y, without_indices(x != nullptr ? x->column : y->column)};
+    const FieldRule* r = rule_for(rules, a.channel, d.column(), d.bare);
     if (r != nullptr && r->ignore) return;
-    FieldDiff d{col, ra, rb};
-    const auto x = number(ra), y = number(rb);
-    if (x && y) {
-      d.abs = std::fabs(*x - *y);
-      const double scale = std::max(std::fabs(*x), std::fabs(*y));
+    if (x != nullptr && y != nullptr && x->form != FieldValue::Form::kText && y->form != FieldValue::Form::kText) {
+      const double vx = *x->number(), vy = *y->number();
+      d.abs = std::fabs(vx - vy);
+      const double scale = std::max(std::fabs(vx), std::fabs(vy));
       d.rel = scale > 0 ? d.abs / scale : 0.0;
       if (r != nullptr && d.abs <= std::max(r->abs, r->rel * scale)) return;
     }
-    out.push_back(std::move(d));
+    s.diffs.push_back(std::move(d));
   };
-  for (const auto& [k, v] : ca) {
-    const auto it = vb.find(k);
-    consider(k, v, it == vb.end() ? "absent" : *it->second);
-    if (it != vb.end()) vb.erase(it);
+  const std::vector<FieldValue>&fa = s.recorded, &fb = s.replayed;
+  // Same array lengths (nearly always): the same columns in the same order.
+  bool aligned = fa.size() == fb.size();
+  for (std::size_t i = 0; aligned && i < fa.size(); ++i) aligned = fa[i].column == fb[i].column;
+  if (aligned) {
+    for (std::size_t i = 0; i < fa.size(); ++i) consider(&fa[i], &fb[i]);
+    return;
   }
-  for (const auto& [k, v] : cb) {
-    if (vb.count(k) != 0) consider(k, "absent", v);
+  std::map<std::string_view, const FieldValue*> only_b;
+  for (const FieldValue& v : fb) only_b[v.column] = &v;
+  for (const FieldValue& v : fa) {
+    const auto it = only_b.find(v.column);
+    const FieldValue* other = it == only_b.end() ? nullptr : it->second;
+    if (it != only_b.end()) only_b.erase(it);
+    consider(&v, other);
   }
-  return out;
+  for (const FieldValue& v : fb) {  // in b's field order
+    if (only_b.count(v.column) != 0) consider(nullptr, &v);
+  }
 }
 
 }  // namespace
@@ -109,11 +131,13 @@ FieldRule parse_tolerance(const std::string& text) {
 std::vector<std::pair<std::int64_t, double>> field_over_time(const std::vector<Output>& outputs, const std::string& channel,
                                                              const std::string& column, std::int64_t from, std::int64_t to) {
   std::vector<std::pair<std::int64_t, double>> out;
+  std::vector<FieldValue> fields;
   for (const Output& o : outputs) {
     if (o.channel != channel || o.utime < from || o.utime >= to) continue;
-    for (const auto& [k, v] : columns_of(o)) {
-      if (k != column) continue;
-      if (const auto x = number(v)) out.emplace_back(o.utime, *x);
+    decode_into(o, fields);
+    for (const FieldValue& v : fields) {
+      if (v.column != column) continue;
+      if (const auto x = v.number()) out.emplace_back(o.utime, *x);
       break;
     }
   }
@@ -126,11 +150,14 @@ Comparison compare_outputs(const std::vector<Output>& recorded, const std::vecto
   for (const Output& o : replayed) by_channel[o.channel].push_back(&o);
   std::map<std::string, std::size_t> next;
   std::map<std::string, FieldSummary> fields;
+  std::map<std::string, long> counted_at;
+  std::map<std::string, DiffScratch> scratch;  // per channel: each keeps its own message shape  // the last message (index in recorded) a field was counted in
   Comparison c;
   auto note = [&](const Output& rec, const std::string& field, const std::string& a, const std::string& b) {
     if (!c.first) c.first = Divergence{rec.utime, rec.seq, rec.channel, field, a, b};
   };
-  for (const Output& rec : recorded) {
+  for (std::size_t message = 0; message < recorded.size(); ++message) {
+    const Output& rec = recorded[message];
     ++c.compared;
     const auto& list = by_channel[rec.channel];
     std::size_t& i = next[rec.channel];
@@ -144,20 +171,29 @@ Comparison compare_outputs(const std::vector<Output>& recorded, const std::vecto
     }
     const Output& rep = *list[i++];
     if (rec.bytes == rep.bytes) continue;
-    const std::vector<FieldDiff> diffs = diff_fields(rec, rep, rules);
+    DiffScratch& channel_scratch = scratch[rec.channel];
+    diff_fields(rec, rep, rules, channel_scratch);
+    const std::vector<FieldDiff>& diffs = channel_scratch.diffs;
     if (diffs.empty()) continue;
     ++c.differences;
-    note(rec, diffs.front().column, diffs.front().recorded, diffs.front().replayed);
-    std::map<std::string, bool> counted;
+    if (!c.first) note(rec, diffs.front().column(), text_of(diffs.front().recorded), text_of(diffs.front().replayed));
+    FieldSummary* f = nullptr;  // the elements of an array come one after the other: one lookup for all
+    const std::string* bare = nullptr;
     for (const FieldDiff& d : diffs) {
-      const std::string name = rec.channel + "." + without_indices(d.column);
-      FieldSummary& f = fields[name];
-      f.field = name;
-      if (f.first_column.empty()) f.first_column = d.column;
-      if (!counted[name]) ++f.messages;
-      counted[name] = true;
-      f.max_abs = std::max(f.max_abs, d.abs);
-      f.max_rel = std::max(f.max_rel, d.rel);
+      if (f == nullptr || d.bare != *bare) {
+        const std::string name = rec.channel + "." + d.bare;
+        f = &fields[name];
+        bare = &d.bare;
+        if (f->field.empty()) {
+          f->field = name;
+          f->first_column = d.column();
+        }
+        long& at = counted_at.try_emplace(name, -1).first->second;
+        if (at != static_cast<long>(message)) ++f->messages;
+        at = static_cast<long>(message);
+      }
+      f->max_abs = std::max(f->max_abs, d.abs);
+      f->max_rel = std::max(f->max_rel, d.rel);
     }
   }
   for (const auto& [ch, list] : by_channel) {  // replayed messages the recording does not have

@@ -23,3 +23,6 @@ set_tests_properties(replay_golden_suite PROPERTIES LABELS replay)
 
 # The harness's start-up handshake: `ready` on a node's stdout, and a node that never says it.
 zimp_add_test(replay_harness_test SOURCES harness_test.cpp LIBS zimp_replay LABELS replay)
+
+# Recorded against replayed outputs field by field (compare.hpp): bits, rules, variable-length arrays.
+zimp_add_test(replay_compare_test SOURCES compare_test.cpp LIBS zimp_replay LABELS replay)

@@ -6,9 +6,10 @@
 //    resizes a vector to the count it reads before checking the bytes, so one overwritten count
 //    (damage a log's framing cannot see, or a bad packet on the network) allocates gigabytes,
 //    throws, or under ASan aborts. `safe_decode` (safe_decode.hpp) walks first, then decodes.
-//  - `decode`: every field as (column, text) pairs, for `zimp log export --csv`: "q[3]" for array
-//    elements and "inputs[0].channel" for nested structs. A new type or field is exported as
-//    soon as its .lcm file changes.
+//  - `decode_values`: every field as a column name ("q[3]" for array elements,
+//    "inputs[0].channel" for nested structs) and its value, for `zimp replay`'s field-by-field
+//    comparison; `decode` the same as text, for `zimp log export --csv`. A new type or field is
+//    exported and compared as soon as its .lcm file changes.
 
 #include <cstddef>
 #include <cstdint>
@@ -47,6 +48,24 @@ struct SchemaStruct {
   std::size_t min_encoded_size = 0;  // with every variable count zero and every string empty
 };
 
+// One field of a decoded message: integers and booleans exactly, floats (widened) and doubles
+// bit for bit, strings and byte arrays (a blob such as an octree: one hex text) as text.
+struct FieldValue {
+  enum class Form : std::uint8_t { kInteger, kReal, kText };
+  std::string column;
+  Form form = Form::kReal;
+  std::int64_t integer = 0;
+  double real = 0.0;
+  std::string text;
+
+  // The number (an integer as a double), or nullopt for text.
+  std::optional<double> number() const;
+  // As `decode` writes it: reals with 17 significant digits, integers in decimal.
+  std::string to_text() const;
+  // The same value, bit for bit (a NaN equals a NaN with the same bits).
+  bool same_value(const FieldValue& o) const;
+};
+
 class SchemaSet {
  public:
   // Parses every .lcm text; throws std::runtime_error "FILE: line N: ..." on text it cannot read
@@ -63,8 +82,13 @@ class SchemaSet {
   std::optional<std::size_t> encoded_size(std::string_view name, const std::uint8_t* data, std::size_t size) const;
   static std::optional<std::size_t> encoded_size(const SchemaStruct& s, const std::uint8_t* data, std::size_t size);
 
-  // Decodes a message of struct `name` into (column, value) pairs in field order. Throws
+  // Decodes a message of struct `name` into its fields in field order. Throws
   // std::runtime_error unless the data is exactly one such message.
+  std::vector<FieldValue> decode_values(std::string_view name, const std::uint8_t* data, std::size_t size) const;
+  // The same into `out`, whose elements (and their strings' capacity) are reused: comparing
+  // thousands of messages allocates once.
+  void decode_values(std::string_view name, const std::uint8_t* data, std::size_t size, std::vector<FieldValue>& out) const;
+  // The same as (column, text) pairs (FieldValue::to_text).
   std::vector<std::pair<std::string, std::string>> decode(std::string_view name, const std::uint8_t* data,
                                                           std::size_t size) const;
 
