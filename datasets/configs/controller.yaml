@@ -68,7 +68,7 @@ controller:
     sway_centering: 1.0          # 0..1: aim the static ZMP this far toward the support's centroid (load sharing)
     sway_extra_inset: 0.01       # m: aim the static ZMP this much deeper inside the support than zmp_margin
     weights:
-      rpy: [300, 300, 50]
+      rpy: [1000, 1000, 50]      # roll and pitch held hard: at 300 the 8 kg CD and OD arms fell (checks/README.md, Fig. 7)
       position: [70, 70, 1000]   # horizontal position loosely held: less horizontal GRF (Table I)
       angular_velocity: [2, 2, 2]
       linear_velocity: [2, 2, 20]

@@ -54,6 +54,22 @@ TEST(ClosedLoopWalk, BothCrawlsWalkWithFiveKilograms) {
   }
 }
 
+// The damping campaign's heaviest CD and OD sessions on flat ground (checks/README.md "Fig. 7"):
+// with roll and pitch weights 300 the nominal fell at 6.4 s (CD) and 15.8 s (OD) here, a roll
+// that grew over three swings while the 8 kg load swung on the arm's yaw joint.
+TEST(ClosedLoopWalk, CriticallyAndOverDampedArmsWalkWithEightKilograms) {
+  for (const ArmRegime regime : {ArmRegime::CD, ArmRegime::OD}) {
+    WalkRun run;
+    run.gait_file = "gait_back_diagonal_crawl_df08.yaml";
+    run.payload_kg = 8.0;
+    run.regime = regime;
+    run.duration_s = 20.0;
+    const WalkResult r = run_walk(stock_controller(run.gait_file), run);
+    EXPECT_FALSE(r.fell) << (regime == ArmRegime::CD ? "cd" : "od") << ": " << r.safe_mode << " at " << r.fell_at_s << " s";
+    EXPECT_GT(r.mean_forward_speed, 0.08);
+  }
+}
+
 // Backward: the crawl's sequence as seen walking backward (GaitClock::direction); with the forward
 // order this walk fell 1.5 s after its first lift-off.
 TEST(ClosedLoopWalk, BackDiagonalCrawlWalksBackward) {
