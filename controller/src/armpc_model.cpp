@@ -30,16 +30,16 @@ MatArmpc turned(const MatArmpc& m, const Mat3& rz) {
   return out;
 }
 
-std::array<Vec3, 3> point_positions(const ArmParams& arm, const Vec3& q) {
+std::array<Vec3, kArmMassPoints> point_positions(const ArmParams& arm, const Vec3& q) {
   const ArmPose pose = arm_forward_kinematics(arm, q);
-  return {0.5 * (arm.mount + pose.elbow), 0.5 * (pose.elbow + pose.end_effector), pose.end_effector};
+  return {arm_link_com(arm, pose, 0), arm_link_com(arm, pose, 1), arm_link_com(arm, pose, 2), pose.payload};
 }
 
 }  // namespace
 
 ArmMassPoints arm_mass_points(const ArmParams& arm, double payload_kg, const Vec3& q) {
   ArmMassPoints m;
-  m.mass = {arm.link1_mass, arm.link2_mass, payload_kg};
+  m.mass = {arm.link0.mass, arm.link1.mass, arm.link2.mass, payload_kg};
   m.position = point_positions(arm, q);
   // Central differences of the kinematics (step 1e-6 rad: errors near 1e-11 m/rad at these
   // lengths): three points, each a line of code, instead of three hand-written Jacobians.
@@ -47,8 +47,8 @@ ArmMassPoints arm_mass_points(const ArmParams& arm, double payload_kg, const Vec
   for (int j = 0; j < 3; ++j) {
     Vec3 dq = Vec3::Zero();
     dq[j] = kStep;
-    const std::array<Vec3, 3> plus = point_positions(arm, q + dq), minus = point_positions(arm, q - dq);
-    for (std::size_t i = 0; i < 3; ++i) m.jacobian[i].col(j) = (plus[i] - minus[i]) / (2 * kStep);
+    const std::array<Vec3, kArmMassPoints> plus = point_positions(arm, q + dq), minus = point_positions(arm, q - dq);
+    for (std::size_t i = 0; i < kArmMassPoints; ++i) m.jacobian[i].col(j) = (plus[i] - minus[i]) / (2 * kStep);
   }
   return m;
 }
@@ -59,7 +59,7 @@ ContinuousModel armpc_continuous_model(const MpcParams& mpc, const ArmpcParams& 
   const Mat3 inertia_body = mpc.inertia.asDiagonal();
   const Mat3 inertia_world = rz * inertia_body * rz.transpose();
   const ArmMassPoints pts = arm_mass_points(arm.arm, arm.payload_kg, q_bar);
-  const double arm_mass = pts.mass[0] + pts.mass[1] + pts.mass[2];
+  const double arm_mass = pts.mass[0] + pts.mass[1] + pts.mass[2] + pts.mass[3];
   const double total_mass = mpc.mass + arm_mass;
   const Vec3 gravity(0, 0, -kGravity);
 
@@ -70,7 +70,7 @@ ContinuousModel armpc_continuous_model(const MpcParams& mpc, const ArmpcParams& 
   mass.block<3, 3>(kAccLin, kAccLin) = total_mass * Mat3::Identity();
   mass.block<3, 3>(kAccAng, kAccAng) = inertia_world;
   mass.block<3, 3>(kAccArm, kAccArm) = arm_mass_matrix(arm.arm, arm.payload_kg, q_bar);
-  for (std::size_t i = 0; i < 3; ++i) {
+  for (std::size_t i = 0; i < kArmMassPoints; ++i) {
     const double m = pts.mass[i];
     const Mat3 l = skew(rz * (pts.position[i] - mpc.com_offset));
     const Mat3 rj = rz * pts.jacobian[i];
@@ -94,7 +94,7 @@ ContinuousModel armpc_continuous_model(const MpcParams& mpc, const ArmpcParams& 
   const Mat3 gravity_gradient = arm_gravity_torque_gradient(arm.arm, arm.payload_kg, q_bar);
   const Vec3 gravity_torque = arm_gravity_torque(arm.arm, arm.payload_kg, q_bar);
   const Mat3 ee_jacobian = arm_ee_jacobian(arm.arm, q_bar);
-  const Vec3 ee_lever = rz * (pts.position[2] - mpc.com_offset);
+  const Vec3 ee_lever = rz * (arm_forward_kinematics(arm.arm, q_bar).end_effector - mpc.com_offset);
   // The load's shift moves its weight's moment: d(sum l_i x m_i g) = -[g]x R H' dq.
   f_x.block<3, 3>(kAccAng, kQ) = -skew(gravity) * rz * h_transpose;
   f_x.block<3, 3>(kAccArm, kQ) = gravity_gradient - springs;

@@ -9,7 +9,7 @@ namespace {
 Mat3 rot_z(double a) { return Eigen::AngleAxisd(a, Vec3::UnitZ()).toRotationMatrix(); }
 Mat3 rot_y(double a) { return Eigen::AngleAxisd(a, Vec3::UnitY()).toRotationMatrix(); }
 
-// Linear Jacobian of a point p on link `link` (1 or 2) and the link's angular Jacobian.
+// Linear Jacobian of a point p on link `link` (0, 1 or 2) and the link's angular Jacobian.
 struct LinkJacobians {
   Mat3 linear;
   Mat3 angular;
@@ -22,9 +22,11 @@ LinkJacobians point_jacobians(const ArmParams& arm, const ArmPose& pose, const V
   j.linear.setZero();
   j.angular.setZero();
   j.linear.col(0) = a1.cross(p - arm.mount);
-  j.linear.col(1) = a2.cross(p - arm.mount);
   j.angular.col(0) = a1;
-  j.angular.col(1) = a2;
+  if (link >= 1) {
+    j.linear.col(1) = a2.cross(p - pose.pitch_joint);
+    j.angular.col(1) = a2;
+  }
   if (link == 2) {
     j.linear.col(2) = a2.cross(p - pose.elbow);
     j.angular.col(2) = a2;
@@ -32,20 +34,57 @@ LinkJacobians point_jacobians(const ArmParams& arm, const ArmPose& pose, const V
   return j;
 }
 
-// Thin rod along its x axis: inertia about its centre, in the link frame.
-Mat3 rod_inertia(double mass, double length, double radius) {
+const ArmLink& link_of(const ArmParams& arm, int link) { return link == 0 ? arm.link0 : link == 1 ? arm.link1 : arm.link2; }
+
+const Mat3& rotation_of(const ArmPose& pose, int link) {
+  return link == 0 ? pose.link0_rotation : link == 1 ? pose.link1_rotation : pose.link2_rotation;
+}
+
+// A link with no mass adds nothing (this project's link 0); skipping it keeps the sums bit for bit.
+bool has_mass(const ArmLink& l) { return l.mass > 0.0 || !l.inertia.isZero(0.0); }
+
+// The pitch (downward positive) of a link-frame vector in the arm's pitch plane.
+double pitch_of(const Vec3& v) { return std::atan2(-v.z(), v.x()); }
+
+}  // namespace
+
+namespace {
+
+ArmLink uniform_rod(double mass, double length, double radius) {
+  ArmLink l;
+  l.mass = mass;
+  l.com = Vec3(0.5 * length, 0, 0);
   const double transverse = mass * (3.0 * radius * radius + length * length) / 12.0;
-  return Vec3(0.5 * mass * radius * radius, transverse, transverse).asDiagonal();
+  l.inertia = Vec3(0.5 * mass * radius * radius, transverse, transverse).asDiagonal();
+  return l;
 }
 
 }  // namespace
 
+void set_rod_links(ArmParams& arm, double link1_length, double link2_length, double link1_mass, double link2_mass) {
+  arm.pitch_offset = Vec3::Zero();
+  arm.link0 = ArmLink{};
+  arm.link1 = uniform_rod(link1_mass, link1_length, arm.link_radius);
+  arm.link2 = uniform_rod(link2_mass, link2_length, arm.link_radius);
+  arm.elbow_offset = Vec3(link1_length, 0, 0);
+  arm.ee_offset = Vec3(link2_length, 0, 0);
+  arm.payload_offset = arm.ee_offset;
+}
+
+Vec3 arm_link_com(const ArmParams& arm, const ArmPose& pose, int link) {
+  const Vec3& origin = link == 0 ? arm.mount : link == 1 ? pose.pitch_joint : pose.elbow;
+  return origin + rotation_of(pose, link) * link_of(arm, link).com;
+}
+
 ArmPose arm_forward_kinematics(const ArmParams& arm, const Vec3& q) {
   ArmPose pose;
+  pose.link0_rotation = rot_z(q[0]);
   pose.link1_rotation = rot_z(q[0]) * rot_y(q[1]);
   pose.link2_rotation = pose.link1_rotation * rot_y(q[2]);
-  pose.elbow = arm.mount + pose.link1_rotation * Vec3(arm.link1_length, 0, 0);
-  pose.end_effector = pose.elbow + pose.link2_rotation * Vec3(arm.link2_length, 0, 0);
+  pose.pitch_joint = arm.mount + pose.link0_rotation * arm.pitch_offset;
+  pose.elbow = pose.pitch_joint + pose.link1_rotation * arm.elbow_offset;
+  pose.end_effector = pose.elbow + pose.link2_rotation * arm.ee_offset;
+  pose.payload = pose.elbow + pose.link2_rotation * arm.payload_offset;
   return pose;
 }
 
@@ -57,16 +96,19 @@ Mat3 arm_ee_jacobian(const ArmParams& arm, const Vec3& q) {
 std::optional<Vec3> arm_inverse_kinematics(const ArmParams& arm, const Vec3& end_effector) {
   const Vec3 r = end_effector - arm.mount;
   const double yaw = std::atan2(r.y(), r.x());
-  const double horizontal = std::hypot(r.x(), r.y());
-  const double l1 = arm.link1_length, l2 = arm.link2_length;
-  const double dist_sq = horizontal * horizontal + r.z() * r.z();
+  // In link 0's pitch plane, from joint 2: a two-link arm whose links point at fixed pitches
+  // (beta1, beta2) in their own frames (zero for this project's rods along x).
+  const double horizontal = std::hypot(r.x(), r.y()) - arm.pitch_offset.x();
+  const double vertical = r.z() - arm.pitch_offset.z();
+  const double l1 = arm.elbow_offset.norm(), l2 = arm.ee_offset.norm();
+  const double beta1 = pitch_of(arm.elbow_offset), beta2 = pitch_of(arm.ee_offset);
+  const double dist_sq = horizontal * horizontal + vertical * vertical;
   const double cos_elbow = (dist_sq - l1 * l1 - l2 * l2) / (2.0 * l1 * l2);
   if (cos_elbow < -1.0 || cos_elbow > 1.0) return std::nullopt;
-  // Elbow up: link 1 pitched up more than the target direction, elbow angle positive.
-  const double q3 = std::acos(cos_elbow);
-  const double target_pitch = std::atan2(-r.z(), horizontal);  // pitch that points at the target
-  const double q2 = target_pitch - std::atan2(l2 * std::sin(q3), l1 + l2 * std::cos(q3));
-  return Vec3(yaw, q2, q3);
+  const double elbow = std::acos(cos_elbow);
+  const double target_pitch = std::atan2(-vertical, horizontal);  // pitch that points at the target
+  const double link1_pitch = target_pitch - std::atan2(l2 * std::sin(elbow), l1 + l2 * std::cos(elbow));
+  return Vec3(yaw, link1_pitch - beta1, elbow - beta2 + beta1);
 }
 
 Vec3 arm_spring_damper_torque(const ArmJointSprings& springs, const Vec3& q, const Vec3& dq) {
@@ -75,18 +117,20 @@ Vec3 arm_spring_damper_torque(const ArmJointSprings& springs, const Vec3& q, con
 
 Mat3 arm_mass_matrix(const ArmParams& arm, double payload_kg, const Vec3& q) {
   const ArmPose pose = arm_forward_kinematics(arm, q);
-  const Vec3 c1 = arm.mount + pose.link1_rotation * Vec3(0.5 * arm.link1_length, 0, 0);
-  const Vec3 c2 = pose.elbow + pose.link2_rotation * Vec3(0.5 * arm.link2_length, 0, 0);
-  const LinkJacobians j1 = point_jacobians(arm, pose, q, 1, c1);
-  const LinkJacobians j2 = point_jacobians(arm, pose, q, 2, c2);
-  const LinkJacobians je = point_jacobians(arm, pose, q, 2, pose.end_effector);
-  const Mat3 i1 = pose.link1_rotation * rod_inertia(arm.link1_mass, arm.link1_length, arm.link_radius) *
-                  pose.link1_rotation.transpose();
-  const Mat3 i2 = pose.link2_rotation * rod_inertia(arm.link2_mass, arm.link2_length, arm.link_radius) *
-                  pose.link2_rotation.transpose();
-  return arm.link1_mass * j1.linear.transpose() * j1.linear + j1.angular.transpose() * i1 * j1.angular +
-         arm.link2_mass * j2.linear.transpose() * j2.linear + j2.angular.transpose() * i2 * j2.angular +
-         payload_kg * je.linear.transpose() * je.linear;
+  const LinkJacobians j1 = point_jacobians(arm, pose, q, 1, arm_link_com(arm, pose, 1));
+  const LinkJacobians j2 = point_jacobians(arm, pose, q, 2, arm_link_com(arm, pose, 2));
+  const LinkJacobians jp = point_jacobians(arm, pose, q, 2, pose.payload);
+  const Mat3 i1 = pose.link1_rotation * arm.link1.inertia * pose.link1_rotation.transpose();
+  const Mat3 i2 = pose.link2_rotation * arm.link2.inertia * pose.link2_rotation.transpose();
+  Mat3 m = arm.link1.mass * j1.linear.transpose() * j1.linear + j1.angular.transpose() * i1 * j1.angular +
+           arm.link2.mass * j2.linear.transpose() * j2.linear + j2.angular.transpose() * i2 * j2.angular +
+           payload_kg * jp.linear.transpose() * jp.linear;
+  if (has_mass(arm.link0)) {
+    const LinkJacobians j0 = point_jacobians(arm, pose, q, 0, arm_link_com(arm, pose, 0));
+    const Mat3 i0 = pose.link0_rotation * arm.link0.inertia * pose.link0_rotation.transpose();
+    m += arm.link0.mass * j0.linear.transpose() * j0.linear + j0.angular.transpose() * i0 * j0.angular;
+  }
+  return m;
 }
 
 Vec3 arm_gravity_torque(const ArmParams& arm, double payload_kg, const Vec3& q) {
@@ -95,11 +139,13 @@ Vec3 arm_gravity_torque(const ArmParams& arm, double payload_kg, const Vec3& q) 
 
 Vec3 arm_gravity_torque(const ArmParams& arm, double payload_kg, const Vec3& q, const Vec3& g) {
   const ArmPose pose = arm_forward_kinematics(arm, q);
-  const Vec3 c1 = arm.mount + pose.link1_rotation * Vec3(0.5 * arm.link1_length, 0, 0);
-  const Vec3 c2 = pose.elbow + pose.link2_rotation * Vec3(0.5 * arm.link2_length, 0, 0);
-  return point_jacobians(arm, pose, q, 1, c1).linear.transpose() * (arm.link1_mass * g) +
-         point_jacobians(arm, pose, q, 2, c2).linear.transpose() * (arm.link2_mass * g) +
-         point_jacobians(arm, pose, q, 2, pose.end_effector).linear.transpose() * (payload_kg * g);
+  Vec3 tau = point_jacobians(arm, pose, q, 1, arm_link_com(arm, pose, 1)).linear.transpose() * (arm.link1.mass * g) +
+             point_jacobians(arm, pose, q, 2, arm_link_com(arm, pose, 2)).linear.transpose() * (arm.link2.mass * g) +
+             point_jacobians(arm, pose, q, 2, pose.payload).linear.transpose() * (payload_kg * g);
+  if (has_mass(arm.link0)) {
+    tau += point_jacobians(arm, pose, q, 0, arm_link_com(arm, pose, 0)).linear.transpose() * (arm.link0.mass * g);
+  }
+  return tau;
 }
 
 Mat3 arm_gravity_torque_gradient(const ArmParams& arm, double payload_kg, const Vec3& q) {

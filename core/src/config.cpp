@@ -1,7 +1,11 @@
 #include "zimp/core/config.hpp"
 
+#include "zimp/core/arm_model.hpp"
+
 #include <algorithm>
+#include <Eigen/Geometry>
 #include <cmath>
+#include <numbers>
 
 namespace zimp {
 namespace {
@@ -81,16 +85,67 @@ RobotParams parse_robot_config(const std::string& yaml_text, const std::string& 
   return p;
 }
 
+namespace {
+
+// This project's arm: two uniform rods along x, both joints at the mount, link 0 massless.
+void parse_rod_arm(const ConfigReader& r, ArmParams& a) {
+  const double l1 = r.positive("link1_length"), l2 = r.positive("link2_length");
+  const double m1 = r.positive("link1_mass"), m2 = r.positive("link2_mass");
+  a.link_radius = r.positive("link_radius");
+  set_rod_links(a, l1, l2, m1, m2);
+}
+
+// An offset in the arm's pitch plane: the inverse kinematics needs every joint, the end-effector
+// and the payload in the plane of link 0's x and z.
+Vec3 planar_offset(const ConfigReader& r, const std::string& key) {
+  const Vec3 v = r.vec3(key);
+  if (v.y() != 0.0) r.fail(key, "must lie in the arm's pitch plane (y = 0)");
+  return v;
+}
+
+// {mass, com, inertia[, inertia_axes_rpy_deg]}: principal moments (as a robot link's), their axes
+// turned from the link frame's by roll, pitch, yaw in degrees (extrinsic x, then y, then z).
+ArmLink parse_arm_link(const ConfigReader& r, bool massless_allowed) {
+  ArmLink l;
+  l.mass = massless_allowed ? r.non_negative("mass") : r.positive("mass");
+  l.com = r.vec3("com");
+  const Vec3 principal = r.non_negative_vec3("inertia");
+  Mat3 axes = Mat3::Identity();
+  if (r.has("inertia_axes_rpy_deg")) {
+    const Vec3 rpy = r.vec3("inertia_axes_rpy_deg") * (std::numbers::pi / 180.0);
+    axes = (Eigen::AngleAxisd(rpy.z(), Vec3::UnitZ()) * Eigen::AngleAxisd(rpy.y(), Vec3::UnitY()) *
+            Eigen::AngleAxisd(rpy.x(), Vec3::UnitX()))
+               .toRotationMatrix();
+  }
+  l.inertia = axes * principal.asDiagonal() * axes.transpose();
+  return l;
+}
+
+void parse_link_arm(const ConfigReader& r, ArmParams& a) {
+  a.link_radius = r.positive("link_radius");
+  a.pitch_offset = planar_offset(r, "pitch_offset");
+  a.elbow_offset = planar_offset(r, "elbow_offset");
+  a.ee_offset = planar_offset(r, "ee_offset");
+  a.payload_offset = planar_offset(r, "payload_offset");
+  a.link0 = parse_arm_link(r.child("link0"), true);
+  a.link1 = parse_arm_link(r.child("link1"), false);
+  a.link2 = parse_arm_link(r.child("link2"), false);
+  if (a.elbow_offset.norm() == 0.0) r.fail("elbow_offset", "must not be zero");
+  if (a.ee_offset.norm() == 0.0) r.fail("ee_offset", "must not be zero");
+}
+
+}  // namespace
+
 ArmParams parse_arm_config(const std::string& yaml_text, const std::string& source) {
   const ConfigReader doc(yaml_text, source);
   const ConfigReader r = doc.child("arm");
   ArmParams a;
   a.mount = r.vec3("mount");
-  a.link1_length = r.positive("link1_length");
-  a.link2_length = r.positive("link2_length");
-  a.link1_mass = r.positive("link1_mass");
-  a.link2_mass = r.positive("link2_mass");
-  a.link_radius = r.positive("link_radius");
+  if (r.has("link1_length")) {
+    parse_rod_arm(r, a);
+  } else {
+    parse_link_arm(r, a);
+  }
   a.nominal_ee = r.vec3("nominal_ee");
   a.joint_lower = r.vec3("joint_lower");
   a.joint_upper = r.vec3("joint_upper");

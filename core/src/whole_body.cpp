@@ -35,6 +35,16 @@ MassPoint robot_com_base(const RobotParams& robot, const LegJoints& q) {
   return total;
 }
 
+// The arm's links and payload (base frame), added to `total` in the same order everywhere so
+// that the checks' whole-body figures and the controller's static arm agree bit for bit.
+void add_arm(MassPoint& total, const ArmParams& arm, double payload_kg, const Vec3& q_arm) {
+  const ArmPose pose = arm_forward_kinematics(arm, q_arm);
+  if (arm.link0.mass > 0) add(total, arm.link0.mass, arm_link_com(arm, pose, 0));
+  add(total, arm.link1.mass, arm_link_com(arm, pose, 1));
+  add(total, arm.link2.mass, arm_link_com(arm, pose, 2));
+  if (payload_kg > 0) add(total, payload_kg, pose.payload);
+}
+
 MassPoint to_world(const MassPoint& p, const BasePose& base) {
   return {p.mass, base.position + base.orientation.normalized() * p.com};
 }
@@ -77,20 +87,13 @@ MassPoint robot_com(const RobotParams& robot, const BasePose& base, const LegJoi
 MassPoint whole_body_com(const RobotParams& robot, const ArmParams& arm, double payload_kg, const BasePose& base,
                          const LegJoints& q_legs, const Vec3& q_arm) {
   MassPoint total = robot_com_base(robot, q_legs);
-  const ArmPose pose = arm_forward_kinematics(arm, q_arm);
-  add(total, arm.link1_mass, arm.mount + pose.link1_rotation * Vec3(0.5 * arm.link1_length, 0, 0));
-  add(total, arm.link2_mass, pose.elbow + pose.link2_rotation * Vec3(0.5 * arm.link2_length, 0, 0));
-  if (payload_kg > 0) add(total, payload_kg, pose.end_effector);
+  add_arm(total, arm, payload_kg, q_arm);
   return to_world(total, base);
 }
 
-// The same three points as whole_body_com adds (kept apart there: the checks' figures stay bit for bit).
 MassPoint arm_com_base(const ArmParams& arm, double payload_kg, const Vec3& q_arm) {
   MassPoint total;
-  const ArmPose pose = arm_forward_kinematics(arm, q_arm);
-  add(total, arm.link1_mass, arm.mount + pose.link1_rotation * Vec3(0.5 * arm.link1_length, 0, 0));
-  add(total, arm.link2_mass, pose.elbow + pose.link2_rotation * Vec3(0.5 * arm.link2_length, 0, 0));
-  if (payload_kg > 0) add(total, payload_kg, pose.end_effector);
+  add_arm(total, arm, payload_kg, q_arm);
   return total;
 }
 

@@ -59,12 +59,18 @@ void leg(std::ostringstream& x, const RobotParams& r, Leg l) {
   x << "          </body>\n        </body>\n      </body>\n";
 }
 
-// A uniform rod along the link's x axis (the inertia core/arm_model.cpp uses).
-void rod(std::ostringstream& x, double mass, double length, double radius, const std::string& indent) {
-  const double transverse = mass * (3.0 * radius * radius + length * length) / 12.0;
-  x << indent << "<inertial pos=\"" << num(length / 2) << " 0 0\" mass=\"" << num(mass) << "\" diaginertia=\""
-    << num(0.5 * mass * radius * radius) << " " << num(transverse) << " " << num(transverse) << "\"/>\n";
-  x << indent << "<geom type=\"capsule\" size=\"" << num(radius) << "\" fromto=\"0 0 0 " << num(length) << " 0 0\""
+// A link's inertia (MJCF `fullinertia` unless its axes are the link frame's) and its collision
+// capsule from its joint to the next joint or the end-effector.
+void link_body(std::ostringstream& x, const ArmLink& l, const Vec3& to, double radius, const std::string& indent) {
+  const Mat3& i = l.inertia;
+  x << indent << "<inertial pos=\"" << vec(l.com) << "\" mass=\"" << num(l.mass) << "\"";
+  if (i.isDiagonal(0.0)) {
+    x << " diaginertia=\"" << num(i(0, 0)) << " " << num(i(1, 1)) << " " << num(i(2, 2)) << "\"/>\n";
+  } else {
+    x << " fullinertia=\"" << num(i(0, 0)) << " " << num(i(1, 1)) << " " << num(i(2, 2)) << " " << num(i(0, 1)) << " "
+      << num(i(0, 2)) << " " << num(i(1, 2)) << "\"/>\n";
+  }
+  x << indent << "<geom type=\"capsule\" size=\"" << num(radius) << "\" fromto=\"0 0 0 " << vec(to) << "\""
     << kRobotCollision << "/>\n";
 }
 
@@ -78,23 +84,38 @@ void arm_joint(std::ostringstream& x, const std::string& name, const char* axis,
 }
 
 void arm(std::ostringstream& x, const ArmParams& a, const ArmSetup& setup) {
-  x << "      <body name=\"arm_link1\" pos=\"" << vec(a.mount) << "\">\n";
-  arm_joint(x, "arm_yaw", "0 0 1", a, setup.springs, 0, "        ");
-  arm_joint(x, "arm_pitch", "0 1 0", a, setup.springs, 1, "        ");
-  rod(x, a.link1_mass, a.link1_length, a.link_radius, "        ");
-  x << "        <body name=\"arm_link2\" pos=\"" << num(a.link1_length) << " 0 0\">\n";
-  arm_joint(x, "arm_elbow", "0 1 0", a, setup.springs, 2, "          ");
-  rod(x, a.link2_mass, a.link2_length, a.link_radius, "          ");
-  x << "          <site name=\"ee\" pos=\"" << num(a.link2_length) << " 0 0\" size=\"0.01\"/>\n";
-  if (setup.payload_kg > 0.0) {
-    // A point mass at the end-effector (its own body so its mass shows in subtree sums); the
-    // sphere is for collision and looks only, its inertia is negligible on purpose.
-    x << "          <body name=\"payload\" pos=\"" << num(a.link2_length) << " 0 0\">\n"
-      << "            <inertial pos=\"0 0 0\" mass=\"" << num(setup.payload_kg) << "\" diaginertia=\"1e-8 1e-8 1e-8\"/>\n"
-      << "            <geom type=\"sphere\" size=\"0.04\" mass=\"0\"" << kRobotCollision << "/>\n"
-      << "          </body>\n";
+  // Both pitch joints and both yaw and pitch at one point for this project's arm (a massless
+  // link 0): one body "arm_link1" holds joints 1 and 2. The lab's arm has link 0 as its own body.
+  const bool separate_link0 = a.link0.mass > 0 || a.pitch_offset != Vec3::Zero();
+  std::string in = "        ";
+  if (separate_link0) {
+    x << "      <body name=\"arm_link0\" pos=\"" << vec(a.mount) << "\">\n";
+    arm_joint(x, "arm_yaw", "0 0 1", a, setup.springs, 0, in);
+    if (a.link0.mass > 0) link_body(x, a.link0, a.pitch_offset, a.link_radius, in);
+    x << in << "<body name=\"arm_link1\" pos=\"" << vec(a.pitch_offset) << "\">\n";
+    in += "  ";
+  } else {
+    x << "      <body name=\"arm_link1\" pos=\"" << vec(a.mount) << "\">\n";
+    arm_joint(x, "arm_yaw", "0 0 1", a, setup.springs, 0, in);
   }
-  x << "        </body>\n      </body>\n";
+  arm_joint(x, "arm_pitch", "0 1 0", a, setup.springs, 1, in);
+  link_body(x, a.link1, a.elbow_offset, a.link_radius, in);
+  x << in << "<body name=\"arm_link2\" pos=\"" << vec(a.elbow_offset) << "\">\n";
+  const std::string in2 = in + "  ";
+  arm_joint(x, "arm_elbow", "0 1 0", a, setup.springs, 2, in2);
+  link_body(x, a.link2, a.ee_offset, a.link_radius, in2);
+  x << in2 << "<site name=\"ee\" pos=\"" << vec(a.ee_offset) << "\" size=\"0.01\"/>\n";
+  if (setup.payload_kg > 0.0) {
+    // A point mass (its own body so its mass shows in subtree sums); the sphere is for collision
+    // and looks only, its inertia is negligible on purpose.
+    x << in2 << "<body name=\"payload\" pos=\"" << vec(a.payload_offset) << "\">\n"
+      << in2 << "  <inertial pos=\"0 0 0\" mass=\"" << num(setup.payload_kg) << "\" diaginertia=\"1e-8 1e-8 1e-8\"/>\n"
+      << in2 << "  <geom type=\"sphere\" size=\"0.04\" mass=\"0\"" << kRobotCollision << "/>\n"
+      << in2 << "</body>\n";
+  }
+  x << in << "</body>\n";
+  if (separate_link0) x << "        </body>\n";
+  x << "      </body>\n";
 }
 
 }  // namespace

@@ -99,7 +99,8 @@ Plant::Plant(PlantConfig config) : config_(std::move(config)) {
     arm_dof[j] = m.jnt_dofadr[jid];
   }
   trunk_body = id_of(m, mjOBJ_BODY, "trunk");
-  arm_body = id_of(m, mjOBJ_BODY, "arm_link1");
+  // The arm's body on the trunk: its own link 0 where the arm has one (the lab's), else link 1.
+  arm_body = mj_name2id(&m, mjOBJ_BODY, "arm_link0") >= 0 ? id_of(m, mjOBJ_BODY, "arm_link0") : id_of(m, mjOBJ_BODY, "arm_link1");
   ee_body = id_of(m, mjOBJ_BODY, "arm_link2");
   ee_site = id_of(m, mjOBJ_SITE, "ee");
   imu_site = id_of(m, mjOBJ_SITE, "imu");

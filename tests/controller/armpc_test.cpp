@@ -54,7 +54,7 @@ TEST_F(Armpc, MassPointsAreCoresArm) {
   const ArmMassPoints pts = arm_mass_points(p.armpc.arm, 2.0, q);
   Vec3 gravity_torque = Vec3::Zero(), com = Vec3::Zero();
   double mass = 0;
-  for (std::size_t i = 0; i < 3; ++i) {
+  for (std::size_t i = 0; i < kArmMassPoints; ++i) {
     gravity_torque += pts.jacobian[i].transpose() * pts.mass[i] * Vec3(0, 0, -kGravity);
     com += pts.mass[i] * pts.position[i];
     mass += pts.mass[i];
@@ -63,7 +63,7 @@ TEST_F(Armpc, MassPointsAreCoresArm) {
   const MassPoint core = arm_com_base(p.armpc.arm, 2.0, q);
   EXPECT_NEAR(mass, core.mass, 1e-12);
   EXPECT_NEAR((com / mass - core.com).norm(), 0.0, 1e-12);
-  EXPECT_NEAR((pts.jacobian[2] - arm_ee_jacobian(p.armpc.arm, q)).norm(), 0.0, 1e-8);
+  EXPECT_NEAR((pts.jacobian[kPayloadPoint] - arm_ee_jacobian(p.armpc.arm, q)).norm(), 0.0, 1e-8);  // the payload sits at the end-effector
 }
 
 TEST_F(Armpc, ArmAtRestOnABalancedStanceDoesNotMove) {
@@ -102,7 +102,7 @@ TEST_F(Armpc, LinearMomentumAndTheArmsJointsBalance) {
   const ArmMassPoints pts = arm_mass_points(p.armpc.arm, 2.0, q);
   Vec3 momentum_rate = p.mpc.mass * v_dot;
   Eigen::Matrix<double, 3, 1> generalized_inertial = arm_mass_matrix(p.armpc.arm, 2.0, q) * q_ddot;
-  for (std::size_t i = 0; i < 3; ++i) {
+  for (std::size_t i = 0; i < kArmMassPoints; ++i) {
     const Vec3 lever = pts.position[i] - p.mpc.com_offset;
     const Vec3 frame_acc = v_dot + w_dot.cross(lever);  // the base's share of the point's acceleration
     momentum_rate += pts.mass[i] * (frame_acc + pts.jacobian[i] * q_ddot);
@@ -111,14 +111,14 @@ TEST_F(Armpc, LinearMomentumAndTheArmsJointsBalance) {
   // Angular momentum about the robot's CoM: I w' + sum l_i x m_i a_i = the ground's, the arm's
   // weight's and the end-effector force's moments.
   Vec3 angular_rate = p.mpc.inertia.asDiagonal() * w_dot, moments = Vec3::Zero();
-  for (std::size_t i = 0; i < 3; ++i) {
+  for (std::size_t i = 0; i < kArmMassPoints; ++i) {
     const Vec3 lever = pts.position[i] - p.mpc.com_offset;
     const Vec3 acc = v_dot + w_dot.cross(lever) + pts.jacobian[i] * q_ddot;
     angular_rate += lever.cross(pts.mass[i] * acc);
     moments += lever.cross(pts.mass[i] * Vec3(0, 0, -kGravity));
   }
   for (int i = 0; i < 4; ++i) moments += (standing.feet[static_cast<std::size_t>(i)] - standing.com_linearisation).cross(Vec3(u.segment<3>(3 * i)));
-  moments += (pts.position[2] - p.mpc.com_offset).cross(ee_force);
+  moments += (pts.position[kPayloadPoint] - p.mpc.com_offset).cross(ee_force);
   EXPECT_NEAR((angular_rate - moments).norm(), 0.0, 1e-8);
 
   Vec3 ground = Vec3::Zero();

@@ -12,11 +12,8 @@ namespace {
 ArmParams bare_arm() {
   ArmParams a;
   a.mount = Vec3(0.25, 0.0, 0.06);
-  a.link1_length = 0.30;
-  a.link2_length = 0.30;
-  a.link1_mass = 0.75;
-  a.link2_mass = 0.75;
   a.link_radius = 0.015;
+  set_rod_links(a, 0.30, 0.30, 0.75, 0.75);
   a.nominal_ee = Vec3(0.70, 0.0, 0.0);
   a.joint_lower = Vec3(-1.5, -2.0, -0.2);
   a.joint_upper = Vec3(1.5, 1.0, 2.8);
@@ -130,6 +127,54 @@ TEST(ArmModel, GravityTorqueInAnyField) {
   const Vec3 g1(1.0, -2.0, -9.0), g2(-0.5, 0.3, 0.7);
   const Vec3 sum = arm_gravity_torque(a, 2.0, q, g1) + arm_gravity_torque(a, 2.0, q, g2);
   EXPECT_LT((arm_gravity_torque(a, 2.0, q, g1 + g2) - sum).norm(), 1e-12);
+}
+
+}  // namespace
+}  // namespace zimp
+
+namespace zimp {
+namespace {
+
+// The lab's arm (datasets/configs/arm_lab.yaml): its zero pose is the released model's, the
+// inverse kinematics finds it and round-trips elsewhere, and gravity is the potential's gradient
+// with every link's mass where the file puts it.
+TEST(LabArm, ZeroPoseIsTheReleasedModelsAndTheInverseKinematicsRoundTrips) {
+  const ArmParams a = test::lab_arm();
+  const ArmPose zero = arm_forward_kinematics(a, Vec3::Zero());
+  EXPECT_LT((zero.pitch_joint - Vec3(0.3448, 0, 0.164)).norm(), 1e-12);
+  EXPECT_LT((zero.elbow - Vec3(0.5165, 0, 0.3485)).norm(), 1e-12);
+  EXPECT_LT((zero.end_effector - Vec3(0.5565, 0, 0.1085)).norm(), 1e-12);
+  EXPECT_LT((zero.payload - Vec3(0.5565, 0, 0.0985)).norm(), 1e-12);
+  const auto nominal = arm_nominal_configuration(a);
+  ASSERT_TRUE(nominal);
+  EXPECT_LT(nominal->norm(), 1e-9);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> yaw(-1.2, 1.2), pitch(-0.4, 1.0), elbow(-1.5, 0.3);
+  for (int k = 0; k < 50; ++k) {
+    const Vec3 q(yaw(rng), pitch(rng), elbow(rng));
+    const auto back = arm_inverse_kinematics(a, arm_forward_kinematics(a, q).end_effector);
+    ASSERT_TRUE(back) << q.transpose();
+    EXPECT_LT((*back - q).norm(), 1e-9) << q.transpose();
+  }
+}
+
+TEST(LabArm, GravityTorqueIsMinusThePotentialsGradient) {
+  const ArmParams a = test::lab_arm();
+  const double payload = 2.0;
+  const auto potential = [&](const Vec3& q) {
+    const ArmPose p = arm_forward_kinematics(a, q);
+    return kGravity * (a.link0.mass * arm_link_com(a, p, 0).z() + a.link1.mass * arm_link_com(a, p, 1).z() +
+                       a.link2.mass * arm_link_com(a, p, 2).z() + payload * p.payload.z());
+  };
+  const Vec3 q(0.3, 0.2, -0.4);
+  const Vec3 tau = arm_gravity_torque(a, payload, q);
+  for (int i = 0; i < 3; ++i) {
+    Vec3 dq = Vec3::Zero();
+    dq[i] = 1e-6;
+    EXPECT_NEAR(tau[i], -(potential(q + dq) - potential(q - dq)) / 2e-6, 1e-6) << "joint " << i;
+  }
+  // Link 0 turns about the vertical yaw axis only: it adds mass, no gravity torque.
+  EXPECT_NEAR(a.mass(), 0.554 + 0.554 + 0.2, 1e-12);
 }
 
 }  // namespace

@@ -1,6 +1,8 @@
 // Configs parse, and every bad one is refused with the file and the field named.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "test_configs.hpp"
 
 namespace zimp {
@@ -31,6 +33,32 @@ TEST(Config, StockArmAndGaits) {
   const GaitParams g = parse_gait_config(test::read_file(test::stock_config_path("gait_circular_crawl_df08.yaml")), "g.yaml");
   EXPECT_EQ(g.type, GaitType::CircularCrawl);
   EXPECT_DOUBLE_EQ(g.duty_factor, 0.8);
+}
+
+// The lab's arm: the links written out (core/README.md "The lab's arm"), link 1's inertia turned
+// 45 degrees about y from its principal axes.
+TEST(Config, LabArmWithItsLinksWrittenOut) {
+  const ArmParams a = test::lab_arm();
+  EXPECT_DOUBLE_EQ(a.link0.mass, 0.554);
+  EXPECT_TRUE(a.pitch_offset.isApprox(Vec3(0.0598, 0, 0.034)));
+  EXPECT_TRUE(a.payload_offset.isApprox(Vec3(0.04, 0, -0.25)));
+  const double c = std::cos(M_PI / 4), sn = std::sin(M_PI / 4);  // principal x and z axes turned about y
+  EXPECT_NEAR(a.link1.inertia(0, 0), 4.57e-3 * c * c + 1.409e-3 * sn * sn, 1e-15);
+  EXPECT_NEAR(a.link1.inertia(0, 2), (4.57e-3 - 1.409e-3) * -c * sn, 1e-15);
+  EXPECT_DOUBLE_EQ(a.link1.inertia(1, 1), 3.831e-3);
+  EXPECT_TRUE(a.link2.inertia.isDiagonal());
+}
+
+TEST(Config, LabArmOffsetsOutOfThePitchPlaneAndRodKeysAreRefused) {
+  const std::string text = test::read_file(test::stock_config_path("arm_lab.yaml"));
+  std::string lateral = text;
+  lateral.replace(lateral.find("ee_offset: [0.04, 0.0, -0.24]"), 29, "ee_offset: [0.04, 0.01, -0.24]");
+  EXPECT_EQ(error_of([&] { parse_arm_config(lateral, "arm_lab.yaml"); }),
+            "arm_lab.yaml: arm.ee_offset: must lie in the arm's pitch plane (y = 0)");
+  std::string mixed = text;
+  mixed.replace(mixed.find("  link_radius:"), 0, "  link2_length: 0.3\n");
+  const std::string e = error_of([&] { parse_arm_config(mixed, "arm_lab.yaml"); });
+  EXPECT_NE(e.find("arm.link2_length: unknown key"), std::string::npos) << e;
 }
 
 TEST(Config, MalformedYamlNamesFileAndLine) {

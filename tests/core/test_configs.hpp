@@ -19,5 +19,7 @@ inline std::string read_file(const std::string& path) {
 
 inline RobotParams stock_robot() { return parse_robot_config(read_file(stock_config_path("aliengo.yaml")), "aliengo.yaml"); }
 inline ArmParams stock_arm() { return parse_arm_config(read_file(stock_config_path("arm.yaml")), "arm.yaml"); }
+// The lab's released arm (datasets/configs/arm_lab.yaml): the links written out, link 0 with mass.
+inline ArmParams lab_arm() { return parse_arm_config(read_file(stock_config_path("arm_lab.yaml")), "arm_lab.yaml"); }
 
 }  // namespace zimp::test

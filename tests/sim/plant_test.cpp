@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <iostream>
+#include <utility>
+#include <vector>
 
 #include "sim_fixtures.hpp"
 #include "zimp/core/arm_model.hpp"
@@ -42,6 +44,40 @@ TEST(PlantModel, WholeBodyCoMMatchesCore) {
                                        {base_position(plant, s), base_orientation(plant, s)}, q, arm_positions(plant, s));
   EXPECT_NEAR(com.mass, plant.total_mass(), 1e-9);
   EXPECT_LT((com.com - system_com(s)).norm(), 1e-9);
+}
+
+// core's arm model (the ARMPC's and the observer's) against MuJoCo's for both arm forms: this
+// project's rods and the lab's links written out (link 0 with mass, link 1's inertia turned
+// 45 degrees, the payload off the end-effector). Base welded, arm away from its nominal pose.
+TEST(PlantModel, ArmMassMatrixAndGravityAreMuJoCosForBothArms) {
+  for (const auto& [name, arm] : {std::pair{"arm.yaml", test::stock_arm()}, std::pair{"arm_lab.yaml", test::lab_arm()}}) {
+    PlantConfig c = make_plant_config(test::stock_robot(), arm, 2.5, ArmRegime::CD);
+    c.fixed_base = true;
+    const Plant plant(c);
+    PlantState st = make_state(plant);
+    const Vec3 q = c.arm_setup.q_nominal + Vec3(0.2, -0.15, 0.25);
+    for (std::size_t j = 0; j < 3; ++j) {
+      st.data->qpos[plant.arm_qpos[j]] = q[static_cast<int>(j)];
+      st.data->qvel[plant.arm_dof[j]] = 0.0;
+    }
+    mj_forward(&plant.model(), st.data.get());
+    std::vector<mjtNum> full(static_cast<std::size_t>(plant.model().nv * plant.model().nv));
+    mj_fullM(&plant.model(), full.data(), st.data->qM);
+    Mat3 mujoco_mass;
+    Vec3 mujoco_gravity;
+    for (std::size_t i = 0; i < 3; ++i) {
+      for (std::size_t j = 0; j < 3; ++j) {
+        mujoco_mass(static_cast<int>(i), static_cast<int>(j)) = full[static_cast<std::size_t>(plant.arm_dof[i] * plant.model().nv + plant.arm_dof[j])];
+      }
+      mujoco_gravity[static_cast<int>(i)] = -st.data->qfrc_bias[plant.arm_dof[i]];  // at rest the bias is gravity's
+    }
+    // 1e-7: the plant's payload body has a rotational inertia of 1e-8 that core's point mass has not.
+    EXPECT_LT((arm_mass_matrix(arm, 2.5, q) - mujoco_mass).norm(), 1e-7) << name;
+    EXPECT_GT(mujoco_mass.norm(), 0.1) << name;
+    EXPECT_LT((arm_gravity_torque(arm, 2.5, q) - mujoco_gravity).norm(), 1e-9 * mujoco_gravity.norm()) << name;
+    const Vec3 base = base_position(plant, st);
+    EXPECT_LT((ee_position(plant, st) - (base + arm_forward_kinematics(arm, q).end_effector)).norm(), 1e-9) << name;
+  }
 }
 
 TEST(PlantModel, SpringsComeFromTheArmSetup) {

@@ -41,12 +41,15 @@ ContinuousModel armpc_continuous_model(const MpcParams& mpc, const ArmpcParams& 
 MpcProblem build_armpc_problem(const MpcParams& mpc, const ArmpcParams& arm, const SrbdState& x0, const ArmJointState& arm0,
                                const std::vector<SrbdStage>& stages, const Vec3& ee_force);
 
-// The arm's total mass, its three points' masses, base-frame positions and Jacobians (exposed
-// for tests: sum m_i J_i' g must be core's gravity torque).
+// The arm as point masses at its links' centres of mass and the payload (in that order: link 0,
+// 1, 2, payload; link 0 massless on this project's arm): masses, base-frame positions and
+// Jacobians (exposed for tests: sum m_i J_i' g must be core's gravity torque).
+inline constexpr std::size_t kArmMassPoints = 4;
+inline constexpr std::size_t kPayloadPoint = 3;
 struct ArmMassPoints {
-  std::array<double, 3> mass{};
-  std::array<Vec3, 3> position{};
-  std::array<Mat3, 3> jacobian{};
+  std::array<double, kArmMassPoints> mass{};
+  std::array<Vec3, kArmMassPoints> position{};
+  std::array<Mat3, kArmMassPoints> jacobian{};
 };
 ArmMassPoints arm_mass_points(const ArmParams& arm, double payload_kg, const Vec3& q);
 

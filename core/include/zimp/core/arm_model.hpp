@@ -1,7 +1,7 @@
 #pragma once
 // The passive 3-joint arm with its base held fixed, in the base frame (z up, gravity -z).
-// Joint 1 yaw (z) and joint 2 pitch (y) at the mount, link 1 along x at zero angles, joint 3
-// pitch (y) at the elbow, link 2 to the end-effector, where the payload is a point mass.
+// Joint 1 yaw (z) at the mount, joint 2 pitch (y) at link 0's pitch offset, joint 3 pitch (y)
+// at the elbow, link 2 to the end-effector; the payload is a point mass on link 2 (ArmParams).
 // Positive pitch turns a link downwards (right-hand rule about +y).
 
 #include <optional>
@@ -11,16 +11,29 @@
 namespace zimp {
 
 struct ArmPose {
-  Vec3 elbow;        // base frame
+  Vec3 pitch_joint;  // joint 2, base frame
+  Vec3 elbow;        // joint 3
   Vec3 end_effector;
-  Mat3 link1_rotation;  // link frame to base frame; the link lies along its x axis
+  Vec3 payload;
+  Mat3 link0_rotation;  // link frame to base frame
+  Mat3 link1_rotation;
   Mat3 link2_rotation;
 };
+
+// The centre of mass of link 0, 1 or 2 in the base frame.
+Vec3 arm_link_com(const ArmParams& arm, const ArmPose& pose, int link);
+
+// This project's arm (the config's rod form): links 1 and 2 uniform rods of these lengths and
+// masses (radius `arm.link_radius`) along x, both joints at the mount, link 0 massless, the
+// payload at the end-effector.
+void set_rod_links(ArmParams& arm, double link1_length, double link2_length, double link1_mass, double link2_mass);
 
 ArmPose arm_forward_kinematics(const ArmParams& arm, const Vec3& q);
 // Linear Jacobian of the end-effector (base frame).
 Mat3 arm_ee_jacobian(const ArmParams& arm, const Vec3& q);
-// Elbow-up solution (elbow above the line mount to end-effector); nullopt when out of reach.
+// The solution whose elbow angle (between the lines joint 2 to elbow and elbow to end-effector)
+// is positive: elbow up for this project's arm, the zero pose's branch for the lab's. nullopt
+// when out of reach.
 std::optional<Vec3> arm_inverse_kinematics(const ArmParams& arm, const Vec3& end_effector);
 
 // tau_i = -k_i (q_i - q0_i) - c_i dq_i

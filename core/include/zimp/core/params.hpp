@@ -60,13 +60,27 @@ struct ArmSpringSet {
   Vec3 damping_od = Vec3::Zero();
 };
 
+// One rigid link of the arm, in its own frame (origin at the joint it turns about; at zero
+// angles the frame is the base's): mass, centre of mass, inertia about the centre of mass.
+struct ArmLink {
+  double mass = 0.0;
+  Vec3 com = Vec3::Zero();
+  Mat3 inertia = Mat3::Zero();
+};
+
+// The passive 3-joint arm: joint 1 yaw (z) at `mount`, joint 2 pitch (y) at `pitch_offset` in
+// link 0's frame, joint 3 pitch (y) at `elbow_offset` in link 1's, the end-effector (where forces
+// are applied) at `ee_offset` and the payload's point mass at `payload_offset` in link 2's. Two
+// config forms (core/README.md): uniform rods (`link1_length`, ..., this project's arm: both
+// joints at the mount, a massless link 0) or the links written out (the lab's arm).
 struct ArmParams {
-  Vec3 mount = Vec3::Zero();  // joints 1 and 2 in the base frame
-  double link1_length = 0.0;
-  double link2_length = 0.0;
-  double link1_mass = 0.0;  // uniform rods
-  double link2_mass = 0.0;
-  double link_radius = 0.0;  // for collision and the rods' axial inertia
+  Vec3 mount = Vec3::Zero();  // joint 1, base frame
+  Vec3 pitch_offset = Vec3::Zero();
+  Vec3 elbow_offset = Vec3::Zero();
+  Vec3 ee_offset = Vec3::Zero();
+  Vec3 payload_offset = Vec3::Zero();
+  ArmLink link0, link1, link2;  // turning with joints 1, 2 and 3
+  double link_radius = 0.0;  // the collision capsules from joint to joint
   // Nominal carrying configuration: the end-effector position in the base frame; the joint
   // angles follow from the elbow-up inverse kinematics.
   Vec3 nominal_ee = Vec3::Zero();
@@ -74,7 +88,7 @@ struct ArmParams {
   Vec3 joint_upper = Vec3::Zero();
   std::vector<ArmSpringSet> spring_sets;
 
-  double mass() const { return link1_mass + link2_mass; }
+  double mass() const { return link0.mass + link1.mass + link2.mass; }
 };
 
 // The spring-damper law tau_i = -k_i (q_i - q0_i) - c_i dq_i for one arm set-up.
