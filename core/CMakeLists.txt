@@ -1,6 +1,7 @@
 # Pure math and models, no I/O (no LCM, no MuJoCo, no files): see README.md.
 add_library(zimp_core
   src/arm_analysis.cpp
+  src/arm_identification.cpp
   src/arm_model.cpp
   src/arm_modes.cpp
   src/config.cpp

@@ -13,6 +13,7 @@ set_tests_properties(lcmtypes_jar_has_every_type PROPERTIES LABELS lcmtypes)
 
 zimp_add_test(core_test
   SOURCES
+    core/arm_identification_test.cpp
     core/arm_model_test.cpp
     core/arm_modes_test.cpp
     core/config_test.cpp

@@ -11,6 +11,7 @@ void register_campaign(CLI::App& app, int& exit_code);
 void register_campaign_slurm(CLI::App& campaign, int& exit_code);  // `campaign task`, `campaign collect`
 void register_catalog(CLI::App& app, int& exit_code);
 void register_analyze_fft(CLI::App& analyze, int& exit_code);
+void register_analyze_identify(CLI::App& analyze, int& exit_code);
 
 // The running zimp binary (what sessions and Slurm tasks run).
 std::string self_path();

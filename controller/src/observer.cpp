@@ -38,13 +38,9 @@ const char* refusal(const ObserverParams& p, const ObserverState& s, const alien
   return nullptr;
 }
 
-// The field the arm feels in the base frame: gravity minus the mount's acceleration. The IMU
-// (at the base origin) reads the specific force f = R' (a - g); the mount, at r, accelerates by
-// a + w x (w x r) more (the angular-acceleration term is left out: a difference of gyro samples).
 Vec3 field_at_mount(const ObserverParams& p, const aliengo_state_t& base) {
-  const Vec3 f(base.imu_accel[0], base.imu_accel[1], base.imu_accel[2]);
-  const Vec3 w(base.imu_gyro[0], base.imu_gyro[1], base.imu_gyro[2]);
-  return -f - w.cross(w.cross(p.arm.mount));
+  return arm_field_at_mount(Vec3(base.imu_accel[0], base.imu_accel[1], base.imu_accel[2]),
+                            Vec3(base.imu_gyro[0], base.imu_gyro[1], base.imu_gyro[2]), p.arm.mount);
 }
 
 }  // namespace

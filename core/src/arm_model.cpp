@@ -111,6 +111,23 @@ std::optional<Vec3> arm_inverse_kinematics(const ArmParams& arm, const Vec3& end
   return Vec3(yaw, link1_pitch - beta1, elbow - beta2 + beta1);
 }
 
+std::array<ArmPoint, 4> arm_points(const ArmParams& arm, double payload_kg, const Vec3& q) {
+  const ArmPose pose = arm_forward_kinematics(arm, q);
+  std::array<ArmPoint, 4> out;
+  for (int link = 0; link < 3; ++link) {
+    ArmPoint& p = out[static_cast<std::size_t>(link)];
+    p.mass = link_of(arm, link).mass;
+    p.position = arm_link_com(arm, pose, link);
+    p.jacobian = point_jacobians(arm, pose, q, link, p.position).linear;
+  }
+  out[3] = {payload_kg, pose.payload, point_jacobians(arm, pose, q, 2, pose.payload).linear};
+  return out;
+}
+
+Vec3 arm_field_at_mount(const Vec3& specific_force, const Vec3& gyro, const Vec3& mount) {
+  return -specific_force - gyro.cross(gyro.cross(mount));
+}
+
 Vec3 arm_spring_damper_torque(const ArmJointSprings& springs, const Vec3& q, const Vec3& dq) {
   return -springs.stiffness.cwiseProduct(q - springs.rest) - springs.damping.cwiseProduct(dq);
 }

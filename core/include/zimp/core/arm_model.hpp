@@ -4,6 +4,7 @@
 // at the elbow, link 2 to the end-effector; the payload is a point mass on link 2 (ArmParams).
 // Positive pitch turns a link downwards (right-hand rule about +y).
 
+#include <array>
 #include <optional>
 
 #include "zimp/core/params.hpp"
@@ -22,6 +23,20 @@ struct ArmPose {
 
 // The centre of mass of link 0, 1 or 2 in the base frame.
 Vec3 arm_link_com(const ArmParams& arm, const ArmPose& pose, int link);
+
+// The arm as point masses: the links' centres of mass (link 0, 1, 2) and the payload, each with
+// its base-frame position and linear Jacobian (the links' own rotational inertia left out).
+struct ArmPoint {
+  double mass = 0.0;
+  Vec3 position = Vec3::Zero();
+  Mat3 jacobian = Mat3::Zero();
+};
+std::array<ArmPoint, 4> arm_points(const ArmParams& arm, double payload_kg, const Vec3& q);
+
+// The field the arm feels at its mount `r` in the base frame, from an IMU at the base origin that
+// reads the specific force f = R' (a - g) and the rate w: gravity minus the mount's acceleration,
+// -f - w x (w x r) (the angular-acceleration term is left out: a difference of gyro samples).
+Vec3 arm_field_at_mount(const Vec3& specific_force, const Vec3& gyro, const Vec3& mount);
 
 // This project's arm (the config's rod form): links 1 and 2 uniform rods of these lengths and
 // masses (radius `arm.link_radius`) along x, both joints at the mount, link 0 massless, the

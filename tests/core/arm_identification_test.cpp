@@ -1,0 +1,83 @@
+// identify_arm against an arm whose springs, dampers and payload are known: the arm on a shaking
+// base integrated here in momentum form (p = M dq, dp/dt = tau(q, dq, field) + h(q, dq)).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "test_configs.hpp"
+#include "zimp/core/arm_identification.hpp"
+#include "zimp/core/arm_model.hpp"
+#include "zimp/core/arm_modes.hpp"
+
+namespace zimp {
+namespace {
+
+struct Truth {
+  ArmJointSprings springs;
+  double payload_kg = 0.0;
+};
+
+// Gravity and a base that sways as a crawl does: 0.5, 1 and 1.5 Hz along x, y and z.
+Vec3 field_at(double t) {
+  const double w = 2 * M_PI * 0.5;
+  return Vec3(0.8 * std::sin(w * t) + 0.3 * std::sin(3 * w * t + 0.4), 0.9 * std::sin(w * t + 1.0),
+              -kGravity + 0.6 * std::sin(2 * w * t + 0.2));
+}
+
+// RK4 in (q, p) at the robot's 2 ms tick for `seconds`, from the nominal pose at rest.
+std::vector<ArmSample> simulate(const ArmParams& arm, const Truth& truth, const Vec3& q_start, double seconds) {
+  const auto rates = [&](double t, const Vec3& q, const Vec3& p, Vec3& dq, Vec3& dp) {
+    dq = arm_mass_matrix(arm, truth.payload_kg, q).ldlt().solve(p);
+    dp = arm_spring_damper_torque(truth.springs, q, dq) + arm_gravity_torque(arm, truth.payload_kg, q, field_at(t)) +
+         arm_momentum_velocity_term(arm, truth.payload_kg, q, dq);
+  };
+  const double dt = 0.002;
+  Vec3 q = q_start, p = Vec3::Zero();
+  std::vector<ArmSample> out;
+  for (int k = 0; k * dt <= seconds; ++k) {
+    const double t = k * dt;
+    Vec3 dq, dp;
+    rates(t, q, p, dq, dp);
+    out.push_back({t, q, dq, -field_at(t), Vec3::Zero()});  // a base that does not turn: f = -field
+    Vec3 q1, p1, q2, p2, q3, p3, dq2, dp2, dq3, dp3, dq4, dp4;
+    rates(t + dt / 2, q + dt / 2 * dq, p + dt / 2 * dp, dq2, dp2);
+    rates(t + dt / 2, q + dt / 2 * dq2, p + dt / 2 * dp2, dq3, dp3);
+    rates(t + dt, q + dt * dq3, p + dt * dp3, dq4, dp4);
+    q += dt / 6 * (dq + 2 * dq2 + 2 * dq3 + dq4);
+    p += dt / 6 * (dp + 2 * dp2 + 2 * dp3 + dp4);
+  }
+  return out;
+}
+
+void expect_identified(const ArmParams& arm, ArmRegime regime, double payload) {
+  const ArmSetup setup = make_arm_setup(arm, payload, regime);
+  const Truth truth{setup.springs, payload};
+  const auto id = identify_arm(arm, simulate(arm, truth, setup.q_nominal, 20.0), 0.2);
+  ASSERT_TRUE(id);
+  for (int j = 0; j < 3; ++j) {
+    EXPECT_NEAR(id->stiffness[j], truth.springs.stiffness[j], 1e-3 * truth.springs.stiffness[j]) << "joint " << j;
+    EXPECT_NEAR(id->damping[j], truth.springs.damping[j], 1e-2 * truth.springs.damping[j] + 1e-3) << "joint " << j;
+    EXPECT_NEAR(id->rest[j], truth.springs.rest[j], 1e-3) << "joint " << j;
+  }
+  EXPECT_NEAR(id->payload_kg, payload, 1e-3 * payload);
+  EXPECT_LT(id->residual_rms, 1e-3 * id->momentum_rms);
+}
+
+TEST(ArmIdentification, RecoversSpringsDampersAndPayloadOfEachRegime) {
+  for (const ArmRegime r : {ArmRegime::UD, ArmRegime::CD, ArmRegime::OD}) expect_identified(test::stock_arm(), r, 2.5);
+}
+
+TEST(ArmIdentification, RecoversTheLabArmAndAHeavierPayload) {
+  expect_identified(test::lab_arm(), ArmRegime::CD, 2.0);
+  expect_identified(test::stock_arm(), ArmRegime::UD, 5.0);
+}
+
+TEST(ArmIdentification, AnArmAtRestIsNotIdentifiable) {
+  std::vector<ArmSample> still;
+  for (int k = 0; k < 5000; ++k) still.push_back({0.002 * k, Vec3(0.0, -0.7, 1.8), Vec3::Zero(), Vec3(0, 0, kGravity), Vec3::Zero()});
+  EXPECT_FALSE(identify_arm(test::stock_arm(), still, 0.2));
+  EXPECT_FALSE(identify_arm(test::stock_arm(), {}, 0.2));
+}
+
+}  // namespace
+}  // namespace zimp
