@@ -10,14 +10,31 @@
 #include "zimp/common/error.hpp"
 #include "zimp/common/files.hpp"
 #include "zimp/common/json.hpp"
+#include "zimp/core/config.hpp"
 
 namespace zimp::checks {
 namespace {
 
 struct IdentifyOptions {
   ArmIdentifyOptions log;
+  std::string write_arm;
   bool json = false;
 };
+
+// The session's arm with one spring set: the identified stiffness, and the identified dampers
+// under every regime name (the arm has one set of dampers; the regime a controller asks for
+// picks it whatever it is), for payloads within half of the identified one either way. The
+// identified rest is not written: a config's rests follow from its nominal pose and payload.
+ArmParams identified_arm(const ArmParams& session_arm, const ArmIdentification& id) {
+  ArmParams a = session_arm;
+  ArmSpringSet set;
+  set.payload_min = 0.5 * id.payload_kg;
+  set.payload_max = 1.5 * id.payload_kg;
+  set.stiffness = id.stiffness;
+  set.damping_ud = set.damping_cd = set.damping_od = id.damping;
+  a.spring_sets = {set};
+  return a;
+}
 
 nlohmann::json vec_json(const Vec3& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); }
 
@@ -61,6 +78,15 @@ int run_identify(const IdentifyOptions& o) {
   } else {
     doc["configured"] = nullptr;
   }
+  if (!o.write_arm.empty()) {
+    if (!r.identified) throw InputError(o.log.log_path + ": nothing identified, so no arm config to write to " + o.write_arm);
+    if (!(r.identified->payload_kg > 0) || !(r.identified->stiffness.minCoeff() > 0) || r.identified->damping.minCoeff() < 0) {
+      throw InputError(o.log.log_path + ": the identified stiffness, damping or payload is not physical; no arm config written");
+    }
+    write_text_file(o.write_arm, "# Identified by zimp analyze identify from " + o.log.log_path + "\n" +
+                                     arm_config_yaml(identified_arm(r.arm, *r.identified)));
+    doc["arm_config"] = o.write_arm;
+  }
   if (o.json) {
     print_json(doc);
   } else if (!r.identified) {
@@ -82,6 +108,7 @@ int run_identify(const IdentifyOptions& o) {
     std::cout << "  payload   " << id.payload_kg << " kg";
     if (r.configured_payload_kg) std::cout << "  (configured " << *r.configured_payload_kg << ")";
     std::cout << "\n";
+    if (!o.write_arm.empty()) std::cout << "arm config: " << o.write_arm << "\n";
   }
   return r.identified ? kExitOk : kExitFailed;
 }
@@ -97,6 +124,9 @@ void register_analyze_identify(CLI::App& analyze, int& exit_code) {
   sub->add_option("log", o->log.log_path, "session log (.lcmlog)")->required();
   sub->add_option("--window", o->log.window_s, "s per momentum-balance window")->check(CLI::PositiveNumber);
   sub->add_option("--start", o->log.start_s, "ignore the first S seconds")->check(CLI::NonNegativeNumber);
+  sub->add_option("--write-arm", o->write_arm,
+                  "write the session's arm with the identified springs and dampers as an arm config "
+                  "(a controller's static_arm.arm_config: the ARMPC predicts with them)");
   sub->add_flag("--json", o->json, "print one JSON document");
   sub->callback([o, &exit_code] { exit_code = run_identify(*o); });
 }

@@ -3,8 +3,11 @@
 #include "zimp/core/arm_model.hpp"
 
 #include <algorithm>
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <cmath>
+#include <iomanip>
+#include <sstream>
 #include <numbers>
 
 namespace zimp {
@@ -103,12 +106,21 @@ Vec3 planar_offset(const ConfigReader& r, const std::string& key) {
   return v;
 }
 
-// {mass, com, inertia[, inertia_axes_rpy_deg]}: principal moments (as a robot link's), their axes
-// turned from the link frame's by roll, pitch, yaw in degrees (extrinsic x, then y, then z).
+// {mass, com, inertia[, inertia_axes_rpy_deg]}: `inertia` three principal moments (as a robot
+// link's), their axes turned from the link frame's by roll, pitch, yaw in degrees (extrinsic x,
+// then y, then z); or six numbers, the full matrix in the link frame [xx, yy, zz, xy, xz, yz]
+// (MJCF's fullinertia order; what `arm_config_yaml` writes).
 ArmLink parse_arm_link(const ConfigReader& r, bool massless_allowed) {
   ArmLink l;
   l.mass = massless_allowed ? r.non_negative("mass") : r.positive("mass");
   l.com = r.vec3("com");
+  const std::vector<double> v = r.numbers("inertia");
+  if (v.size() == 6) {
+    l.inertia << v[0], v[3], v[4], v[3], v[1], v[5], v[4], v[5], v[2];
+    if (r.has("inertia_axes_rpy_deg")) r.fail("inertia_axes_rpy_deg", "only with three principal moments in inertia");
+    if (l.inertia.selfadjointView<Eigen::Lower>().eigenvalues().minCoeff() < 0) r.fail("inertia", "must be positive semi-definite");
+    return l;
+  }
   const Vec3 principal = r.non_negative_vec3("inertia");
   Mat3 axes = Mat3::Identity();
   if (r.has("inertia_axes_rpy_deg")) {
@@ -117,7 +129,8 @@ ArmLink parse_arm_link(const ConfigReader& r, bool massless_allowed) {
             Eigen::AngleAxisd(rpy.x(), Vec3::UnitX()))
                .toRotationMatrix();
   }
-  l.inertia = axes * principal.asDiagonal() * axes.transpose();
+  const Mat3 turned = axes * principal.asDiagonal() * axes.transpose();
+  l.inertia = 0.5 * (turned + turned.transpose());  // symmetric to the last bit, as it is written back
   return l;
 }
 
@@ -178,6 +191,59 @@ GaitParams parse_gait_config(const std::string& yaml_text, const std::string& so
   g.swing_apex_m = r.positive("swing_apex_m");
   doc.reject_unknown_keys();
   return g;
+}
+
+namespace {
+
+std::string number_text(double v) {
+  std::ostringstream s;
+  s << std::setprecision(17) << v;
+  return s.str();
+}
+
+// Written piece by piece into a stream: GCC 12 mis-warns (-Wrestrict) on "[" + string chains.
+std::string vec_text(const Vec3& v) {
+  std::ostringstream s;
+  s << "[" << number_text(v.x()) << ", " << number_text(v.y()) << ", " << number_text(v.z()) << "]";
+  return s.str();
+}
+
+std::string link_text(const ArmLink& l) {
+  const Mat3& i = l.inertia;
+  std::ostringstream s;
+  s << "{mass: " << number_text(l.mass) << ", com: " << vec_text(l.com) << ", inertia: [" << number_text(i(0, 0)) << ", "
+    << number_text(i(1, 1)) << ", " << number_text(i(2, 2)) << ", " << number_text(i(0, 1)) << ", " << number_text(i(0, 2))
+    << ", " << number_text(i(1, 2)) << "]}";
+  return s.str();
+}
+
+}  // namespace
+
+std::string arm_config_yaml(const ArmParams& a) {
+  std::ostringstream y;
+  y << "arm:\n"
+    << "  mount: " << vec_text(a.mount) << "\n"
+    << "  pitch_offset: " << vec_text(a.pitch_offset) << "\n"
+    << "  elbow_offset: " << vec_text(a.elbow_offset) << "\n"
+    << "  ee_offset: " << vec_text(a.ee_offset) << "\n"
+    << "  payload_offset: " << vec_text(a.payload_offset) << "\n"
+    << "  link0: " << link_text(a.link0) << "\n"
+    << "  link1: " << link_text(a.link1) << "\n"
+    << "  link2: " << link_text(a.link2) << "\n"
+    << "  link_radius: " << number_text(a.link_radius) << "\n"
+    << "  nominal_ee: " << vec_text(a.nominal_ee) << "\n"
+    << "  joint_lower: " << vec_text(a.joint_lower) << "\n"
+    << "  joint_upper: " << vec_text(a.joint_upper) << "\n"
+    << "  spring_sets:\n";
+  for (const ArmSpringSet& set : a.spring_sets) {
+    y << "    - payload_range: [" << number_text(set.payload_min) << ", " << number_text(set.payload_max) << "]\n"
+      << "      stiffness: " << vec_text(set.stiffness) << "\n"
+      << "      damping:\n"
+      << "        ud: " << vec_text(set.damping_ud) << "\n"
+      << "        cd: " << vec_text(set.damping_cd) << "\n"
+      << "        od: " << vec_text(set.damping_od) << "\n";
+  }
+  return y.str();
 }
 
 }  // namespace zimp

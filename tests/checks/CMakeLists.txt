@@ -39,6 +39,6 @@ target_compile_definitions(checks_lab_tasks_test PRIVATE ZIMP_BINARY="$<TARGET_F
 add_dependencies(checks_lab_tasks_test zimp zimp-sim zimp-controller zimp-observer)
 
 # `zimp analyze identify` on three 20 s walking sessions (UD, CD, OD): about 6 s.
-zimp_add_test(checks_identify_test SOURCES identify_test.cpp LIBS zimp_core nlohmann_json::nlohmann_json LABELS checks)
+zimp_add_test(checks_identify_test SOURCES identify_test.cpp LIBS zimp_core zimp_controller_config nlohmann_json::nlohmann_json LABELS checks)
 target_compile_definitions(checks_identify_test PRIVATE ZIMP_BINARY="$<TARGET_FILE:zimp>")
 add_dependencies(checks_identify_test zimp zimp-sim zimp-controller zimp-observer)

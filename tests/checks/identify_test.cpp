@@ -10,6 +10,7 @@
 
 #include "../cli/run_command.hpp"
 #include "../core/test_configs.hpp"
+#include "zimp/controller/node_config.hpp"
 
 namespace zimp::test {
 namespace {
@@ -44,6 +45,35 @@ TEST(AnalyzeIdentify, SpringsDampersAndPayloadOfEachRegimeWithinTenPercent) {
     }
     EXPECT_LT(std::abs(e.at("payload_kg").get<double>()), 10.0) << regime;
     EXPECT_NEAR(d.at("configured").at("payload_kg").get<double>(), 2.5, 1e-12);
+  }
+}
+
+// --write-arm: the session's arm with the identified springs and dampers, which the ARMPC then
+// predicts with (its static_arm.arm_config).
+TEST(AnalyzeIdentify, TheWrittenArmConfigIsWhatTheArmpcPredictsWith) {
+  const std::string dir = scratch_dir("identify_write_arm");
+  const CommandResult s =
+      run_command(std::string(ZIMP_BINARY) + " session --scenario " + walk_scenario(dir, "ud") + " --out " + dir + "/out");
+  ASSERT_EQ(s.exit_code, 0) << s.err;
+  const std::string arm_path = dir + "/arm_identified.yaml";
+  const CommandResult r = run_command(std::string(ZIMP_BINARY) + " analyze identify " + dir + "/out/session.lcmlog --json --write-arm " + arm_path);
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  const nlohmann::json id = nlohmann::json::parse(r.out).at("identified");
+  const ArmParams written = parse_arm_config(read_file(arm_path), arm_path);
+  ASSERT_EQ(written.spring_sets.size(), 1u);
+  const ArmParams stock = stock_arm();
+  EXPECT_EQ(written.nominal_ee, stock.nominal_ee);  // the session's geometry
+  EXPECT_EQ(written.link1.inertia, stock.link1.inertia);
+
+  std::string controller = read_file(kConfigs + "controller_armpc.yaml");
+  controller = std::regex_replace(controller, std::regex("robot_config: aliengo.yaml"), "robot_config: " + kConfigs + "aliengo.yaml");
+  controller = std::regex_replace(controller, std::regex("gait_config: gait_"), "gait_config: " + kConfigs + "gait_");
+  controller = std::regex_replace(controller, std::regex("arm_config: arm.yaml"), "arm_config: " + arm_path);
+  write_file(dir + "/controller_armpc.yaml", controller);
+  const controller::ControllerParams p = controller::load_controller_params(dir + "/controller_armpc.yaml", "", "", 2.5, "cd");
+  for (int j = 0; j < 3; ++j) {
+    EXPECT_NEAR(p.armpc.springs.stiffness[j], id.at("stiffness")[j].get<double>(), 1e-12) << j;
+    EXPECT_NEAR(p.armpc.springs.damping[j], id.at("damping")[j].get<double>(), 1e-12) << j;
   }
 }
 

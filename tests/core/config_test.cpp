@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <utility>
 
 #include "test_configs.hpp"
 
@@ -59,6 +60,33 @@ TEST(Config, LabArmOffsetsOutOfThePitchPlaneAndRodKeysAreRefused) {
   mixed.replace(mixed.find("  link_radius:"), 0, "  link2_length: 0.3\n");
   const std::string e = error_of([&] { parse_arm_config(mixed, "arm_lab.yaml"); });
   EXPECT_NE(e.find("arm.link2_length: unknown key"), std::string::npos) << e;
+}
+
+// What `zimp analyze identify --write-arm` writes reads back as the same arm, number for number.
+TEST(Config, ArmConfigYamlReadsBackAsTheSameArm) {
+  for (const ArmParams& a : {test::stock_arm(), test::lab_arm()}) {
+    const ArmParams b = parse_arm_config(arm_config_yaml(a), "written.yaml");
+    EXPECT_EQ(b.mount, a.mount);
+    EXPECT_EQ(b.pitch_offset, a.pitch_offset);
+    EXPECT_EQ(b.elbow_offset, a.elbow_offset);
+    EXPECT_EQ(b.ee_offset, a.ee_offset);
+    EXPECT_EQ(b.payload_offset, a.payload_offset);
+    for (const auto& [x, y] : {std::pair{&a.link0, &b.link0}, std::pair{&a.link1, &b.link1}, std::pair{&a.link2, &b.link2}}) {
+      EXPECT_EQ(x->mass, y->mass);
+      EXPECT_EQ(x->com, y->com);
+      EXPECT_EQ(x->inertia, y->inertia);
+    }
+    EXPECT_EQ(b.link_radius, a.link_radius);
+    EXPECT_EQ(b.nominal_ee, a.nominal_ee);
+    EXPECT_EQ(b.joint_lower, a.joint_lower);
+    EXPECT_EQ(b.joint_upper, a.joint_upper);
+    ASSERT_EQ(b.spring_sets.size(), a.spring_sets.size());
+    for (std::size_t k = 0; k < a.spring_sets.size(); ++k) {
+      EXPECT_EQ(b.spring_sets[k].stiffness, a.spring_sets[k].stiffness);
+      EXPECT_EQ(b.spring_sets[k].damping_ud, a.spring_sets[k].damping_ud);
+      EXPECT_EQ(b.spring_sets[k].payload_max, a.spring_sets[k].payload_max);
+    }
+  }
 }
 
 TEST(Config, MalformedYamlNamesFileAndLine) {

@@ -29,6 +29,9 @@ class ConfigError : public std::runtime_error {
 
 RobotParams parse_robot_config(const std::string& yaml_text, const std::string& source);
 ArmParams parse_arm_config(const std::string& yaml_text, const std::string& source);
+// The arm as a config in the links-written-out form (17 significant digits: parse_arm_config
+// reads back the same numbers), for `zimp analyze identify --write-arm`.
+std::string arm_config_yaml(const ArmParams& arm);
 GaitParams parse_gait_config(const std::string& yaml_text, const std::string& source);
 
 ArmRegime parse_regime(const std::string& name, const std::string& source, const std::string& field);
