@@ -30,25 +30,15 @@ MatArmpc turned(const MatArmpc& m, const Mat3& rz) {
   return out;
 }
 
-std::array<Vec3, kArmMassPoints> point_positions(const ArmParams& arm, const Vec3& q) {
-  const ArmPose pose = arm_forward_kinematics(arm, q);
-  return {arm_link_com(arm, pose, 0), arm_link_com(arm, pose, 1), arm_link_com(arm, pose, 2), pose.payload};
-}
-
 }  // namespace
 
 ArmMassPoints arm_mass_points(const ArmParams& arm, double payload_kg, const Vec3& q) {
   ArmMassPoints m;
-  m.mass = {arm.link0.mass, arm.link1.mass, arm.link2.mass, payload_kg};
-  m.position = point_positions(arm, q);
-  // Central differences of the kinematics (step 1e-6 rad: errors near 1e-11 m/rad at these
-  // lengths): three points, each a line of code, instead of three hand-written Jacobians.
-  constexpr double kStep = 1e-6;
-  for (int j = 0; j < 3; ++j) {
-    Vec3 dq = Vec3::Zero();
-    dq[j] = kStep;
-    const std::array<Vec3, kArmMassPoints> plus = point_positions(arm, q + dq), minus = point_positions(arm, q - dq);
-    for (std::size_t i = 0; i < kArmMassPoints; ++i) m.jacobian[i].col(j) = (plus[i] - minus[i]) / (2 * kStep);
+  const std::array<ArmPoint, kArmMassPoints> points = arm_points(arm, payload_kg, q);
+  for (std::size_t i = 0; i < kArmMassPoints; ++i) {
+    m.mass[i] = points[i].mass;
+    m.position[i] = points[i].position;
+    m.jacobian[i] = points[i].jacobian;
   }
   return m;
 }
