@@ -32,9 +32,16 @@ target_link_libraries(zimp_deploy_promotion PUBLIC zimp_common nlohmann_json::nl
 target_compile_definitions(zimp_deploy_promotion PRIVATE ZIMP_BRIDGE_BINARY="$<TARGET_FILE:zimp-bridge>")
 zimp_defaults(zimp_deploy_promotion)
 
-# deploy/'s `zimp` verbs (promote, live): options and printing over zimp_deploy_promotion.
-add_library(zimp_deploy_verbs src/verbs.cpp)
+# deploy/'s `zimp` verbs (promote, live, operator): options and printing over zimp_deploy_promotion and
+# the operator console.
+add_library(zimp_deploy_operator src/operator_console.cpp)
+target_include_directories(zimp_deploy_operator PUBLIC include)
+target_link_libraries(zimp_deploy_operator PUBLIC Eigen3::Eigen zimp_lcmtypes)
+zimp_defaults(zimp_deploy_operator)
+
+add_library(zimp_deploy_verbs src/verbs.cpp src/operator_verb.cpp)
 target_include_directories(zimp_deploy_verbs PUBLIC include)
-target_link_libraries(zimp_deploy_verbs PUBLIC zimp_deploy_promotion PRIVATE zimp_replay CLI11::CLI11)
+target_link_libraries(zimp_deploy_verbs PUBLIC zimp_deploy_promotion PRIVATE zimp_deploy_operator zimp_replay zimp_common
+  zimp_lcm_schema PkgConfig::LCM CLI11::CLI11)
 zimp_defaults(zimp_deploy_verbs)
 add_dependencies(zimp_deploy_verbs zimp-bridge)  # zimp live starts it

@@ -131,9 +131,12 @@ void register_live(CLI::App& app, int& exit_code) {
 
 }  // namespace
 
+void register_operator(CLI::App& app, int& exit_code);  // operator_verb.cpp
+
 void register_verbs(CLI::App& app, int& exit_code) {
   register_promote(app, exit_code);
   register_live(app, exit_code);
+  register_operator(app, exit_code);
 }
 
 }  // namespace zimp::deploy

@@ -157,6 +157,7 @@ class LivePath {
 
   std::optional<Process>& controller() { return controller_; }
   lcm::LCM& public_bus() { return pub_lcm_; }
+  std::string public_url() const { return pub_.url(); }
   lcm::LCM& private_bus() { return priv_lcm_; }
   Seen& seen() { return seen_; }
   std::string stderr_text() const { return read_text_file(dir_ + "/bridge.err"); }
@@ -263,6 +264,19 @@ TEST(BridgeFault, EstopFromTeleop) {
   t.command = teleop_t::COMMAND_ESTOP;
   live.public_bus().publish(channel::kTeleop, &t);
   expect_safe_landing(live, at, "estop", 0.01);
+}
+
+// The operator's keyboard: `zimp operator` on the session's bus, its e key (here from a pipe).
+// Within 0.5 s: the terminal's own start-up is in it.
+TEST(BridgeFault, EstopFromTheOperatorsKeyboard) {
+  LivePath live("estop_key", kDuration);
+  ASSERT_TRUE(live.until_sim(kInjectAt));
+  const int64_t at = live.seen().sim_utime;
+  Process op = Process::start({"operator", {"sh", "-c", "printf e | " + std::string(ZIMP_BINARY) + " operator --lcm-url '" + live.public_url() + "'"},
+                               scratch_dir("estop_key_operator") + "/operator.out", ""});
+  expect_safe_landing(live, at, "estop", 0.5);
+  const auto st = op.wait_for(5.0);
+  EXPECT_TRUE(st && st->ok()) << (st ? st->describe() : "still running");
 }
 
 // The controller stalls for 50 ms (SIGSTOP, SIGCONT): no command on the bus for 50 ms.
