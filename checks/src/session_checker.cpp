@@ -166,7 +166,17 @@ void SessionChecker::evaluate(const aliengo_state_t& s) {
 
   // Feet in the world and the support polygon from the contact flags.
   const BaseState base = base_state(s);
-  const std::array<Vec3, kNumLegs> feet = foot_contact_points(p_.robot, s);
+  std::array<Vec3, kNumLegs> feet = foot_contact_points(p_.robot, s);
+  const TruthSample* truth = latest_at(truths_, s.utime);
+  const bool estimated_base = s.base_source == aliengo_state_t::BASE_FROM_ESTIMATOR;
+  if (truth && estimated_base) {
+    // A bridge's log in the simulator: the base is the estimator's (its x, y drift from leg
+    // odometry) and the ZMP the truth's. The feet move onto the truth's frame by the difference
+    // of the true CoM and the estimated state's kinematic one (the orientation is the IMU's).
+    const MassPoint estimated = kinematic_system(p_.robot, p_.arm, p_.payload_kg, s, have_arm_ ? arm_q_ : arm_nominal_q(p_.arm));
+    const Vec3 shift = truth->com - estimated.com;
+    for (Vec3& f : feet) f += shift;
+  }
   std::array<bool, kNumLegs> contact{};
   std::vector<Vec3> stance;
   for (std::size_t leg = 0; leg < kNumLegs; ++leg) {
@@ -176,14 +186,13 @@ void SessionChecker::evaluate(const aliengo_state_t& s) {
 
   // The system: robot + arm + payload. Truth when the simulator logged this tick.
   ZmpInput z;
-  const TruthSample* truth = latest_at(truths_, s.utime);
   const Timed3* wrench = latest_at(wrenches_, s.utime);
   if (truth) {
     z.mass = truth->mass;
     z.com = truth->com;
     z.com_acc = truth->com_acc;
     z.external = {truth->force, truth->point};
-    m_.zmp_source = "sim_truth";
+    m_.zmp_source = estimated_base ? "sim_truth, the estimated base moved onto it by the CoM" : "sim_truth";
     m_.force_source = "sim_truth";
     if (wrench) {
       observer_sq_ += (wrench->a - truth->force).squaredNorm();

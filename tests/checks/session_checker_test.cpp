@@ -7,6 +7,7 @@
 #include "session_builder.hpp"
 #include "zimp/checks/scenario_params.hpp"
 #include "zimp/checks/session_checker.hpp"
+#include "zimp/checks/system_model.hpp"
 
 namespace zimp::checks {
 namespace {
@@ -57,6 +58,38 @@ TEST(SessionChecker, ZmpCrossingTheMarginAtKnownTicks) {
   EXPECT_TRUE(invariant(v, "min_margin_m").pass);
   EXPECT_FALSE(v.pass);
   EXPECT_FALSE(v.metrics.fell);
+}
+
+// A bridge's log in the simulator: the estimated base has drifted 0.3 m in x and 0.1 m in y
+// from the true one. The check moves the estimate's feet onto the truth's frame by the CoM, so
+// the margins are those of the true base (without: the support polygon 0.3 m off the ZMP).
+TEST(SessionChecker, AnEstimatedBaseIsMovedOntoTheTruthByTheCoM) {
+  CheckParams p = params();
+  SessionChecker on_truth(p), on_estimate(p);
+  for (int k = 0; k < 50; ++k) {
+    const aliengo_state_t s = standing_state(p.robot, k);
+    const MassPoint com = kinematic_system(p.robot, p.arm, p.payload_kg, s, arm_nominal_q(p.arm));
+    // The true CoM where the true state's kinematics put it, accelerating more each
+    // tick to the left: the ZMP moves toward the right feet.
+    sim_truth_t t = still_truth(s.utime, k, com.com.x(), com.com.y());
+    t.com_position[2] = com.com.z();
+    t.com_acceleration[1] = 0.05 * k;
+    aliengo_state_t drifted = s;
+    drifted.base_source = aliengo_state_t::BASE_FROM_ESTIMATOR;
+    drifted.base_position[0] += 0.3;
+    drifted.base_position[1] -= 0.1;
+    on_truth.consume(s);
+    on_truth.consume(t);
+    on_estimate.consume(drifted);
+    on_estimate.consume(t);
+  }
+  const Verdict a = on_truth.finish(), b = on_estimate.finish();
+  EXPECT_NEAR(b.metrics.min_margin_m, a.metrics.min_margin_m, 1e-9);
+  EXPECT_NEAR(b.metrics.mean_margin_m, a.metrics.mean_margin_m, 1e-9);
+  EXPECT_EQ(b.metrics.violation_ticks, a.metrics.violation_ticks);
+  EXPECT_LT(a.metrics.min_margin_m, a.metrics.mean_margin_m - 0.01);  // the margins vary over the ticks
+  EXPECT_GT(a.metrics.min_margin_m, 0.0);
+  EXPECT_EQ(b.metrics.zmp_source, "sim_truth, the estimated base moved onto it by the CoM");
 }
 
 // A truth message logged just after its state still belongs to that tick.
