@@ -24,5 +24,17 @@ arm:
       stiffness: [5.0, 15.0, 5.0]   # paper
       damping:
         ud: [0.3, 0.3, 0.3]
-        cd: [2.7, 2.7, 2.7]
+        cd: [2.7, 2.7, 2.7]         # paper (zeta 1.39 on this arm with 2.5 kg)
         od: [10.0, 10.0, 10.0]
+    - payload_range: [3.5, 6.5]
+      stiffness: [10.0, 30.0, 10.0]  # paper's springs x 2 (sagittal mode 1.29 Hz with 5 kg, as 1.27 with 2.5)
+      damping:
+        ud: [0.5, 0.5, 0.5]
+        cd: [4.1, 4.1, 4.1]         # zimp analyze advise --payload 5 --step-frequency 0.5 --arm arm_lab.yaml
+        od: [15.0, 15.0, 15.0]
+    - payload_range: [6.5, 10.0]
+      stiffness: [16.0, 48.0, 16.0]  # paper's springs x 3.2 (1.29 Hz with 8 kg)
+      damping:
+        ud: [0.8, 0.8, 0.8]
+        cd: [6.6, 6.6, 6.6]         # zimp analyze advise --payload 8 --step-frequency 0.5 --arm arm_lab.yaml
+        od: [25.0, 25.0, 25.0]
