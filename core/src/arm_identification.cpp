@@ -121,7 +121,8 @@ std::optional<ArmIdentification> identify_arm(const ArmParams& geometry, const s
   Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(big);
   qr.setThreshold(1e-9);
   if (qr.rank() < kUnknowns) return std::nullopt;
-  const Eigen::VectorXd theta = qr.solve(y).cwiseQuotient(scale);
+  const Eigen::VectorXd scaled = qr.solve(y);
+  const Eigen::VectorXd theta = scaled.cwiseQuotient(scale);
 
   ArmIdentification out;
   out.stiffness = theta.segment<3>(0);
@@ -129,7 +130,7 @@ std::optional<ArmIdentification> identify_arm(const ArmParams& geometry, const s
   for (int j = 0; j < 3; ++j) out.rest[j] = out.stiffness[j] != 0 ? theta[3 + j] / out.stiffness[j] : 0.0;
   out.payload_kg = theta[9];
   out.windows = static_cast<int>(rows.size());
-  const Eigen::VectorXd residual = big * qr.solve(y) - y;
+  const Eigen::VectorXd residual = big * scaled - y;
   out.residual_rms = std::sqrt(residual.squaredNorm() / static_cast<double>(y.size()));
   out.momentum_rms = std::sqrt(y.squaredNorm() / static_cast<double>(y.size()));
   return out;

@@ -36,8 +36,9 @@ struct ArmIdentification {
 };
 
 // Windows of `window_s` one after the other over `samples` (in time order; a gap longer than
-// four sample periods starts a new window). nullopt when there are fewer windows than unknowns
-// or the samples do not excite every unknown (the least-squares matrix is rank deficient).
+// four sample periods starts a new window). nullopt when the windows give fewer than twice as
+// many equations (three each) as unknowns, or the samples do not excite every unknown (the
+// least-squares matrix is rank deficient).
 std::optional<ArmIdentification> identify_arm(const ArmParams& geometry, const std::vector<ArmSample>& samples,
                                               double window_s);
 
