@@ -150,8 +150,8 @@ Comparison compare_outputs(const std::vector<Output>& recorded, const std::vecto
   for (const Output& o : replayed) by_channel[o.channel].push_back(&o);
   std::map<std::string, std::size_t> next;
   std::map<std::string, FieldSummary> fields;
-  std::map<std::string, long> counted_at;
-  std::map<std::string, DiffScratch> scratch;  // per channel: each keeps its own message shape  // the last message (index in recorded) a field was counted in
+  std::map<std::string, long> counted_at;       // the last message (index in recorded) a field was counted in
+  std::map<std::string, DiffScratch> scratch;  // per channel: each keeps its own message shape
   Comparison c;
   auto note = [&](const Output& rec, const std::string& field, const std::string& a, const std::string& b) {
     if (!c.first) c.first = Divergence{rec.utime, rec.seq, rec.channel, field, a, b};
