@@ -19,6 +19,7 @@ std::string read(const std::string& name) {
 }
 
 void BM_PlantTick(benchmark::State& st) {
+  const std::string arm_file = st.range(2) == 0 ? "arm.yaml" : "arm_rods.yaml";  // the stock arm, or the rods
   zimp::sim::TerrainSpec terrain;
   if (st.range(1) != 0) {
     terrain.kind = zimp::sim::TerrainKind::Rough;
@@ -27,7 +28,7 @@ void BM_PlantTick(benchmark::State& st) {
     terrain.wavelength = 0.4;
   }
   const zimp::sim::Plant plant(zimp::sim::make_plant_config(zimp::parse_robot_config(read("aliengo.yaml"), "aliengo.yaml"),
-                                                            zimp::parse_arm_config(read("arm.yaml"), "arm.yaml"),
+                                                            zimp::parse_arm_config(read(arm_file), arm_file),
                                                             static_cast<double>(st.range(0)) / 10.0, zimp::ArmRegime::CD, terrain));
   zimp::sim::PlantState s = zimp::sim::make_state(plant);
   const zimp::sim::JointCommand cmd = zimp::sim::standing_pd_command(plant);
@@ -35,7 +36,13 @@ void BM_PlantTick(benchmark::State& st) {
   st.counters["rtf"] = benchmark::Counter(plant.tick_seconds() * static_cast<double>(st.iterations()),
                                           benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_PlantTick)->ArgNames({"payload_dkg", "rough"})->Args({0, 0})->Args({25, 0})->Args({80, 0})->Args({25, 1});
+BENCHMARK(BM_PlantTick)
+    ->ArgNames({"payload_dkg", "rough", "rods"})
+    ->Args({0, 0, 0})
+    ->Args({25, 0, 0})
+    ->Args({80, 0, 0})
+    ->Args({25, 1, 0})
+    ->Args({25, 0, 1});
 
 }  // namespace
 

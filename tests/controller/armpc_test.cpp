@@ -63,7 +63,13 @@ TEST_F(Armpc, MassPointsAreCoresArm) {
   const MassPoint core = arm_com_base(p.armpc.arm, 2.0, q);
   EXPECT_NEAR(mass, core.mass, 1e-12);
   EXPECT_NEAR((com / mass - core.com).norm(), 0.0, 1e-12);
-  EXPECT_NEAR((pts.jacobian[kPayloadPoint] - arm_ee_jacobian(p.armpc.arm, q)).norm(), 0.0, 1e-8);  // the payload sits at the end-effector
+  // The payload point moves as the payload body does (on the stock arm 0.01 m below the end-effector).
+  for (int j = 0; j < 3; ++j) {
+    Vec3 h = Vec3::Zero();
+    h[j] = 1e-6;
+    const Vec3 rate = (arm_forward_kinematics(p.armpc.arm, q + h).payload - arm_forward_kinematics(p.armpc.arm, q - h).payload) / 2e-6;
+    EXPECT_NEAR((pts.jacobian[kPayloadPoint].col(j) - rate).norm(), 0.0, 1e-8) << "joint " << j;
+  }
 }
 
 TEST_F(Armpc, ArmAtRestOnABalancedStanceDoesNotMove) {
@@ -118,7 +124,7 @@ TEST_F(Armpc, LinearMomentumAndTheArmsJointsBalance) {
     moments += lever.cross(pts.mass[i] * Vec3(0, 0, -kGravity));
   }
   for (int i = 0; i < 4; ++i) moments += (standing.feet[static_cast<std::size_t>(i)] - standing.com_linearisation).cross(Vec3(u.segment<3>(3 * i)));
-  moments += (pts.position[kPayloadPoint] - p.mpc.com_offset).cross(ee_force);
+  moments += (arm_forward_kinematics(p.armpc.arm, q).end_effector - p.mpc.com_offset).cross(ee_force);  // applied at the end-effector
   EXPECT_NEAR((angular_rate - moments).norm(), 0.0, 1e-8);
 
   Vec3 ground = Vec3::Zero();
@@ -198,7 +204,7 @@ TEST(ArmpcConfig, ScenarioPayloadAndRegimeReplaceTheFilesOnes) {
   // What zimp session passes (--payload, --regime): the nominal's static weight and the ARMPC's
   // springs follow the scenario's arm, not the file's 2 kg CD.
   const ControllerParams p = load_controller_params(test::stock_config("controller_armpc.yaml"), "", "", 5.0, "ud");
-  EXPECT_NEAR(p.arm_load.mass, 1.5 + 5.0, 1e-12);
+  EXPECT_NEAR(p.arm_load.mass, p.armpc.arm.mass() + 5.0, 1e-12);
   EXPECT_EQ(p.armpc.payload_kg, 5.0);
   const ArmSetup setup = make_arm_setup(p.armpc.arm, 5.0, ArmRegime::UD);
   EXPECT_EQ(p.armpc.springs.damping, setup.springs.damping);

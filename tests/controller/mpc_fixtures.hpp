@@ -119,7 +119,7 @@ inline MpcProblem standing_srbd(const Contacts& contact, const Vec3& reference_o
 // Ipopt converged far past the controller's tolerance: the reference answer for comparisons.
 inline IpoptMpcSolver tight_ipopt() {
   IpoptOptions o;
-  o.tolerance = 1e-10;
+  o.tolerance = 1e-12;
   o.max_iterations = 300;
   return IpoptMpcSolver(o);
 }

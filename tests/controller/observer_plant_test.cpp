@@ -85,14 +85,14 @@ TEST(ObserverOnThePlant, FindsThePulsesWhileStanding) {
   const ObserverErrors e = run("gait_back_diagonal_crawl_df08.yaml", 0.0);
   EXPECT_NEAR(e.peak_true, 30.0, 1e-6);
   EXPECT_GT(e.samples_in, 100);
-  EXPECT_LT(e.rms_in_pulses, 1.5);  // measured 0.94 N: 3 % of the pulse
-  EXPECT_LT(e.rms_between, 0.5);    // measured 0.27 N
+  EXPECT_LT(e.rms_in_pulses, 1.5);  // measured 0.75 N: 2.5 % of the pulse
+  EXPECT_LT(e.rms_between, 0.5);    // measured 0.17 N
 }
 
 TEST(ObserverOnThePlant, FindsThePulsesWhileWalking) {
   const ObserverErrors e = run("gait_back_diagonal_crawl_df08.yaml", 0.1);
   EXPECT_GT(e.samples_in, 100);
-  // Measured 2.25 and 2.63 N: the base's angular acceleration and the arm's coupling to the base's
+  // Measured 1.44 and 0.83 N: the base's angular acceleration and the arm's coupling to the base's
   // rotation are not in the model, and every touchdown shakes the trunk.
   EXPECT_LT(e.rms_in_pulses, 3.5);
   EXPECT_LT(e.rms_between, 4.0);

@@ -12,7 +12,7 @@ namespace zimp::controller {
 namespace {
 
 TEST(StaticArm, LoadIsTheRodsAndThePayloadAtTheNominalPose) {
-  const ArmParams arm = test::stock_arm();
+  const ArmParams arm = test::rod_arm();
   const StaticArmLoad load = static_arm_load(arm, 2.0);
   EXPECT_NEAR(load.mass, 0.75 + 0.75 + 2.0, 1e-12);
   // By hand: each rod's mass at its middle, the payload at the end-effector.
@@ -22,7 +22,7 @@ TEST(StaticArm, LoadIsTheRodsAndThePayloadAtTheNominalPose) {
                         2.0 * pose.end_effector) /
                        3.5;
   EXPECT_NEAR((load.com - by_hand).norm(), 0.0, 1e-12);
-  // The stock arm carries the load ahead of the trunk, near the base's height.
+  // The rod arm carries the load ahead of the trunk, near the base's height.
   EXPECT_GT(load.com.x(), arm.mount.x());
   EXPECT_LT(load.com.x(), arm.nominal_ee.x());
   // Without a payload only the rods.
@@ -56,7 +56,7 @@ TEST_F(StaticArmWrench, IsTheWeightAtTheStaticPoseAboutTheCom) {
   EXPECT_NEAR(d.torque.y(), arm.x() * weight, 1e-9);
   EXPECT_NEAR(d.torque.x(), -arm.y() * weight, 1e-9);
   EXPECT_NEAR(d.torque.z(), 0.0, 1e-12);
-  EXPECT_GT(d.torque.y(), 5.0);  // 3.5 kg some 0.2 m ahead
+  EXPECT_GT(d.torque.y(), 5.0);  // the arm and 2 kg some 0.2 m ahead
 }
 
 TEST_F(StaticArmWrench, TurnsWithTheBaseAndKeepsGravityVertical) {

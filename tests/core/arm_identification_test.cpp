@@ -64,19 +64,19 @@ void expect_identified(const ArmParams& arm, ArmRegime regime, double payload) {
 }
 
 TEST(ArmIdentification, RecoversSpringsDampersAndPayloadOfEachRegime) {
-  for (const ArmRegime r : {ArmRegime::UD, ArmRegime::CD, ArmRegime::OD}) expect_identified(test::stock_arm(), r, 2.5);
+  for (const ArmRegime r : {ArmRegime::UD, ArmRegime::CD, ArmRegime::OD}) expect_identified(test::rod_arm(), r, 2.5);
 }
 
 TEST(ArmIdentification, RecoversTheLabArmAndAHeavierPayload) {
-  expect_identified(test::lab_arm(), ArmRegime::CD, 2.0);
-  expect_identified(test::stock_arm(), ArmRegime::UD, 5.0);
+  expect_identified(test::stock_arm(), ArmRegime::CD, 2.0);
+  expect_identified(test::rod_arm(), ArmRegime::UD, 5.0);
 }
 
 TEST(ArmIdentification, AnArmAtRestIsNotIdentifiable) {
   std::vector<ArmSample> still;
   for (int k = 0; k < 5000; ++k) still.push_back({0.002 * k, Vec3(0.0, -0.7, 1.8), Vec3::Zero(), Vec3(0, 0, kGravity), Vec3::Zero()});
-  EXPECT_FALSE(identify_arm(test::stock_arm(), still, 0.2));
-  EXPECT_FALSE(identify_arm(test::stock_arm(), {}, 0.2));
+  EXPECT_FALSE(identify_arm(test::rod_arm(), still, 0.2));
+  EXPECT_FALSE(identify_arm(test::rod_arm(), {}, 0.2));
 }
 
 }  // namespace

@@ -94,7 +94,7 @@ TEST(ArmModel, GravityTorqueIsMinusPotentialGradient) {
 }
 
 TEST(ArmModel, RestPositionsMakeNominalTheEquilibrium) {
-  const ArmParams a = test::stock_arm();
+  const ArmParams a = test::rod_arm();
   const auto q = arm_nominal_configuration(a);
   ASSERT_TRUE(q.has_value());
   EXPECT_TRUE(arm_forward_kinematics(a, *q).end_effector.isApprox(a.nominal_ee, 1e-12));
@@ -107,7 +107,7 @@ TEST(ArmModel, RestPositionsMakeNominalTheEquilibrium) {
 // The momentum observer's velocity term is the kinetic energy's gradient at fixed joint rates,
 // dT/dq_i with T = 0.5 dq' M(q) dq (what the Lagrangian's dL/dq adds to dp/dt).
 TEST(ArmModel, MomentumVelocityTermIsTheKineticEnergyGradient) {
-  const ArmParams a = test::stock_arm();
+  const ArmParams a = test::rod_arm();
   const Vec3 q(0.3, -0.4, 1.1), dq(0.8, -1.3, 2.0);
   const auto kinetic = [&](const Vec3& at) { return 0.5 * dq.dot(arm_mass_matrix(a, 2.0, at) * dq); };
   const Vec3 term = arm_momentum_velocity_term(a, 2.0, q, dq);
@@ -121,7 +121,7 @@ TEST(ArmModel, MomentumVelocityTermIsTheKineticEnergyGradient) {
 
 // Gravity in any direction: the stock field gives the stock torque, and the torque is linear in it.
 TEST(ArmModel, GravityTorqueInAnyField) {
-  const ArmParams a = test::stock_arm();
+  const ArmParams a = test::rod_arm();
   const Vec3 q(0.2, -0.5, 0.9);
   EXPECT_EQ(arm_gravity_torque(a, 2.0, q, Vec3(0, 0, -kGravity)), arm_gravity_torque(a, 2.0, q));
   const Vec3 g1(1.0, -2.0, -9.0), g2(-0.5, 0.3, 0.7);
@@ -135,11 +135,11 @@ TEST(ArmModel, GravityTorqueInAnyField) {
 namespace zimp {
 namespace {
 
-// The lab's arm (datasets/configs/arm_lab.yaml): its zero pose is the released model's, the
+// The lab's arm (datasets/configs/arm.yaml): its zero pose is the released model's, the
 // inverse kinematics finds it and round-trips elsewhere, and gravity is the potential's gradient
 // with every link's mass where the file puts it.
 TEST(LabArm, ZeroPoseIsTheReleasedModelsAndTheInverseKinematicsRoundTrips) {
-  const ArmParams a = test::lab_arm();
+  const ArmParams a = test::stock_arm();
   const ArmPose zero = arm_forward_kinematics(a, Vec3::Zero());
   EXPECT_LT((zero.pitch_joint - Vec3(0.3448, 0, 0.164)).norm(), 1e-12);
   EXPECT_LT((zero.elbow - Vec3(0.5165, 0, 0.3485)).norm(), 1e-12);
@@ -159,7 +159,7 @@ TEST(LabArm, ZeroPoseIsTheReleasedModelsAndTheInverseKinematicsRoundTrips) {
 }
 
 TEST(LabArm, GravityTorqueIsMinusThePotentialsGradient) {
-  const ArmParams a = test::lab_arm();
+  const ArmParams a = test::stock_arm();
   const double payload = 2.0;
   const auto potential = [&](const Vec3& q) {
     const ArmPose p = arm_forward_kinematics(a, q);

@@ -27,7 +27,8 @@ TEST(Config, StockRobotHasTheReferenceFacts) {
 
 TEST(Config, StockArmAndGaits) {
   const ArmParams a = test::stock_arm();
-  EXPECT_DOUBLE_EQ(a.mass(), 1.5);
+  EXPECT_DOUBLE_EQ(a.mass(), 0.554 + 0.554 + 0.2);  // the lab's released links
+  EXPECT_DOUBLE_EQ(test::rod_arm().mass(), 1.5);
   ASSERT_FALSE(a.spring_sets.empty());
   EXPECT_TRUE(a.spring_sets[0].stiffness.isApprox(Vec3(5, 15, 5)));
   EXPECT_TRUE(a.spring_sets[0].damping_cd.isApprox(Vec3(2.7, 2.7, 2.7)));
@@ -39,7 +40,7 @@ TEST(Config, StockArmAndGaits) {
 // The lab's arm: the links written out (core/README.md "The lab's arm"), link 1's inertia turned
 // 45 degrees about y from its principal axes.
 TEST(Config, LabArmWithItsLinksWrittenOut) {
-  const ArmParams a = test::lab_arm();
+  const ArmParams a = test::stock_arm();
   EXPECT_DOUBLE_EQ(a.link0.mass, 0.554);
   EXPECT_TRUE(a.pitch_offset.isApprox(Vec3(0.0598, 0, 0.034)));
   EXPECT_TRUE(a.payload_offset.isApprox(Vec3(0.04, 0, -0.25)));
@@ -51,20 +52,20 @@ TEST(Config, LabArmWithItsLinksWrittenOut) {
 }
 
 TEST(Config, LabArmOffsetsOutOfThePitchPlaneAndRodKeysAreRefused) {
-  const std::string text = test::read_file(test::stock_config_path("arm_lab.yaml"));
+  const std::string text = test::read_file(test::stock_config_path("arm.yaml"));
   std::string lateral = text;
   lateral.replace(lateral.find("ee_offset: [0.04, 0.0, -0.24]"), 29, "ee_offset: [0.04, 0.01, -0.24]");
-  EXPECT_EQ(error_of([&] { parse_arm_config(lateral, "arm_lab.yaml"); }),
-            "arm_lab.yaml: arm.ee_offset: must lie in the arm's pitch plane (y = 0)");
+  EXPECT_EQ(error_of([&] { parse_arm_config(lateral, "arm.yaml"); }),
+            "arm.yaml: arm.ee_offset: must lie in the arm's pitch plane (y = 0)");
   std::string mixed = text;
   mixed.replace(mixed.find("  link_radius:"), 0, "  link2_length: 0.3\n");
-  const std::string e = error_of([&] { parse_arm_config(mixed, "arm_lab.yaml"); });
+  const std::string e = error_of([&] { parse_arm_config(mixed, "arm.yaml"); });
   EXPECT_NE(e.find("arm.link2_length: unknown key"), std::string::npos) << e;
 }
 
 // What `zimp analyze identify --write-arm` writes reads back as the same arm, number for number.
 TEST(Config, ArmConfigYamlReadsBackAsTheSameArm) {
-  for (const ArmParams& a : {test::stock_arm(), test::lab_arm()}) {
+  for (const ArmParams& a : {test::rod_arm(), test::stock_arm()}) {
     const ArmParams b = parse_arm_config(arm_config_yaml(a), "written.yaml");
     EXPECT_EQ(b.mount, a.mount);
     EXPECT_EQ(b.pitch_offset, a.pitch_offset);
@@ -107,13 +108,16 @@ TEST(Config, NegativeStiffnessIsNamedWithItsIndex) {
 }
 
 TEST(Config, NonFiniteAndNonNumericValuesAreRefused) {
-  std::string text = test::read_file(test::stock_config_path("arm.yaml"));
+  std::string text = test::read_file(test::stock_config_path("arm_rods.yaml"));
   std::string nan_text = text;
   nan_text.replace(nan_text.find("link1_length: 0.30"), 18, "link1_length: .nan");
-  EXPECT_EQ(error_of([&] { parse_arm_config(nan_text, "arm.yaml"); }), "arm.yaml: arm.link1_length: must be finite (got .nan)");
+  EXPECT_EQ(error_of([&] { parse_arm_config(nan_text, "arm_rods.yaml"); }), "arm_rods.yaml: arm.link1_length: must be finite (got .nan)");
   std::string word_text = text;
   word_text.replace(word_text.find("link1_mass: 0.75"), 16, "link1_mass: heavy");
-  EXPECT_EQ(error_of([&] { parse_arm_config(word_text, "arm.yaml"); }), "arm.yaml: arm.link1_mass: expected a number, got 'heavy'");
+  EXPECT_EQ(error_of([&] { parse_arm_config(word_text, "arm_rods.yaml"); }), "arm_rods.yaml: arm.link1_mass: expected a number, got 'heavy'");
+  std::string lab_text = test::read_file(test::stock_config_path("arm.yaml"));
+  lab_text.replace(lab_text.find("mass: 0.2,"), 10, "mass: .inf,");
+  EXPECT_EQ(error_of([&] { parse_arm_config(lab_text, "arm.yaml"); }), "arm.yaml: arm.link2.mass: must be finite (got .inf)");
 }
 
 TEST(Config, UnknownGaitAndDutyFactorOutOfRange) {

@@ -18,8 +18,10 @@ inline std::string read_file(const std::string& path) {
 }
 
 inline RobotParams stock_robot() { return parse_robot_config(read_file(stock_config_path("aliengo.yaml")), "aliengo.yaml"); }
+// The stock arm is the lab's released arm (datasets/configs/arm.yaml): links written out, link 0
+// with mass. The rod arm (arm_rods.yaml) is this project's first design, kept for the tests of the
+// rod form and as a second, different arm.
 inline ArmParams stock_arm() { return parse_arm_config(read_file(stock_config_path("arm.yaml")), "arm.yaml"); }
-// The lab's released arm (datasets/configs/arm_lab.yaml): the links written out, link 0 with mass.
-inline ArmParams lab_arm() { return parse_arm_config(read_file(stock_config_path("arm_lab.yaml")), "arm_lab.yaml"); }
+inline ArmParams rod_arm() { return parse_arm_config(read_file(stock_config_path("arm_rods.yaml")), "arm_rods.yaml"); }
 
 }  // namespace zimp::test

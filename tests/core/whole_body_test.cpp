@@ -40,9 +40,10 @@ TEST(WholeBody, FeetInWorldFollowTheBasePose) {
   EXPECT_TRUE(feet[0].isApprox(Vec3(1.0 + 0.134, 2.0 + 0.2399, 0.35 - 0.5 * std::cos(0.9)), 1e-9));
 }
 
+// With the rod arm, whose links' CoMs are their midpoints (an independent check of arm_link_com).
 TEST(WholeBody, ComIsTheMassWeightedMeanOfTheParts) {
   const RobotParams r = test::stock_robot();
-  const ArmParams a = test::stock_arm();
+  const ArmParams a = test::rod_arm();
   const BasePose base{Vec3(0, 0, 0.35), Quat::Identity()};
   const LegJoints q = standing(r);
   const MassPoint robot = robot_com(r, base, q);

@@ -94,14 +94,14 @@ TEST(StateEstimator, StandingStaysPut) {
 TEST(StateEstimator, TracksAWalk) {
   const Errors e = run(0.1, kNoiseFree);
   EXPECT_GT(e.travelled, 0.4);
-  EXPECT_LT(e.rms_position, 0.04);   // measured 0.026 m (leg odometry drifts: 5 cm in x, y over 0.67 m)
-  EXPECT_LT(e.rms_velocity, 0.035);  // measured 0.021 m/s
+  EXPECT_LT(e.rms_position, 0.04);   // measured 0.015 m (leg odometry drifts: 3 cm in x, y over 0.54 m)
+  EXPECT_LT(e.rms_velocity, 0.035);  // measured 0.016 m/s
 }
 
 TEST(StateEstimator, TracksAWalkWithSensorNoise) {
   const Errors e = run(0.1, kNoisy);
-  EXPECT_LT(e.rms_position, 0.04);   // measured 0.025 m
-  EXPECT_LT(e.rms_velocity, 0.035);  // measured 0.022 m/s
+  EXPECT_LT(e.rms_position, 0.04);   // measured 0.016 m
+  EXPECT_LT(e.rms_velocity, 0.035);  // measured 0.017 m/s
 }
 
 TEST(StateEstimator, BadStatesGiveNoEstimateAndRestart) {

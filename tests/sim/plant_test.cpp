@@ -50,7 +50,7 @@ TEST(PlantModel, WholeBodyCoMMatchesCore) {
 // project's rods and the lab's links written out (link 0 with mass, link 1's inertia turned
 // 45 degrees, the payload off the end-effector). Base welded, arm away from its nominal pose.
 TEST(PlantModel, ArmMassMatrixAndGravityAreMuJoCosForBothArms) {
-  for (const auto& [name, arm] : {std::pair{"arm.yaml", test::stock_arm()}, std::pair{"arm_lab.yaml", test::lab_arm()}}) {
+  for (const auto& [name, arm] : {std::pair{"arm_rods.yaml", test::rod_arm()}, std::pair{"arm.yaml", test::stock_arm()}}) {
     PlantConfig c = make_plant_config(test::stock_robot(), arm, 2.5, ArmRegime::CD);
     c.fixed_base = true;
     const Plant plant(c);
@@ -110,8 +110,8 @@ TEST(PlantModel, MotorTorquesAreClampedToTheLimits) {
 class Standing : public ::testing::TestWithParam<double> {};
 
 // Paper set-up: the robot stands 30 s under a standing PD; the loaded arm settles at its
-// nominal configuration with the load at the CoM height.
-TEST_P(Standing, ThirtySecondsWithTheLoadAtCoMHeight) {
+// nominal configuration, the end-effector where the arm config carries it.
+TEST_P(Standing, ThirtySecondsWithTheLoadAtItsNominalPosition) {
   const double payload = GetParam();
   const Plant plant(stock_plant_config(payload));
   PlantState s = make_state(plant);
@@ -125,7 +125,8 @@ TEST_P(Standing, ThirtySecondsWithTheLoadAtCoMHeight) {
   EXPECT_NEAR(s.time(), 30.0, 1e-6);
   const FootContacts feet = foot_contacts(plant, s);
   for (bool t : feet.touching) EXPECT_TRUE(t);
-  EXPECT_NEAR(ee_position(plant, s).z(), system_com(s).z(), 0.03) << payload << " kg";
+  const Vec3 ee_in_base = base_orientation(plant, s).conjugate() * (ee_position(plant, s) - base_position(plant, s));
+  EXPECT_LT((ee_in_base - plant.config().arm.nominal_ee).norm(), 0.03) << payload << " kg";
   EXPECT_LT((arm_positions(plant, s) - plant.config().arm_setup.q_nominal).cwiseAbs().maxCoeff(), 0.05);
   EXPECT_LT(arm_velocities(plant, s).norm(), 1e-3);  // settled
   const Vec3 up = base_orientation(plant, s) * Vec3::UnitZ();

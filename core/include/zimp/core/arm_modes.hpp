@@ -9,9 +9,11 @@
 
 namespace zimp {
 
-// Damping-ratio bands that name a regime (ours; the paper says UD, CD, OD without numbers).
+// Damping-ratio bands that name a regime (ours; the paper says UD, CD, OD without numbers). The
+// paper's CD damping (2.7) gives the lab's arm zeta 1.39 with 2.5 kg and 1.42 with Table I's 2 kg,
+// so CD reaches 1.5; every OD set-up is above 3.
 inline constexpr double kUnderdampedBelow = 0.7;  // zeta < 0.7: UD
-inline constexpr double kOverdampedAbove = 1.4;   // zeta > 1.4: OD; CD in between
+inline constexpr double kOverdampedAbove = 1.5;   // zeta > 1.5: OD; CD in between
 
 enum class ModeDirection { Longitudinal, Lateral, Vertical };
 const char* to_string(ModeDirection d);
