@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <exception>
+#include <vector>
 
 namespace zimp::controller {
 namespace {
@@ -45,6 +46,16 @@ class OcpNlp final : public Ipopt::TNLP {
       row += nx_;
       add_rows(row, k, s.hard, false);
       add_rows(row, k, s.soft, true);
+      // The output cost's Hessian 2 Y' W Y: its diagonal joins the cost's, its lower off-diagonal
+      // non-zeros are entries of their own.
+      Eigen::MatrixXd h = Eigen::MatrixXd::Zero(nx_, nx_);
+      if (s.outputs() > 0) h = 2.0 * s.y_map.transpose() * s.y_weight.asDiagonal() * s.y_map;
+      output_diagonal_.push_back(h.diagonal());
+      for (int i = 0; i < nx_; ++i) {
+        for (int j = 0; j < i; ++j) {
+          if (h(i, j) != 0.0) output_entries_.push_back({x_col(k + 1) + i, x_col(k + 1) + j, h(i, j)});
+        }
+      }
     }
     m_ = row;
   }
@@ -57,7 +68,7 @@ class OcpNlp final : public Ipopt::TNLP {
     n = stride_ * prob_.horizon();
     m = m_;
     nnz_jac = static_cast<Index>(jac_.size());
-    nnz_h = n;  // diagonal
+    nnz_h = n + static_cast<Index>(output_entries_.size());  // the diagonal, then the output costs' couplings
     style = C_STYLE;
     return true;
   }
@@ -104,6 +115,7 @@ class OcpNlp final : public Ipopt::TNLP {
     for (int k = 0; k < prob_.horizon(); ++k) {
       const MpcStage& s = prob_.stages[static_cast<std::size_t>(k)];
       for (int i = 0; i < nx_; ++i) f += s.q_diag[i] * sq(z[x_col(k + 1) + i] - s.x_ref[i]);
+      if (s.outputs() > 0) f += output_error(s, z, k).cwiseAbs2().dot(s.y_weight);
       for (int i = 0; i < nu_; ++i) f += s.r_diag[i] * sq(z[u_col(k) + i] - s.u_ref[i]);
       const double sl = z[s_col(k)];
       f += s.slack_linear * sl + s.slack_quadratic * sl * sl;
@@ -115,6 +127,10 @@ class OcpNlp final : public Ipopt::TNLP {
     for (int k = 0; k < prob_.horizon(); ++k) {
       const MpcStage& s = prob_.stages[static_cast<std::size_t>(k)];
       for (int i = 0; i < nx_; ++i) grad[x_col(k + 1) + i] = 2 * s.q_diag[i] * (z[x_col(k + 1) + i] - s.x_ref[i]);
+      if (s.outputs() > 0) {
+        const Eigen::VectorXd g = 2.0 * s.y_map.transpose() * s.y_weight.cwiseProduct(output_error(s, z, k));
+        for (int i = 0; i < nx_; ++i) grad[x_col(k + 1) + i] += g[i];
+      }
       for (int i = 0; i < nu_; ++i) grad[u_col(k) + i] = 2 * s.r_diag[i] * (z[u_col(k) + i] - s.u_ref[i]);
       grad[s_col(k)] = s.slack_linear + 2 * s.slack_quadratic * z[s_col(k)];
     }
@@ -143,14 +159,20 @@ class OcpNlp final : public Ipopt::TNLP {
               Index* cols, Number* values) override {
     if (values == nullptr) {
       for (Index i = 0; i < n; ++i) rows[i] = cols[i] = i;
+      for (std::size_t e = 0; e < output_entries_.size(); ++e) {
+        rows[n + static_cast<Index>(e)] = output_entries_[e].row;
+        cols[n + static_cast<Index>(e)] = output_entries_[e].col;
+      }
       return true;
     }
     for (int k = 0; k < prob_.horizon(); ++k) {
-      const MpcStage& s = prob_.stages[static_cast<std::size_t>(k)];
-      for (int i = 0; i < nx_; ++i) values[x_col(k + 1) + i] = obj_factor * 2 * s.q_diag[i];
+      const auto kk = static_cast<std::size_t>(k);
+      const MpcStage& s = prob_.stages[kk];
+      for (int i = 0; i < nx_; ++i) values[x_col(k + 1) + i] = obj_factor * (2 * s.q_diag[i] + output_diagonal_[kk][i]);
       for (int i = 0; i < nu_; ++i) values[u_col(k) + i] = obj_factor * 2 * s.r_diag[i];
       values[s_col(k)] = obj_factor * 2 * s.slack_quadratic;
     }
+    for (std::size_t e = 0; e < output_entries_.size(); ++e) values[n + static_cast<Index>(e)] = obj_factor * output_entries_[e].value;
     return true;
   }
 
@@ -169,6 +191,9 @@ class OcpNlp final : public Ipopt::TNLP {
 
  private:
   static double sq(double v) { return v * v; }
+  Eigen::VectorXd output_error(const MpcStage& s, const Number* z, int k) const {
+    return s.y_map * Eigen::Map<const Eigen::VectorXd>(z + x_col(k + 1), nx_) - s.y_ref;
+  }
   Index u_col(int k) const { return k * stride_; }
   Index x_col(int k) const { return (k - 1) * stride_ + nu_; }  // x_k, k >= 1
   Index s_col(int k) const { return k * stride_ + nu_ + nx_; }
@@ -197,6 +222,8 @@ class OcpNlp final : public Ipopt::TNLP {
 
   const MpcProblem& prob_;
   const WarmStart& warm_;
+  std::vector<Eigen::VectorXd> output_diagonal_;  // per stage: the diagonal of 2 Y' W Y
+  std::vector<Triplet> output_entries_;           // its lower off-diagonal non-zeros, all stages
   int nx_ = 0, nu_ = 0;
   Index stride_ = 0, m_ = 0;
   std::vector<Triplet> jac_;

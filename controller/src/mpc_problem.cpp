@@ -26,6 +26,10 @@ std::string validate_problem(const MpcProblem& prob) {
     if (s.a.rows() != nx || s.a.cols() != nx || s.b.rows() != nx || s.b.cols() != nu || s.c.size() != nx) return at + "dynamics size";
     if (s.q_diag.size() != nx || s.x_ref.size() != nx || s.r_diag.size() != nu || s.u_ref.size() != nu) return at + "cost size";
     if (s.u_lower.size() != nu || s.u_upper.size() != nu) return at + "bound size";
+    const long ny = s.y_map.rows();
+    if ((ny > 0 && s.y_map.cols() != nx) || s.y_ref.size() != ny || s.y_weight.size() != ny) return at + "output cost size";
+    if (!s.y_map.allFinite() || !s.y_ref.allFinite() || !s.y_weight.allFinite()) return at + "output cost not finite";
+    if ((s.y_weight.array() < 0).any()) return at + "negative output weight (the problem must be convex)";
     for (const LinearRows* r : {&s.hard, &s.soft}) {
       const long m = r->cu.rows();
       if (r->cu.cols() != nu || r->cx.rows() != m || r->cx.cols() != nx || r->lower.size() != m) return at + "row size";
@@ -54,6 +58,10 @@ double mpc_objective(const MpcProblem& prob, const MpcTrajectory& traj) {
   for (std::size_t k = 0; k < prob.stages.size() && k < traj.u.size() && k < traj.x.size(); ++k) {
     const MpcStage& s = prob.stages[k];
     f += (traj.x[k] - s.x_ref).cwiseAbs2().dot(s.q_diag);
+    for (int r = 0; r < s.outputs(); ++r) {  // row by row: no temporary (the solvers call this inside a solve)
+      const double e = s.y_map.row(r).dot(traj.x[k]) - s.y_ref[r];
+      f += s.y_weight[r] * e * e;
+    }
     f += (traj.u[k] - s.u_ref).cwiseAbs2().dot(s.r_diag);
     const double sl = k < traj.slack.size() ? traj.slack[k] : 0.0;
     f += s.slack_linear * sl + s.slack_quadratic * sl * sl;

@@ -58,6 +58,21 @@ LoadResult load_problem(const MpcProblem& prob, Workspace& w) {
     }
     g.hx = 2.0 * s.q_diag;
     g.gx = -2.0 * s.q_diag.cwiseProduct(s.x_ref);
+    // The output cost (Y x - yr)' W (Y x - yr): Hessian 2 Y' W Y, gradient -2 Y' W yr. In loops:
+    // the problem's matrices are heap-sized, the workspace's are not.
+    g.has_hxx = s.outputs() > 0;
+    if (g.has_hxx) {
+      g.hxx.setZero(nx, nx);
+      for (int r = 0; r < s.outputs(); ++r) {
+        const double wr = 2.0 * s.y_weight[r];
+        for (int j = 0; j < nx; ++j) {
+          const double yj = wr * s.y_map(r, j);
+          if (yj == 0.0) continue;
+          g.gx[j] -= yj * s.y_ref[r];
+          for (int i = 0; i < nx; ++i) g.hxx(i, j) += yj * s.y_map(r, i);
+        }
+      }
+    }
     g.hu.resize(m);
     g.gu.resize(m);
     g.lo.resize(m);

@@ -39,6 +39,7 @@ Residuals compute_residuals(Workspace& w) {
     add_du_transpose_times(g, g.rows.lam, -1.0, g.r_u);
 
     g.r_x = g.hx.cwiseProduct(g.x) + g.gx - g.pi;
+    if (g.has_hxx) gemv(g.hxx.data(), g.hxx.outerStride(), w.nx, w.nx, g.x.data(), 1.0, g.r_x.data());
     if (k + 1 < n) {
       const Stage& next = w.stages[static_cast<std::size_t>(k + 1)];
       add_a_transpose_times(next, next.pi, g.r_x);
@@ -84,7 +85,9 @@ const char* primal_infeasibility(const Workspace& w) {
     const Stage& g = w.stages[static_cast<std::size_t>(k)];
     // The constraint part of the stationarity residual is r minus the cost gradient.
     op = std::max(op, inf_norm(g.r_u - g.hu.cwiseProduct(g.u) - g.gu));
-    op = std::max(op, inf_norm(g.r_x - g.hx.cwiseProduct(g.x) - g.gx));
+    VecX cost_gradient = g.hx.cwiseProduct(g.x) + g.gx;
+    if (g.has_hxx) gemv(g.hxx.data(), g.hxx.outerStride(), w.nx, w.nx, g.x.data(), 1.0, cost_gradient.data());
+    op = std::max(op, inf_norm(g.r_x - cost_gradient));
     value += g.rows.lam.dot(g.d) + g.box_lo.lam.cwiseProduct(g.box_lo.mask).dot(g.lo) -
              g.box_hi.lam.cwiseProduct(g.box_hi.mask).dot(g.hi) + g.pi.dot(g.c);
     if (k == 0) value += g.pi.dot(g.a * w.x0);
@@ -109,7 +112,9 @@ const char* dual_infeasibility(const Workspace& w) {
   for (int k = 0; k < n; ++k) {
     const Stage& g = w.stages[static_cast<std::size_t>(k)];
     const VecX& x_prev = state_before(w, k);
-    curvature = std::max({curvature, inf_norm(g.hu.cwiseProduct(g.u)), inf_norm(g.hx.cwiseProduct(g.x))});
+    VecX state_curvature = g.hx.cwiseProduct(g.x);
+    if (g.has_hxx) gemv(g.hxx.data(), g.hxx.outerStride(), w.nx, w.nx, g.x.data(), 1.0, state_curvature.data());
+    curvature = std::max({curvature, inf_norm(g.hu.cwiseProduct(g.u)), inf_norm(state_curvature)});
     dynamics = std::max(dynamics, inf_norm(g.a * (k == 0 ? VecX::Zero(w.nx) : x_prev) + g.b * g.u - g.x));
     if (g.ng > 0) rows = std::min(rows, (g.du * g.u + (g.rows_on_state ? VecG(g.dx * x_prev) : VecG::Zero(g.ng))).minCoeff());
     for (int i = 0; i < g.m; ++i) {

@@ -98,7 +98,7 @@ void set_sigma(Ineq& q, int n) {
 // W's blocks below G: L' = A' P B (+ Dx' Sigma Du) and Qt + A' P A (+ Dx' Sigma Dx), with G's
 // B' P B on the way. For A = I + E whose entries read and write apart (the SRBD's), P B goes
 // straight into its block and A' acts in place (no copies); else through the stage's scratch.
-void fill_state_blocks(Stage& g, const VecX& hx_k, int nx, MatWW& f) {
+void fill_state_blocks(Stage& g, const Stage& prev, int nx, MatWW& f) {
   const int m = g.m, mf = m - 1;
   auto guu = f.topLeftCorner(m, m);
   auto wxu = f.block(m, 0, nx, m);
@@ -120,7 +120,8 @@ void fill_state_blocks(Stage& g, const VecX& hx_k, int nx, MatWW& f) {
     a_transpose_times_lower(g, g.pa, wxx);
   }
   wxu.col(mf).setZero();  // the slack
-  wxx.diagonal() += hx_k;
+  wxx.diagonal() += prev.hx;  // the cost on x_k, held by the stage before
+  if (prev.has_hxx) wxx.triangularView<Eigen::Lower>() += prev.hxx;
   if (g.rows_on_state) add_dx_weighted_products(g, g.rows.sigma, wxu, wxx);
 }
 
@@ -135,6 +136,7 @@ bool factor_newton(Workspace& w) {
   Stage& last = w.stages[static_cast<std::size_t>(n - 1)];
   last.p_mat.setZero(nx, nx);
   last.p_mat.diagonal() = last.hx;  // x_N: its cost only, no rows after it
+  if (last.has_hxx) last.p_mat += last.hxx;
 
   for (int k = n - 1; k >= 0; --k) {
     Stage& g = w.stages[static_cast<std::size_t>(k)];
@@ -153,7 +155,7 @@ bool factor_newton(Workspace& w) {
       add_b_transpose_times_lower(g, g.pb, mf, guu);
     } else {
       const Stage& prev = w.stages[static_cast<std::size_t>(k - 1)];
-      fill_state_blocks(g, prev.hx, nx, f);
+      fill_state_blocks(g, prev, nx, f);
     }
     if (!partial_cholesky(f, size, m, g.inv_pivot)) return false;
     if (k == 0) break;

@@ -100,6 +100,8 @@ struct Stage {
   ColumnPattern b_pattern;
   VecX c;                                 // with the fixed inputs' contribution
   VecX hx, gx;                            // cost on x_{k+1}: 0.5 x' diag(hx) x + gx' x
+  bool has_hxx = false;                   // an output cost: 0.5 x' hxx x more (hxx = 2 Y' W Y, full)
+  MatXX hxx;
   VecU hu, gu;                            // cost on u_k
   VecU lo, hi;                            // box bounds (where the masks say they exist)
   int ng = 0;                             // general one-sided rows

@@ -72,13 +72,20 @@ TEST(StructuredSolverMemory, NoHeapAllocationInsideASolveOnceSized) {
   // Three problems of the same dimensions with other contacts, rows and references.
   const MpcProblem first = mpc_fixtures::standing_srbd({true, true, true, true}, Vec3::Zero());
   const MpcProblem second = mpc_fixtures::standing_srbd({false, true, true, true}, Vec3(0, 3.0, 0));
-  const MpcProblem third = mpc_fixtures::standing_srbd({true, false, false, true}, Vec3(0.05, 0, 0));
+  MpcProblem third = mpc_fixtures::standing_srbd({true, false, false, true}, Vec3(0.05, 0, 0));
+  for (MpcStage& s : third.stages) {  // and an output cost (the end-effector term's form)
+    s.y_map = Eigen::MatrixXd::Zero(1, third.nx());
+    s.y_map(0, 2) = 1.0;
+    s.y_map(0, 4) = -0.55;
+    s.y_ref = Eigen::VectorXd::Constant(1, 0.3);
+    s.y_weight = Eigen::VectorXd::Constant(1, 100.0);
+  }
   SolveResult out;
   solver.solve_into(first, {}, out);  // sizes the result
   ASSERT_EQ(out.status, SolveStatus::Ok) << out.message;
   const WarmStart warm = shift_solution(out.solution, 0.02, test::reference_mpc_params().dt);
   long counted = 0;
-  for (const MpcProblem* p : {&first, &second, &third}) {
+  for (const MpcProblem* p : std::initializer_list<const MpcProblem*>{&first, &second, &third}) {
     counted += allocations_during([&] { solver.solve_into(*p, warm, out); });
     EXPECT_EQ(out.status, SolveStatus::Ok) << out.message;
   }

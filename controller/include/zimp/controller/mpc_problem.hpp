@@ -5,6 +5,7 @@
 // Stage k = 0..N-1 (x_0 given):
 //   x_{k+1} = A_k x_k + B_k u_k + c_k
 //   cost    (x_{k+1} - xr_k)' diag(q_k) (x_{k+1} - xr_k) + (u_k - ur_k)' diag(r_k) (u_k - ur_k)
+//           + (Y_k x_{k+1} - yr_k)' diag(w_k) (Y_k x_{k+1} - yr_k)     (an output cost; none when Y_k is empty)
 //           + slack_linear s_k + slack_quadratic s_k^2
 //   bounds  u_lower <= u_k <= u_upper                    (equal bounds fix an input, e.g. a swing foot)
 //   hard    hard.lower <= hard.cx x_k + hard.cu u_k <= hard.upper   (friction pyramid)
@@ -32,6 +33,11 @@ struct MpcStage {
   Eigen::VectorXd c;
   Eigen::VectorXd q_diag, x_ref;
   Eigen::VectorXd r_diag, u_ref;
+  // Output cost on x_{k+1}: outputs y = y_map x (ny x nx; an end-effector position through the
+  // linearised kinematics) held near y_ref with weights y_weight. ny = 0 (the default): none.
+  Eigen::MatrixXd y_map;
+  Eigen::VectorXd y_ref, y_weight;
+  int outputs() const { return static_cast<int>(y_map.rows()); }
   Eigen::VectorXd u_lower, u_upper;
   LinearRows hard;
   LinearRows soft;
