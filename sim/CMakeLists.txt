@@ -7,6 +7,7 @@ add_library(zimp_sim
   src/standing_pd.cpp
   src/disturbance.cpp
   src/scenario.cpp
+  src/ee_reference.cpp
   src/tf_validation.cpp
   src/sim_node.cpp
   src/terrain.cpp)

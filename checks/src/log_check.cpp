@@ -59,6 +59,7 @@ LogCheckResult check_log(const LogCheckOptions& options) {
   wrench_t wrench;
   sim_truth_t truth;
   event_t event;
+  teleop_t teleop;
   long long states = 0;
   auto handle = [&](const RawEvent& e) -> bool {
     if (!checker && e.channel == channel::kSession) {
@@ -90,6 +91,8 @@ LogCheckResult check_log(const LogCheckOptions& options) {
       if ((ok = decode(e, truth))) checker->consume(truth);
     } else if (e.channel == channel::kEvent) {
       if ((ok = decode(e, event))) checker->consume(event);
+    } else if (e.channel == channel::kTeleop) {
+      if ((ok = decode(e, teleop))) checker->consume(teleop);
     }
     if (!ok) {
       ++decode_errors;

@@ -111,6 +111,50 @@ void histogram_figure(const std::vector<TickSample>& ticks, double threshold, co
   figures.push_back({"margin_hist.png", "Distribution of the margin over the state ticks with support; red dashed: the violation threshold."});
 }
 
+// The end-effector against its reference (the paper's Fig. 6): each world axis over time, from
+// the reference's first point, and the path in the y-z plane.
+void end_effector_figures(const std::vector<TickSample>& ticks, const std::string& dir, Figures& figures) {
+  const TickSample* first = nullptr;
+  for (const TickSample& t : ticks) {
+    if (t.ee_reference.allFinite()) {
+      first = &t;
+      break;
+    }
+  }
+  if (first == nullptr) return;
+  const Vec3 anchor = first->ee_reference;
+  std::vector<Series> axes;
+  for (int i = 0; i < 3; ++i) {
+    const std::string name(1, "xyz"[i]);
+    Series measured{name, {}, {}}, reference{name + " reference", {}, {}};
+    for (const TickSample& t : ticks) {
+      if (!t.ee_reference.allFinite()) continue;
+      measured.x.push_back(t.t);
+      measured.y.push_back(t.ee[i] - anchor[i]);
+      reference.x.push_back(t.t);
+      reference.y.push_back(t.ee_reference[i] - anchor[i]);
+    }
+    axes.push_back(measured);
+    axes.push_back(reference);
+  }
+  line_figure(dir, "end_effector", "End-effector and its reference", "from the reference at its start (m)", axes, {},
+              "The end-effector (SIM_TRUTH, or the base and the arm's encoders) and ZIMP_TELEOP's reference, each world axis from the reference's first point.",
+              figures);
+  std::ostringstream path;
+  path.precision(6);
+  for (const TickSample& t : ticks) {
+    if (t.ee_reference.allFinite()) path << t.ee.y() << "," << t.ee.z() << "," << t.ee_reference.y() << "," << t.ee_reference.z() << "\n";
+  }
+  write_text_file(dir + "/end_effector_path.csv", path.str());
+  std::string gp = gp_header(dir + "/end_effector_path.png", "End-effector path, world y-z", "world y (m)", "world z (m)");
+  gp += "set size ratio -1\nset offsets graph 0.05, graph 0.05, graph 0.05, graph 0.05\nplot '" + dir +
+        "/end_effector_path.csv' using 3:4 with lines lw 3 lc rgb '#b0b0b0' title 'reference', '" + dir +
+        "/end_effector_path.csv' using 1:2 with lines lw 1 lc rgb '#c03030' title 'end-effector'\n";
+  write_text_file(dir + "/end_effector_path.gp", gp);
+  run_gnuplot(dir + "/end_effector_path.gp", dir + "/end_effector_path.png");
+  figures.push_back({"end_effector_path.png", "The end-effector's path in the world y-z plane (red) over its reference's (grey)."});
+}
+
 std::string page(const LogCheckResult& r, const std::string& log_path, const Figures& figures) {
   const Verdict& v = r.verdict;
   std::ostringstream h;
@@ -200,6 +244,7 @@ std::string write_report(const LogCheckResult& r, const std::string& log_path, c
                   figures);
     }
     histogram_figure(r.series.ticks, thr, dir, figures);
+    end_effector_figures(ticks, dir, figures);
   }
   const std::string index = dir + "/index.html";
   write_text_file(index, page(r, log_path, figures));

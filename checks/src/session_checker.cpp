@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "zimp/checks/system_model.hpp"
+#include "zimp/core/arm_model.hpp"
 #include "zimp/core/fall.hpp"
 #include "zimp/core/support_polygon.hpp"
 #include "zimp/core/zmp.hpp"
@@ -115,6 +116,11 @@ void SessionChecker::consume(const sim_truth_t& m) {
   saw_truth_ = true;
   push_bounded(truths_, TruthSample{m.utime, m.total_mass, v3(m.com_position), v3(m.com_acceleration), v3(m.ee_force),
                                     v3(m.ee_position)});
+}
+
+void SessionChecker::consume(const teleop_t& m) {
+  if (m.ee_reference_active && ee_reference_start_utime_ < 0) ee_reference_start_utime_ = m.utime;
+  push_bounded(ee_references_, EeReference{m.utime, m.ee_reference_active != 0, v3(m.ee_reference)});
 }
 
 void SessionChecker::consume(const event_t& m) {
@@ -246,6 +252,20 @@ void SessionChecker::evaluate(const aliengo_state_t& s) {
   }
   if (m_.fall_time_s && t >= *m_.fall_time_s) return;
 
+  // End-effector tracking, once the reference has run kEeSettle_s.
+  const EeReference* ee_ref = latest_at(ee_references_, s.utime);
+  const bool tracking = ee_ref && ee_ref->active;
+  const Vec3 ee = !tracking ? Vec3::Zero()
+                  : truth   ? truth->point
+                            : Vec3(base.pose.position + base.pose.orientation *
+                                                           arm_forward_kinematics(p_.arm, have_arm_ ? arm_q_ : arm_nominal_q(p_.arm)).end_effector);
+  if (tracking && seconds(s.utime - ee_reference_start_utime_) + 1e-9 >= kEeSettle_s) {
+    const Vec3 e = (ee - ee_ref->position).cwiseAbs();
+    ee_error_sq_ += e.cwiseAbs2();
+    ee_error_max_ = ee_error_max_.cwiseMax(e);
+    ++ee_ticks_;
+  }
+
   // Stability over the window.
   ++m_.state_ticks;
   if (stance.size() == 2) ++two_foot_ticks_;
@@ -283,7 +303,9 @@ void SessionChecker::evaluate(const aliengo_state_t& s) {
   }
 
   if (p_.record_series) {
-    series_.ticks.push_back({t, margin, zmp_xy, static_cast<int>(stance.size()), pitch, roll, height, grf_z, effort});
+    series_.ticks.push_back({t, margin, zmp_xy, static_cast<int>(stance.size()), pitch, roll, height, grf_z, effort,
+                             tracking ? ee : Vec3::Constant(std::numeric_limits<double>::quiet_NaN()),
+                             tracking ? ee_ref->position : Vec3::Constant(std::numeric_limits<double>::quiet_NaN())});
     if (!polygon_xy.empty() && (contact != last_contact_ || t - last_polygon_t_ >= kPolygonEvery_s)) {
       series_.polygons.push_back({t, polygon_xy});
       last_polygon_t_ = t;
@@ -367,6 +389,11 @@ Verdict SessionChecker::finish() {
     m.solver_failure_percent = 100.0 * static_cast<double>(m.solver_failures) / static_cast<double>(m.plans);
   }
   if (observer_ticks_) m.observer_rms_error_n = std::sqrt(observer_sq_ / static_cast<double>(observer_ticks_));
+  if (ee_ticks_) {
+    const Vec3 rms = (ee_error_sq_ / static_cast<double>(ee_ticks_)).cwiseSqrt();
+    m.eef_rms_error_m = std::array<double, 3>{rms.x(), rms.y(), rms.z()};
+    m.eef_max_error_m = std::array<double, 3>{ee_error_max_.x(), ee_error_max_.y(), ee_error_max_.z()};
+  }
   if (disagreement_count_) m.controller_margin_disagreement_m = disagreement_sum_ / static_cast<double>(disagreement_count_);
   if (!std::isfinite(m.min_base_height_m)) m.min_base_height_m = std::numeric_limits<double>::quiet_NaN();
 

@@ -15,6 +15,9 @@ nlohmann::json numbers(const std::vector<double>& v) {
   for (double x : v) a.push_back(number(x));
   return a;
 }
+nlohmann::json axes(const std::optional<std::array<double, 3>>& v) {
+  return v ? numbers(std::vector<double>(v->begin(), v->end())) : nlohmann::json(nullptr);
+}
 
 }  // namespace
 
@@ -55,6 +58,8 @@ nlohmann::json to_json(const Verdict& v) {
       {"solver_failures", m.solver_failures},
       {"solver_failure_percent", number(m.solver_failure_percent)},
       {"observer_rms_error_n", number(m.observer_rms_error_n)},
+      {"eef_rms_error_m", axes(m.eef_rms_error_m)},
+      {"eef_max_error_m", axes(m.eef_max_error_m)},
       {"controller_margin_disagreement_m", number(m.controller_margin_disagreement_m)},
       {"fell", m.fell},
       {"fall_time_s", number(m.fall_time_s)},
@@ -97,6 +102,12 @@ std::string to_text(const Verdict& v) {
     out << m.pulse_end_s.size() << " disturbance pulses, recovery (roll and pitch under 0.05 rad) after each:";
     for (double r : m.pulse_recovery_s) out << " " << (std::isnan(r) ? std::string("never") : std::to_string(r) + " s");
     out << "\n";
+  }
+  if (m.eef_rms_error_m && m.eef_max_error_m) {
+    const auto& r = *m.eef_rms_error_m;
+    const auto& x = *m.eef_max_error_m;
+    out << "end-effector tracking from " << kEeSettle_s << " s after its reference started, x / y / z: RMS " << r[0] << " / "
+        << r[1] << " / " << r[2] << " m, max " << x[0] << " / " << x[1] << " / " << x[2] << " m\n";
   }
   out << (v.pass ? "PASS" : "FAIL") << "\n";
   return out.str();

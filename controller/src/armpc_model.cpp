@@ -163,4 +163,26 @@ MpcProblem build_armpc_problem(const MpcParams& mpc, const ArmpcParams& arm, con
   return prob;
 }
 
+void add_end_effector_cost(MpcProblem& prob, const MpcParams& mpc, const ArmpcParams& arm, const ArmJointState& arm0,
+                           const std::vector<SrbdStage>& stages, const EndEffectorTarget& target) {
+  const Vec3 v = arm_forward_kinematics(arm.arm, arm0.q).end_effector - mpc.com_offset;  // base frame, from the CoM
+  const Mat3 j = arm_ee_jacobian(arm.arm, arm0.q);
+  for (std::size_t k = 0; k < stages.size() && k < prob.stages.size(); ++k) {
+    const double yaw = stages[k].reference.rpy.z();
+    const Mat3 rz = yaw_rotation(yaw);
+    MpcStage& s = prob.stages[k];
+    s.y_map = Eigen::MatrixXd::Zero(3, kArmpcStates);
+    s.y_map.block<3, 3>(0, kPos) = Mat3::Identity();
+    s.y_map.block<3, 3>(0, kRpy) = -rz * skew(v);  // theta x v = -v x theta
+    s.y_map.block<3, 3>(0, kQ) = rz * j;
+    // e = Y x + e0; the yaw enters as its difference from the node's.
+    const Vec3 e0 = rz * v + rz * skew(v) * Vec3(0, 0, yaw) - rz * j * arm0.q;
+    const double ahead = std::min(static_cast<double>(k + 1) * mpc.dt, arm.ee_lookahead_s);
+    s.y_ref = target.position + ahead * target.velocity - e0;
+    s.y_weight = arm.w_ee;
+    s.q_diag.segment<3>(kPos) = arm.ee_w_base_position;
+    s.q_diag.segment<3>(kRpy) = arm.ee_w_base_rpy;
+  }
+}
+
 }  // namespace zimp::controller

@@ -237,6 +237,11 @@ ControllerParams parse_controller_config(const std::string& yaml_text, const std
     const ConfigReader aw = a.child("weights");
     p.armpc.w_joint = aw.non_negative_vec3("joint_position");
     p.armpc.w_joint_rate = aw.non_negative_vec3("joint_velocity");
+    const ConfigReader ae = a.child("end_effector");
+    p.armpc.w_ee = ae.non_negative_vec3("weight");
+    p.armpc.ee_lookahead_s = ae.non_negative("lookahead_s");
+    p.armpc.ee_w_base_position = ae.non_negative_vec3("base_position");
+    p.armpc.ee_w_base_rpy = ae.non_negative_vec3("base_rpy");
   } else if (r.has("armpc")) {
     r.fail("armpc", "only with mpc.model armpc");
   }

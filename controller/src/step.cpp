@@ -52,6 +52,13 @@ void handle_requests(const ControllerParams& p, ControllerState& state, const Co
     state.last_teleop_seq = in.teleop->seq;
     const teleop_t& tp = *in.teleop;
     const Vec3 v(tp.base_velocity[0], tp.base_velocity[1], tp.base_velocity[2]);
+    const EndEffectorTarget ee{Vec3(tp.ee_reference[0], tp.ee_reference[1], tp.ee_reference[2]),
+                               Vec3(tp.ee_reference_velocity[0], tp.ee_reference_velocity[1], tp.ee_reference_velocity[2])};
+    state.ee_target.reset();  // a target not finite is none
+    if (tp.ee_reference_active && ee.position.allFinite() && ee.velocity.allFinite()) {
+      state.ee_target = ee;
+      state.ee_target_time = seconds(tp.utime);
+    }
     if (tp.command == teleop_t::COMMAND_ESTOP) {
       enter_damping(state, out, s, {"estop", "ZIMP_TELEOP seq " + std::to_string(tp.seq)});
       return;
@@ -71,6 +78,12 @@ void handle_requests(const ControllerParams& p, ControllerState& state, const Co
     } else if (tp.command == teleop_t::COMMAND_NONE && v.allFinite() && state.mode == Mode::Walk) {
       set_walk_velocity(p, state, t, v, out, s);
     }
+  }
+  // An end-effector target once the stand is up: the ARMPC takes the base (the nominal has no
+  // end-effector in its model).
+  if (state.mode == Mode::Stand && state.ee_target && p.mpc.model == MpcModel::Armpc &&
+      t - seconds(state.first_utime) >= p.stand.ramp_s) {
+    hold_with_mpc(p, state, body, t, out, s);
   }
   if (p.walk.autostart_after_s >= 0 && !state.autostart_done && state.mode == Mode::Stand &&
       t - seconds(state.first_utime) >= p.walk.autostart_after_s) {
@@ -161,7 +174,11 @@ ControllerOutputs step(const ControllerParams& p, ControllerState& state, const 
   if (state.mode == Mode::Stand) {
     fill_stand_command(p, state, body, t, c);
   } else if (state.mode == Mode::Walk || state.mode == Mode::Hold) {
-    const WalkInputs walk_in{fresh(in.arm, s, p.safety), fresh(in.wrench, s, p.safety), in.last_solve_time_s};
+    WalkInputs walk_in{fresh(in.arm, s, p.safety), fresh(in.wrench, s, p.safety), in.last_solve_time_s, std::nullopt};
+    if (state.ee_target) {
+      walk_in.ee_target = state.ee_target;
+      walk_in.ee_target->position += (t - state.ee_target_time) * state.ee_target->velocity;
+    }
     walk_tick(p, state, body, s, walk_in, solver, t, out, refs);
   }
   if (state.mode == Mode::Damping) fill_damping_command(p.safety, s, c);

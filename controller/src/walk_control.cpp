@@ -112,7 +112,9 @@ MpcProblem build_problem(const ControllerParams& p, const SrbdState& x0, const H
     const Vec3 f(in.wrench->force[0], in.wrench->force[1], in.wrench->force[2]);
     if (f.allFinite()) ee_force = f;
   }
-  return build_armpc_problem(p.mpc, p.armpc, x0, arm, h.stages, ee_force);
+  MpcProblem prob = build_armpc_problem(p.mpc, p.armpc, x0, arm, h.stages, ee_force);
+  if (in.ee_target && !p.armpc.w_ee.isZero()) add_end_effector_cost(prob, p.mpc, p.armpc, arm, h.stages, *in.ee_target);
+  return prob;
 }
 
 void update_plan(const ControllerParams& p, ControllerState& state, const BodyState& body, const aliengo_state_t& s,
@@ -291,6 +293,12 @@ void start_walking(const ControllerParams& p, ControllerState& state, const Body
                                       std::to_string(velocity.x()) + " " + std::to_string(velocity.y()) + " " +
                                       std::to_string(velocity.z()),
                                   {state_ref(s)}, velocity.x()));
+}
+
+void hold_with_mpc(const ControllerParams& p, ControllerState& state, const BodyState& body, double t, ControllerOutputs& out,
+                   const aliengo_state_t& s) {
+  start_walking(p, state, body, t, Vec3::Zero(), out, s);
+  state.walk.clock.stop_time = t;  // no swing ever starts: four feet down, the MPC on the forces
 }
 
 Vec2 velocity_trim(const WalkParams& p, const Vec3& target, const Vec3& ramped, const Vec2& trim, const SrbdState& x_now,

@@ -89,3 +89,8 @@ controller:
     weights:                     # on the joints' deviation from their rest pose (the equilibrium with the payload)
       joint_position: [0.2, 0.2, 0.2]   # rad^-2: 10 made the ARMPC fall under the Table I pulses (blind to them without the observer)
       joint_velocity: [0.02, 0.02, 0.02]
+    end_effector:                # while ZIMP_TELEOP asks for an end-effector target (standing, the MPC on the base)
+      weight: [10000, 10000, 10000]    # m^-2 per world axis (2000 left 5 mm of the base's pull in x and z)
+      lookahead_s: 0.3                 # the target moved on at its velocity this far along the horizon, then held
+      base_position: [200, 200, 1000]  # the base's weights meanwhile: at 70 the base slid 0.1 m sideways and fell
+      base_rpy: [1000, 1000, 5]        # yaw nearly free, so the end-effector 0.55 m ahead moves sideways by turning

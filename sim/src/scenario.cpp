@@ -173,6 +173,7 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source,
   } else if (sc.forward_speed != 0.0) {
     sc.commands.push_back({sc.walk_start, Vec3(sc.forward_speed, 0, 0)});
   }
+  if (s.has("ee_reference")) sc.ee_reference = parse_ee_reference(s.child("ee_reference"));
   sc.terrain = parse_terrain(s, base_dir, sc.other_files);
   if (s.has("disturbances")) {
     for (const ConfigReader& d : s.child("disturbances").items()) sc.disturbances.push_back(parse_disturbance(d));

@@ -88,7 +88,27 @@ SimOutputs sim_node_observe(const SimNode& node, SimNodeState& s) {
     out.events.push_back(make_event(node, s, "fall", "base low or tilted (the robot config's fall limits)", base_position(p, ps).z()));
   }
   for (teleop_t& t : scheduled_teleop(node.scenario.commands, s.next_command, now, utime, s.seq_teleop)) {
+    s.commanded_velocity = Vec3(t.base_velocity[0], t.base_velocity[1], t.base_velocity[2]);
     out.teleop.push_back(std::move(t));
+  }
+  if (node.scenario.ee_reference && now >= node.scenario.ee_reference->start_s - 1e-9) {
+    // Every tick from its start; a command of this tick carries it too (one message a tick, so a
+    // node that keeps only the latest ZIMP_TELEOP loses neither).
+    if (!s.ee_anchor) s.ee_anchor = ee_position(p, ps);
+    if (out.teleop.empty()) {
+      teleop_t t{};
+      t.utime = utime;
+      t.seq = s.seq_teleop++;
+      t.command = teleop_t::COMMAND_NONE;
+      for (int i = 0; i < 3; ++i) t.base_velocity[i] = s.commanded_velocity[i];
+      out.teleop.push_back(t);
+    }
+    const EeReferencePoint r = ee_reference_at(*node.scenario.ee_reference, now);
+    for (teleop_t& t : out.teleop) {
+      t.ee_reference_active = true;
+      copy(t.ee_reference, Vec3(*s.ee_anchor + r.offset));
+      copy(t.ee_reference_velocity, r.velocity);
+    }
   }
 
   const Vec3 arm_q = arm_positions(p, ps), arm_dq = arm_velocities(p, ps);

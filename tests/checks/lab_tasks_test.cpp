@@ -2,6 +2,7 @@
 // through `zimp session` and `zimp check`, against the README's figures.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <utility>
@@ -55,6 +56,22 @@ TEST(LabTasks, DisturbanceTasksStandOrWalkThroughTheirDisturbances) {
     const CommandResult c = run_command(std::string(ZIMP_BINARY) + " check " + dir + "/out/session.lcmlog --json");
     ASSERT_EQ(c.exit_code, 0) << name << ": " << c.out << c.err;
     EXPECT_NEAR(nlohmann::json::parse(c.out).at("metrics").at("violation_percent").get<double>(), violation_percent, 0.05) << name;
+  }
+}
+
+// The paper's Fig. 6 standing with the ARMPC (controller/README.md "End-effector tracking"): no
+// fall, and the README's tracking errors per axis (RMS from 2 s after the reference starts).
+TEST(LabTasks, EndEffectorFollowsTheSineAndTheCircleStanding) {
+  for (const auto& [name, rms] : std::vector<std::pair<std::string, std::array<double, 3>>>{
+           {"lab_ee_sine", {0.0029, 0.0035, 0.0009}}, {"lab_ee_circle", {0.0028, 0.0019, 0.0042}}}) {
+    const std::string dir = scratch_dir(name);
+    const nlohmann::json s = run_session(name, dir + "/out");
+    EXPECT_EQ(s.at("fell"), false) << name;
+    const CommandResult c = run_command(std::string(ZIMP_BINARY) + " check " + dir + "/out/session.lcmlog --json");
+    ASSERT_EQ(c.exit_code, 0) << name << ": " << c.out << c.err;
+    const nlohmann::json e = nlohmann::json::parse(c.out).at("metrics").at("eef_rms_error_m");
+    ASSERT_TRUE(e.is_array()) << name;
+    for (int i = 0; i < 3; ++i) EXPECT_NEAR(e[i].get<double>(), rms[static_cast<std::size_t>(i)], 0.0005) << name << " axis " << i;
   }
 }
 

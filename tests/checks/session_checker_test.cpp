@@ -1,6 +1,7 @@
 // The invariants on hand-built message sequences with known answers.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -124,6 +125,53 @@ TEST(SessionChecker, ExternalForceMovesTheZmp) {
   const Verdict v = c.finish();
   const double h = t.ee_position[2] - foot_contact_points(p.robot, s)[0].z();
   EXPECT_NEAR(v.metrics.min_margin_m, 0.10 - h * 30.0 / (30.0 * kGravity), 1e-9);
+}
+
+// An end-effector reference from tick 100 (0.2 s) on; the truth's end-effector 1 cm off it in y,
+// and 3 cm off in z for the first 2 s of it (the settling the checks leave out) and at one tick
+// after: RMS and max per axis over the ticks from 2 s after the reference started.
+TEST(SessionChecker, EndEffectorTrackingErrorPerAxisAfterTheReferenceSettles) {
+  CheckParams p = params();
+  SessionChecker c(p);
+  const double front = test::standing_front_x(p.robot);
+  const Vec3 ref(0.6, 0.0, 0.4);
+  for (int k = 0; k < 1600; ++k) {
+    aliengo_state_t s = standing_state(p.robot, k);
+    if (k >= 100) {
+      teleop_t tp{};
+      tp.utime = s.utime;
+      tp.seq = k;
+      tp.ee_reference_active = true;
+      for (int i = 0; i < 3; ++i) tp.ee_reference[i] = ref[i];
+      c.consume(tp);
+    }
+    sim_truth_t t = still_truth(s.utime, k, front - 0.10);
+    const bool settling = k < 100 + 1000;
+    t.ee_position[0] = ref.x();
+    t.ee_position[1] = ref.y() + 0.01;
+    t.ee_position[2] = ref.z() + (settling || k == 1300 ? 0.03 : 0.0);
+    c.consume(s);
+    c.consume(t);
+  }
+  const Verdict v = c.finish();
+  ASSERT_TRUE(v.metrics.eef_rms_error_m);
+  ASSERT_TRUE(v.metrics.eef_max_error_m);
+  // Ticks 1100-1599 are evaluated: 500 ticks, one of them 3 cm off in z.
+  EXPECT_NEAR((*v.metrics.eef_rms_error_m)[0], 0.0, 1e-12);
+  EXPECT_NEAR((*v.metrics.eef_rms_error_m)[1], 0.01, 1e-9);
+  EXPECT_NEAR((*v.metrics.eef_rms_error_m)[2], 0.03 / std::sqrt(500.0), 1e-9);
+  EXPECT_NEAR((*v.metrics.eef_max_error_m)[2], 0.03, 1e-9);
+  EXPECT_TRUE(to_json(v)["metrics"]["eef_rms_error_m"].is_array());
+  // Without a reference: absent.
+  SessionChecker none(p);
+  for (int k = 0; k < 10; ++k) {
+    const aliengo_state_t s = standing_state(p.robot, k);
+    none.consume(s);
+    none.consume(still_truth(s.utime, k, front - 0.10));
+  }
+  const Verdict n = none.finish();
+  EXPECT_FALSE(n.metrics.eef_rms_error_m);
+  EXPECT_TRUE(to_json(n)["metrics"]["eef_rms_error_m"].is_null());
 }
 
 // Violations over all ticks and over three- and four-foot support only: the same walk toward the

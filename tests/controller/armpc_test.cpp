@@ -239,3 +239,54 @@ TEST(ArmpcConfig, NamesWhatIsMissingOrMisplaced) {
 
 }  // namespace
 }  // namespace zimp::controller
+
+namespace zimp::controller {
+namespace {
+
+// The end-effector output: Y x + e0 is the end-effector's world position (the CoM, the angles
+// about the node's yaw, the joints) to first order about the linearisation, exactly at it.
+class ArmpcEndEffector : public ::testing::Test {
+ protected:
+  ControllerParams p = load_controller_params(test::stock_config("controller_armpc.yaml"));
+  // The exact world end-effector: CoM, Z-Y-X angles and the arm's joints.
+  Vec3 exact(const Eigen::VectorXd& x) const {
+    const Mat3 r = (Eigen::AngleAxisd(x[5], Vec3::UnitZ()) * Eigen::AngleAxisd(x[4], Vec3::UnitY()) *
+                    Eigen::AngleAxisd(x[3], Vec3::UnitX())).toRotationMatrix();
+    const Vec3 v = arm_forward_kinematics(p.armpc.arm, x.segment<3>(12)).end_effector - p.mpc.com_offset;
+    return x.segment<3>(0) + r * v;
+  }
+};
+
+TEST_F(ArmpcEndEffector, TheOutputIsTheEndEffectorToFirstOrder) {
+  SrbdStage st;
+  st.feet = {Vec3(0.24, -0.134, 0), Vec3(0.24, 0.134, 0), Vec3(-0.24, -0.134, 0), Vec3(-0.24, 0.134, 0)};
+  st.reference.position = Vec3(0.1, 0.2, 0.35);
+  st.reference.rpy = Vec3(0, 0, 0.7);  // a turned node
+  st.com_linearisation = st.reference.position;
+  const std::vector<SrbdStage> stages(3, st);
+  const SrbdState x0{st.reference.position, st.reference.rpy, Vec3::Zero(), Vec3::Zero()};
+  const ArmJointState arm0{p.armpc.rest_pose, Vec3::Zero()};
+  MpcProblem prob = build_armpc_problem(p.mpc, p.armpc, x0, arm0, stages, Vec3::Zero());
+  const EndEffectorTarget target{Vec3(1, 2, 3), Vec3(0.1, 0, 0)};
+  add_end_effector_cost(prob, p.mpc, p.armpc, arm0, stages, target);
+  ASSERT_EQ(validate_problem(prob), "");
+  const MpcStage& s = prob.stages[0];
+  // y_ref = r - e0, so Y x - y_ref = e(x) - r: at the linearisation point exactly.
+  Eigen::VectorXd x = prob.x0;
+  const Vec3 r0 = target.position + p.mpc.dt * target.velocity;  // node 0's x_1 is dt ahead
+  EXPECT_LT((s.y_map * x - s.y_ref - (exact(x) - r0)).norm(), 1e-12);
+  // Away from it by 0.01 in every angle and joint and 0.05 m: the error is second order.
+  Eigen::VectorXd dx = Eigen::VectorXd::Zero(kArmpcStates);
+  dx.segment<3>(0) = Vec3(0.05, -0.03, 0.02);
+  dx.segment<3>(3) = Vec3(0.01, -0.01, 0.01);
+  dx.segment<3>(12) = Vec3(0.01, 0.01, -0.01);
+  x += dx;
+  EXPECT_LT((s.y_map * x - s.y_ref - (exact(x) - r0)).norm(), 5e-4);
+  // The target moves on along the horizon, and the base's weights are the end-effector task's.
+  EXPECT_LT((prob.stages[2].y_ref - s.y_ref - 2 * p.mpc.dt * target.velocity).norm(), 1e-12);
+  EXPECT_EQ(Vec3(s.q_diag.segment<3>(3)), p.armpc.ee_w_base_rpy);
+  EXPECT_EQ(Vec3(s.y_weight), p.armpc.w_ee);
+}
+
+}  // namespace
+}  // namespace zimp::controller

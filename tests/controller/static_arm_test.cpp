@@ -76,7 +76,7 @@ TEST_F(StaticArmWrench, IgnoresTheArmsMotionAndNamesNoInput) {
   swung.dq[2] = 3.0;
   wrench_t w{};
   w.force[0] = 30.0;  // an observer's estimate: not used by the static_arm source
-  const WalkInputs in{&swung, &w, std::nullopt};
+  const WalkInputs in{&swung, &w, std::nullopt, std::nullopt};
   input_ref_t used;
   const Disturbance d = disturbance_from(p, body, in, used);
   const Disturbance fixed = static_arm_wrench(p, body);
@@ -93,7 +93,7 @@ TEST_F(StaticArmWrench, ObserverAddsTheEndEffectorWrenchOnTop) {
   w.point[0] = 1.6;
   w.point[1] = -0.5;
   w.point[2] = 0.46;  // 0.1 m above the base origin
-  const WalkInputs in{nullptr, &w, std::nullopt};
+  const WalkInputs in{nullptr, &w, std::nullopt, std::nullopt};
   input_ref_t used;
   const Disturbance d = disturbance_from(p, body, in, used);
   const Disturbance fixed = static_arm_wrench(p, body);

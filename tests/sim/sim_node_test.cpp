@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "zimp/sim/sim_node.hpp"
 #include "zimp/sim/standing_pd.hpp"
@@ -113,6 +114,41 @@ TEST(SimNode, DisturbanceEdgesBecomeEventsAtTheirTicks) {
   EXPECT_DOUBLE_EQ(all[0].value, 30.0);
   EXPECT_EQ(all[3].seq, 3);
   EXPECT_FALSE(s.fell);
+}
+
+// The scenario's end-effector reference: nothing before its start, then a ZIMP_TELEOP every tick
+// anchored at the true end-effector of the start tick, with the rate of the path.
+TEST(SimNode, SendsTheEndEffectorReferenceEveryTickFromItsStartAnchoredWhereItWas) {
+  const SimNode node(load_scenario(std::string(ZIMP_SOURCE_DIR) + "/datasets/configs/scenarios/lab_ee_sine.yaml"));
+  ASSERT_TRUE(node.scenario.ee_reference);
+  SimNodeState s = make_node_state(node);
+  std::vector<event_t> events;
+  std::optional<Vec3> anchor;
+  int seen = 0;
+  for (int k = 0; k <= static_cast<int>(3.1 / 0.002); ++k) {
+    const SimOutputs out = sim_node_observe(node, s);
+    const double t = static_cast<double>(out.state.utime) * 1e-6;
+    if (t < 3.0 - 1e-9) {
+      EXPECT_TRUE(out.teleop.empty()) << t;
+    } else {
+      ASSERT_EQ(out.teleop.size(), 1u) << t;
+      const teleop_t& tp = out.teleop[0];
+      EXPECT_TRUE(tp.ee_reference_active);
+      EXPECT_EQ(tp.command, int8_t{teleop_t::COMMAND_NONE});
+      const Vec3 r(tp.ee_reference[0], tp.ee_reference[1], tp.ee_reference[2]);
+      if (!anchor) {
+        anchor = Vec3(out.truth.ee_position[0], out.truth.ee_position[1], out.truth.ee_position[2]);
+        EXPECT_LT((r - *anchor).norm(), 1e-12);
+      }
+      const EeReferencePoint expected = ee_reference_at(*node.scenario.ee_reference, t);
+      EXPECT_LT((r - (*anchor + expected.offset)).norm(), 1e-12);
+      EXPECT_NEAR(tp.ee_reference_velocity[1], expected.velocity.y(), 1e-12);
+      ++seen;
+    }
+    ASSERT_TRUE(sim_node_accept_command(node, s, standing_command(node, s), events));
+    sim_node_advance(node, s);
+  }
+  EXPECT_EQ(seen, 51);
 }
 
 }  // namespace

@@ -42,6 +42,9 @@ struct TickSample {
   double base_height = 0.0;
   std::array<double, kNumLegs> grf_z{};   // commanded (plan node 0), N
   double grf_effort = 0.0;                 // sum over stance feet of |f_xy|, N (NaN without a plan)
+  // The end-effector (world) and the reference in force; NaN while none is asked for.
+  Vec3 ee = Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
+  Vec3 ee_reference = Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
 };
 struct PolygonSample {
   double t = 0.0;
@@ -69,6 +72,7 @@ class SessionChecker {
   void consume(const wrench_t& m);
   void consume(const sim_truth_t& m);
   void consume(const event_t& m);
+  void consume(const teleop_t& m);  // its end-effector reference: the tracking error (eef_*)
   void warn(std::string text) { warnings_.push_back(std::move(text)); }
 
   // Evaluates the last state and builds the verdict. Call once.
@@ -87,6 +91,11 @@ class SessionChecker {
     int64_t utime = 0;
     Vec3 a = Vec3::Zero();
     Vec3 b = Vec3::Zero();
+  };
+  struct EeReference {
+    int64_t utime = 0;
+    bool active = false;
+    Vec3 position = Vec3::Zero();
   };
   struct TruthSample {
     int64_t utime = 0;
@@ -135,6 +144,10 @@ class SessionChecker {
   std::deque<std::size_t> unrecovered_pulses_;  // indices into m_.pulse_recovery_s
   double observer_sq_ = 0.0;
   long observer_ticks_ = 0;
+  std::deque<EeReference> ee_references_;
+  int64_t ee_reference_start_utime_ = -1;  // the first active one's
+  Vec3 ee_error_sq_ = Vec3::Zero(), ee_error_max_ = Vec3::Zero();
+  long ee_ticks_ = 0;
   double disagreement_sum_ = 0.0;
   long disagreement_count_ = 0;
   double ground_z_ = 0.0;

@@ -2,6 +2,7 @@
 // What `zimp check` concludes about one session: the metrics and every invariant with its value,
 // threshold and pass/fail. The JSON shape is stable API (checks/README.md).
 
+#include <array>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -61,6 +62,10 @@ struct Metrics {
   std::optional<double> deadline_miss_percent;
   std::optional<double> solver_failure_percent;
   std::optional<double> observer_rms_error_n;
+  // End-effector tracking (ZIMP_TELEOP's reference against SIM_TRUTH's end-effector, or on
+  // hardware the base pose and the arm's encoders through its kinematics), per world axis x, y, z,
+  // from kEeSettle_s after the reference started; absent without one.
+  std::optional<std::array<double, 3>> eef_rms_error_m, eef_max_error_m;
   std::optional<double> controller_margin_disagreement_m;
   bool fell = false;
   std::optional<double> fall_time_s;  // from the first state
@@ -73,6 +78,7 @@ struct Metrics {
 inline constexpr double kPulseForce_n = 1.0;
 inline constexpr double kMaxPulse_s = 0.3;
 inline constexpr double kRecoveredTilt_rad = 0.05;
+inline constexpr double kEeSettle_s = 2.0;
 
 struct Verdict {
   bool pass = true;

@@ -3,9 +3,8 @@
 // body of srbd_mpc.hpp with the passive arm's three joints and their rates added to the state,
 // 12 + 6 = 18, inputs still the twelve ground forces.
 //
-// The arm is three point masses (its rods at their centres, the payload at the end-effector; a
-// uniform rod's gravity torque is its centre's), l_i the lever from the robot's CoM (world, yaw
-// of the node, small roll and pitch). With a_i = v' + w' x l_i + R J_i q'' each mass's
+// The arm is four point masses (each link's at its CoM, the payload at its body; core's
+// arm_points), l_i the lever from the robot's CoM (world, yaw of the node, small roll and pitch). With a_i = v' + w' x l_i + R J_i q'' each mass's
 // acceleration, linearised at the measured joints q_bar (velocity products dropped):
 //   linear:  m_t v' - sum m_i [l_i]x w' + R H' q''            = sum f + m_t g + f_e
 //   angular: sum m_i [l_i]x v' + (I_w + sum m_i [l_i]x [l_i]x') w' + sum m_i [l_i]x R J_i q''
@@ -40,6 +39,21 @@ ContinuousModel armpc_continuous_model(const MpcParams& mpc, const ArmpcParams& 
 // The ARMPC's problem from the measured base and arm, linearised at the measured joints.
 MpcProblem build_armpc_problem(const MpcParams& mpc, const ArmpcParams& arm, const SrbdState& x0, const ArmJointState& arm0,
                                const std::vector<SrbdStage>& stages, const Vec3& ee_force);
+
+// An end-effector target for the ARMPC's output cost: where the end-effector should be now
+// (world) and how that moves (the look-ahead along the horizon).
+struct EndEffectorTarget {
+  Vec3 position = Vec3::Zero();
+  Vec3 velocity = Vec3::Zero();
+};
+
+// Adds to each node the cost w_ee (e(x_{k+1}) - r_k)^2 per world axis: e the end-effector's world
+// position, linearised in the state (the CoM, the angles about the node's yaw and the joints at
+// arm0.q: e = p + Rz (v + theta x v + J (q - q_bar)), v the end-effector from the CoM in the base
+// frame), r_k the target moved on at its velocity for min(t_k, ee_lookahead_s) and held after;
+// and the base's position and rpy weights replaced by the end-effector task's.
+void add_end_effector_cost(MpcProblem& prob, const MpcParams& mpc, const ArmpcParams& arm, const ArmJointState& arm0,
+                           const std::vector<SrbdStage>& stages, const EndEffectorTarget& target);
 
 // The arm as point masses at its links' centres of mass and the payload (in that order: link 0,
 // 1, 2, payload; link 0 massless on this project's arm): masses, base-frame positions and

@@ -134,6 +134,11 @@ struct ArmpcParams {
   ArmJointSprings springs;
   Vec3 rest_pose = Vec3::Zero();
   Vec3 w_joint = Vec3::Zero(), w_joint_rate = Vec3::Zero();
+  // While an end-effector target is asked for: its cost (m^-2 per world axis), how far along the
+  // horizon it is moved on at its velocity, and the base's position and rpy weights meanwhile.
+  Vec3 w_ee = Vec3::Zero();
+  double ee_lookahead_s = 0;
+  Vec3 ee_w_base_position = Vec3::Zero(), ee_w_base_rpy = Vec3::Zero();
 };
 
 struct ControllerParams {

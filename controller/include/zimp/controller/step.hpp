@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "zimp/arm_state_t.hpp"
+#include "zimp/controller/armpc_model.hpp"
 #include "zimp/controller/controller_params.hpp"
 #include "zimp/controller/safety.hpp"
 #include "zimp/controller/terrain_map.hpp"
@@ -47,6 +48,10 @@ struct ControllerState {
   Joints stand_from = Joints::Zero();  // measured pose at start: the stand ramp's origin
   double ground_height = 0.0;          // estimate from the stance feet, world z
   int64_t last_teleop_seq = -1;
+  // The end-effector target of the latest ZIMP_TELEOP that asked for one, at ee_target_time s
+  // (none: the last one did not): the ARMPC tracks it.
+  std::optional<EndEffectorTarget> ee_target;
+  double ee_target_time = 0.0;
   bool autostart_done = false;
   WalkState walk;
   std::optional<TerrainMap> terrain;  // from the last accepted ZIMP_TERRAIN

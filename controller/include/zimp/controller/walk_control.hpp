@@ -14,7 +14,13 @@ struct WalkInputs {
   const arm_state_t* arm = nullptr;
   const wrench_t* wrench = nullptr;
   std::optional<double> last_solve_time_s;  // see ControllerInputs
+  std::optional<EndEffectorTarget> ee_target;  // moved on to this tick's time
 };
+
+// Standing on four feet under the MPC, no steps (the stand's PD holds the base where it is): what
+// an end-effector target needs, since only the base can move a passive arm.
+void hold_with_mpc(const ControllerParams& p, ControllerState& state, const BodyState& body, double t, ControllerOutputs& out,
+                   const aliengo_state_t& s);
 
 void start_walking(const ControllerParams& p, ControllerState& state, const BodyState& body, double t, const Vec3& velocity,
                    ControllerOutputs& out, const aliengo_state_t& s);

@@ -3,12 +3,14 @@
 // is documented in sim/README.md; errors name the file and the field (zimp::ConfigError).
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "zimp/common/config_files.hpp"
 #include "zimp/core/params.hpp"
 #include "zimp/sim/disturbance.hpp"
+#include "zimp/sim/ee_reference.hpp"
 #include "zimp/sim/model.hpp"
 #include "zimp/sim/terrain.hpp"
 #include "zimp/teleop_t.hpp"
@@ -52,6 +54,7 @@ struct Scenario {
   // What the sim asks of the controller on ZIMP_TELEOP, in time order: `commands:` in the file,
   // else forward_speed at walk_start (one entry; none when it is 0).
   std::vector<VelocityCommand> commands;
+  std::optional<EeReferenceSpec> ee_reference;  // `ee_reference:`, none when absent
   TerrainSpec terrain;
   std::vector<Disturbance> disturbances;
   double duration = 10.0;  // s of sim time

@@ -39,6 +39,8 @@ struct SimNodeState {
   std::int64_t seq_state = 0, seq_arm = 0, seq_truth = 0, seq_event = 0, seq_teleop = 0, seq_terrain = 0;
   std::size_t next_edge = 0;
   std::size_t next_command = 0;  // the scenario's next velocity command
+  Vec3 commanded_velocity = Vec3::Zero();  // the last one sent (the end-effector stream repeats it)
+  std::optional<Vec3> ee_anchor;           // world end-effector when its reference started
   bool terrain_sent = false;
   bool fell = false;
   std::int64_t commands_accepted = 0;
@@ -51,7 +53,8 @@ SimNodeState make_node_state(const SimNode& node);
 struct SimOutputs {
   std::vector<terrain_t> terrain;  // once, at the first observation
   std::vector<event_t> events;     // disturbance edges crossed, fall, rejected commands
-  std::vector<teleop_t> teleop;    // the scenario's velocity commands, each at its start
+  std::vector<teleop_t> teleop;    // the scenario's velocity commands, each at its start; every tick
+                                   // from its start, the end-effector reference
   arm_state_t arm;
   sim_truth_t truth;
   aliengo_state_t state;  // publish last: in lockstep it is what the controller answers
