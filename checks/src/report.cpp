@@ -137,7 +137,7 @@ void end_effector_figures(const std::vector<TickSample>& ticks, const std::strin
     axes.push_back(measured);
     axes.push_back(reference);
   }
-  line_figure(dir, "end_effector", "End-effector and its reference", "from the reference at its start (m)", axes, {},
+  line_figure(dir, "end_effector", "End-effector and its reference", "from the reference's start (m)", axes, {},
               "The end-effector (SIM_TRUTH, or the base and the arm's encoders) and ZIMP_TELEOP's reference, each world axis from the reference's first point.",
               figures);
   std::ostringstream path;
@@ -153,6 +153,33 @@ void end_effector_figures(const std::vector<TickSample>& ticks, const std::strin
   write_text_file(dir + "/end_effector_path.gp", gp);
   run_gnuplot(dir + "/end_effector_path.gp", dir + "/end_effector_path.png");
   figures.push_back({"end_effector_path.png", "The end-effector's path in the world y-z plane (red) over its reference's (grey)."});
+}
+
+// The ARMPC's predicted arm joints against the measured ones: each plan's prediction
+// kArmPredictionAhead_s ahead, drawn at the time it was for.
+void arm_prediction_figure(const SessionSeries& s, const std::vector<TickSample>& ticks, const std::string& dir, Figures& figures) {
+  if (s.arm_predictions.empty()) return;
+  const char* names[] = {"yaw", "pitch", "elbow"};
+  std::vector<Series> joints;
+  for (int j = 0; j < 3; ++j) {
+    Series measured{std::string(names[j]), {}, {}}, predicted{std::string(names[j]) + " predicted", {}, {}};
+    for (const TickSample& t : ticks) {
+      if (!std::isfinite(t.arm_q[j])) continue;
+      measured.x.push_back(t.t);
+      measured.y.push_back(t.arm_q[j]);
+    }
+    for (const ArmPrediction& p : s.arm_predictions) {
+      predicted.x.push_back(p.t);
+      predicted.y.push_back(p.q[j]);
+    }
+    joints.push_back(measured);
+    joints.push_back(predicted);
+  }
+  line_figure(dir, "arm_prediction", "Arm joints: measured and the ARMPC's prediction " + fmt(kArmPredictionAhead_s) + " s ahead",
+              "angle (rad)", joints, {},
+              "ARM_STATE's joints and, for each ZIMP_PLAN, the ARMPC's predicted joints " + fmt(kArmPredictionAhead_s) +
+                  " s after the plan, drawn at the time they were predicted for.",
+              figures);
 }
 
 std::string page(const LogCheckResult& r, const std::string& log_path, const Figures& figures) {
@@ -245,6 +272,7 @@ std::string write_report(const LogCheckResult& r, const std::string& log_path, c
     }
     histogram_figure(r.series.ticks, thr, dir, figures);
     end_effector_figures(ticks, dir, figures);
+    arm_prediction_figure(r.series, ticks, dir, figures);
   }
   const std::string index = dir + "/index.html";
   write_text_file(index, page(r, log_path, figures));

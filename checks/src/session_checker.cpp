@@ -85,6 +85,13 @@ void SessionChecker::consume(const plan_t& m) {
   for (const input_ref_t& in : m.inputs) {
     if (in.channel == channel::kAliengoState) s.state_utime = in.utime;
   }
+  if (p_.record_series && have_first_ && m.dt > 0) {
+    const auto k = static_cast<std::size_t>(std::lround(kArmPredictionAhead_s / m.dt));
+    if (k < m.arm_state.size()) {
+      const Vec3 q(m.arm_state[k][0], m.arm_state[k][1], m.arm_state[k][2]);
+      if (!q.isZero()) series_.arm_predictions.push_back({seconds(m.utime - first_utime_) + static_cast<double>(k) * m.dt, q});
+    }
+  }
   for (int i = 0; i < 12; ++i) s.grf[static_cast<std::size_t>(i)] = m.grf[0][static_cast<std::size_t>(i)];
   for (int leg = 0; leg < kNumLegs; ++leg) s.contact[static_cast<std::size_t>(leg)] = m.contact[0][static_cast<std::size_t>(leg)];
   s.margin = m.margin[0];
@@ -305,7 +312,8 @@ void SessionChecker::evaluate(const aliengo_state_t& s) {
   if (p_.record_series) {
     series_.ticks.push_back({t, margin, zmp_xy, static_cast<int>(stance.size()), pitch, roll, height, grf_z, effort,
                              tracking ? ee : Vec3::Constant(std::numeric_limits<double>::quiet_NaN()),
-                             tracking ? ee_ref->position : Vec3::Constant(std::numeric_limits<double>::quiet_NaN())});
+                             tracking ? ee_ref->position : Vec3::Constant(std::numeric_limits<double>::quiet_NaN()),
+                             have_arm_ ? arm_q_ : Vec3::Constant(std::numeric_limits<double>::quiet_NaN())});
     if (!polygon_xy.empty() && (contact != last_contact_ || t - last_polygon_t_ >= kPolygonEvery_s)) {
       series_.polygons.push_back({t, polygon_xy});
       last_polygon_t_ = t;

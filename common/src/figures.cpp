@@ -26,6 +26,17 @@ std::string to_csv(const std::vector<std::string>& header, const std::vector<std
   return out.str();
 }
 
+namespace {
+
+// A gnuplot single-quoted string: a quote inside is doubled ("the ARMPC's" would end it).
+std::string quoted(const std::string& text) {
+  std::string out = "'";
+  for (char c : text) out += c == '\'' ? std::string("''") : std::string(1, c);
+  return out + "'";
+}
+
+}  // namespace
+
 void write_line_plot(const LinePlot& plot, const std::string& out_stem) {
   std::vector<std::string> header;
   std::vector<std::vector<double>> columns;
@@ -42,15 +53,15 @@ void write_line_plot(const LinePlot& plot, const std::string& out_stem) {
      << "set output '" << out_stem << ".png'\n"
      << "set datafile separator ','\n"
      << "set key top right\nset grid\n"
-     << "set title '" << plot.title << "'\n"
-     << "set xlabel '" << plot.x_label << "'\nset ylabel '" << plot.y_label << "'\n";
+     << "set title " << quoted(plot.title) << "\n"
+     << "set xlabel " << quoted(plot.x_label) << "\nset ylabel " << quoted(plot.y_label) << "\n";
   if (plot.log_x) gp << "set logscale x\n";
   if (plot.log_y) gp << "set logscale y\n";
   for (double x : plot.vertical_markers) gp << "set arrow from " << x << ", graph 0 to " << x << ", graph 1 nohead dt 2 lc rgb 'gray40'\n";
   gp << "plot ";
   for (std::size_t i = 0; i < plot.series.size(); ++i) {
-    gp << (i ? ", " : "") << "'" << out_stem << ".csv' using " << 2 * i + 1 << ":" << 2 * i + 2 << " with lines lw 2 title '"
-       << plot.series[i].title << "'";
+    gp << (i ? ", " : "") << "'" << out_stem << ".csv' using " << 2 * i + 1 << ":" << 2 * i + 2 << " with lines lw 2 title "
+       << quoted(plot.series[i].title);
   }
   gp << "\n";
   write_text_file(out_stem + ".gp", gp.str());

@@ -3,12 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "../cli/run_command.hpp"
+#include "../core/test_configs.hpp"
 
 namespace zimp::test {
 namespace {
@@ -72,6 +74,14 @@ TEST(LabTasks, EndEffectorFollowsTheSineAndTheCircleStanding) {
     const nlohmann::json e = nlohmann::json::parse(c.out).at("metrics").at("eef_rms_error_m");
     ASSERT_TRUE(e.is_array()) << name;
     for (int i = 0; i < 3; ++i) EXPECT_NEAR(e[i].get<double>(), rms[static_cast<std::size_t>(i)], 0.0005) << name << " axis " << i;
+    // The report draws the tracking and the ARMPC's predicted arm joints against the measured.
+    const CommandResult r = run_command(std::string(ZIMP_BINARY) + " check " + dir + "/out/session.lcmlog --report " + dir + "/report");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const std::string page = read_file(dir + "/report/index.html");
+    for (const char* figure : {"end_effector.png", "end_effector_path.png", "arm_prediction.png"}) {
+      EXPECT_NE(page.find(figure), std::string::npos) << name << ": " << figure;
+      EXPECT_TRUE(std::filesystem::exists(dir + "/report/" + figure)) << name << ": " << figure;
+    }
   }
 }
 

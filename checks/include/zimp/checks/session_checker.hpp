@@ -45,6 +45,13 @@ struct TickSample {
   // The end-effector (world) and the reference in force; NaN while none is asked for.
   Vec3 ee = Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
   Vec3 ee_reference = Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
+  Vec3 arm_q = Vec3::Constant(std::numeric_limits<double>::quiet_NaN());  // ARM_STATE's joints; NaN: none yet
+};
+// An ARMPC plan's prediction of the arm's joints kArmPredictionAhead_s after it was made.
+inline constexpr double kArmPredictionAhead_s = 0.25;
+struct ArmPrediction {
+  double t = 0.0;  // the time predicted for
+  Vec3 q = Vec3::Zero();
 };
 struct PolygonSample {
   double t = 0.0;
@@ -59,6 +66,7 @@ struct SessionSeries {
   std::vector<TickSample> ticks;
   std::vector<PolygonSample> polygons;  // every 0.1 s and at every change of the contact set
   std::vector<EventSample> events;
+  std::vector<ArmPrediction> arm_predictions;  // ARMPC plans only (a nominal plan's arm_state is zeros)
 };
 
 class SessionChecker {
