@@ -33,12 +33,14 @@ inline CommandResult run_command(const std::string& command) {
   r.exit_code = sh.wait().shell_code();
   r.out = slurp(dir + "/out");
   r.err = slurp(dir + "/err");
+  std::filesystem::remove_all(dir);
   return r;
 }
 
-// A fresh directory under the system temp dir, named for the test.
+// A fresh directory for the test's files, in the build tree (not the system temp dir, where every
+// run's session logs piled up: they go with the build tree), named for the test and the process.
 inline std::string scratch_dir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("zimp_test_" + name + "_" + std::to_string(::getpid()));
+  const auto dir = std::filesystem::path(ZIMP_BINARY_DIR) / "test_scratch" / (name + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir.string();
