@@ -89,6 +89,10 @@ ContinuousModel armpc_continuous_model(const MpcParams& mpc, const ArmpcParams& 
   f_x.block<3, 3>(kAccAng, kQ) = -skew(gravity) * rz * h_transpose;
   f_x.block<3, 3>(kAccArm, kQ) = gravity_gradient - springs;
   f_x.block<3, 3>(kAccArm, kDq) = -Mat3(arm.springs.damping.asDiagonal());
+  // A tilted base tilts gravity in the arm's frame: tau_g = H (R' g) ~ H (g + g x delta) for roll
+  // and pitch delta, so the joints feel H [g]x delta (on the yaw joint the payload's lateral weight
+  // when the base rolls: 5.3 N m/rad with 2 kg, the size of its spring).
+  f_x.block<3, 3>(kAccArm, kRpy) = h_transpose.transpose() * skew(gravity);
   for (int j = 0; j < kNumLegs; ++j) {
     if (!st.contact[static_cast<std::size_t>(j)]) continue;
     f_u.block<3, 3>(kAccLin, 3 * j) = Mat3::Identity();

@@ -65,7 +65,7 @@ TEST(LabTasks, DisturbanceTasksStandOrWalkThroughTheirDisturbances) {
 // fall, and the README's tracking errors per axis (RMS from 2 s after the reference starts).
 TEST(LabTasks, EndEffectorFollowsTheSineAndTheCircleStanding) {
   for (const auto& [name, rms] : std::vector<std::pair<std::string, std::array<double, 3>>>{
-           {"lab_ee_sine", {0.0029, 0.0035, 0.0009}}, {"lab_ee_circle", {0.0028, 0.0019, 0.0042}}}) {
+           {"lab_ee_sine", {0.0031, 0.0033, 0.0008}}, {"lab_ee_circle", {0.0032, 0.0017, 0.0040}}}) {
     const std::string dir = scratch_dir(name);
     const nlohmann::json s = run_session(name, dir + "/out");
     EXPECT_EQ(s.at("fell"), false) << name;

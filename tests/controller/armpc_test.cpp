@@ -137,6 +137,39 @@ TEST_F(Armpc, LinearMomentumAndTheArmsJointsBalance) {
   EXPECT_NEAR((generalized_inertial - joint_torque).norm(), 0.0, 1e-8);
 }
 
+// A rolled and pitched base tilts gravity in the arm's frame: the joints' accelerations carry
+// core's gravity torque in the tilted field (to first order in the angles), the yaw joint included
+// (with the base level nothing about the vertical yaw axis).
+TEST_F(Armpc, ATiltedBaseTiltsTheArmsGravity) {
+  const Vec3 q = p.armpc.rest_pose;
+  const ContinuousModel m = armpc_continuous_model(p.mpc, p.armpc, standing, q, Vec3::Zero());
+  Eigen::VectorXd level = state_at(q, Vec3::Zero()), tilted = level;
+  const double roll = 0.001, pitch = -0.0008;  // small: the model is first order in them
+  tilted[3] = roll;
+  tilted[4] = pitch;
+  const Eigen::VectorXd u = Eigen::VectorXd::Zero(kSrbdInputs);
+  // With no ground forces the base falls freely with the arm, so the arm's equation reads
+  // M q'' + (coupling to the base's accelerations) = tau(q, g_base); the difference between the
+  // tilted and the level state is the gravity torque's change alone (the base's accelerations
+  // depend on the arm's joints only through it).
+  const Eigen::VectorXd r_level = rates(m, level, u), r_tilted = rates(m, tilted, u);
+  const Mat3 r = (Eigen::AngleAxisd(pitch, Vec3::UnitY()) * Eigen::AngleAxisd(roll, Vec3::UnitX())).toRotationMatrix();
+  const Vec3 tau_change = arm_gravity_torque(p.armpc.arm, p.armpc.payload_kg, q, r.transpose() * Vec3(0, 0, -kGravity)) -
+                          arm_gravity_torque(p.armpc.arm, p.armpc.payload_kg, q);
+  EXPECT_GT(std::abs(tau_change[0]), 0.004);  // the yaw joint feels the roll: the payload ahead weighs sideways
+  // The model's change of the arm's generalised force: its mass matrix rows times the accelerations.
+  const Eigen::VectorXd dr = r_tilted - r_level;
+  const Eigen::Matrix<double, 9, 1> acc = (Eigen::Matrix<double, 9, 1>() << dr.segment<3>(6), dr.segment<3>(9), dr.segment<3>(15)).finished();
+  // Rebuild the 9 x 9 mass matrix's arm rows from core's point masses (as LinearMomentumAndTheArmsJointsBalance).
+  const ArmMassPoints pts = arm_mass_points(p.armpc.arm, p.armpc.payload_kg, q);
+  Vec3 generalized = arm_mass_matrix(p.armpc.arm, p.armpc.payload_kg, q) * Vec3(acc.segment<3>(6));
+  for (std::size_t i = 0; i < kArmMassPoints; ++i) {
+    const Vec3 lever = pts.position[i] - p.mpc.com_offset;
+    generalized += pts.jacobian[i].transpose() * pts.mass[i] * (Vec3(acc.segment<3>(0)) + Vec3(acc.segment<3>(3)).cross(lever));
+  }
+  EXPECT_LT((generalized - tau_change).norm(), 1e-3 * tau_change.norm());
+}
+
 TEST_F(Armpc, FixedBaseArmKeepsCoresModes) {
   // With a base too heavy to move, the arm block's eigenvalues are the fixed-base arm's.
   MpcParams heavy = p.mpc;
