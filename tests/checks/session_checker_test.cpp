@@ -9,6 +9,7 @@
 #include "zimp/checks/scenario_params.hpp"
 #include "zimp/checks/session_checker.hpp"
 #include "zimp/checks/system_model.hpp"
+#include "zimp/core/arm_model.hpp"
 
 namespace zimp::checks {
 namespace {
@@ -172,6 +173,37 @@ TEST(SessionChecker, EndEffectorTrackingErrorPerAxisAfterTheReferenceSettles) {
   const Verdict n = none.finish();
   EXPECT_FALSE(n.metrics.eef_rms_error_m);
   EXPECT_TRUE(to_json(n)["metrics"]["eef_rms_error_m"].is_null());
+}
+
+// A hardware log (no SIM_TRUTH): the end-effector is the base pose and the arm's encoders through
+// its kinematics. The base stands level at the standing height, the arm 0.05 rad off its nominal
+// yaw; the reference is the nominal end-effector: the error is the kinematics' difference.
+TEST(SessionChecker, EndEffectorTrackingOnHardwareFromTheEncoders) {
+  CheckParams p = params();
+  SessionChecker c(p);
+  const Vec3 q = arm_nominal_q(p.arm) + Vec3(0.05, 0, 0);
+  const Vec3 base(0, 0, p.robot.standing_height);
+  const Vec3 ref = base + arm_forward_kinematics(p.arm, arm_nominal_q(p.arm)).end_effector;
+  const Vec3 ee = base + arm_forward_kinematics(p.arm, q).end_effector;
+  for (int k = 0; k < 1200; ++k) {
+    const aliengo_state_t s = standing_state(p.robot, k);
+    arm_state_t a{};
+    a.utime = s.utime;
+    a.seq = k;
+    for (int j = 0; j < 3; ++j) a.q[j] = q[j];
+    teleop_t tp{};
+    tp.utime = s.utime;
+    tp.seq = k;
+    tp.ee_reference_active = true;
+    for (int j = 0; j < 3; ++j) tp.ee_reference[j] = ref[j];
+    c.consume(a);
+    c.consume(tp);
+    c.consume(s);
+  }
+  const Verdict v = c.finish();
+  ASSERT_TRUE(v.metrics.eef_rms_error_m);
+  for (int j = 0; j < 3; ++j) EXPECT_NEAR((*v.metrics.eef_rms_error_m)[j], std::abs(ee[j] - ref[j]), 1e-9) << j;
+  EXPECT_GT((*v.metrics.eef_rms_error_m)[1], 0.01);  // 0.05 rad of yaw moves it sideways
 }
 
 // Violations over all ticks and over three- and four-foot support only: the same walk toward the
