@@ -44,6 +44,16 @@ inline aliengo_state_t standing_state(const RobotParams& robot, int k) {
   return s;
 }
 
+// The operator asking for the end-effector at `ref` (world), held still.
+inline teleop_t ee_reference_teleop(int64_t utime, int64_t seq, const Vec3& ref) {
+  teleop_t tp{};
+  tp.utime = utime;
+  tp.seq = seq;
+  tp.ee_reference_active = true;
+  for (int i = 0; i < 3; ++i) tp.ee_reference[i] = ref[i];
+  return tp;
+}
+
 // Truth of a still system of 30 kg with its CoM at (x, y, 0.3) and no disturbance.
 inline sim_truth_t still_truth(int64_t utime, int64_t seq, double x, double y = 0.0) {
   sim_truth_t t{};

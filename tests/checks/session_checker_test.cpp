@@ -138,14 +138,7 @@ TEST(SessionChecker, EndEffectorTrackingErrorPerAxisAfterTheReferenceSettles) {
   const Vec3 ref(0.6, 0.0, 0.4);
   for (int k = 0; k < 1600; ++k) {
     aliengo_state_t s = standing_state(p.robot, k);
-    if (k >= 100) {
-      teleop_t tp{};
-      tp.utime = s.utime;
-      tp.seq = k;
-      tp.ee_reference_active = true;
-      for (int i = 0; i < 3; ++i) tp.ee_reference[i] = ref[i];
-      c.consume(tp);
-    }
+    if (k >= 100) c.consume(test::ee_reference_teleop(s.utime, k, ref));
     sim_truth_t t = still_truth(s.utime, k, front - 0.10);
     const bool settling = k < 100 + 1000;
     t.ee_position[0] = ref.x();
@@ -191,13 +184,8 @@ TEST(SessionChecker, EndEffectorTrackingOnHardwareFromTheEncoders) {
     a.utime = s.utime;
     a.seq = k;
     for (int j = 0; j < 3; ++j) a.q[j] = q[j];
-    teleop_t tp{};
-    tp.utime = s.utime;
-    tp.seq = k;
-    tp.ee_reference_active = true;
-    for (int j = 0; j < 3; ++j) tp.ee_reference[j] = ref[j];
     c.consume(a);
-    c.consume(tp);
+    c.consume(test::ee_reference_teleop(s.utime, k, ref));
     c.consume(s);
   }
   const Verdict v = c.finish();
