@@ -72,6 +72,12 @@ ContinuousModel armpc_continuous_model(const MpcParams& mpc, const ArmpcParams& 
     h_transpose += m * pts.jacobian[i];
     gravity_moment += m * l * gravity;
   }
+  // The links' own rotational inertia: their angular momentum I w + I J_w dq (base frame) turns
+  // with the base (about 2 % of the yaw joint's coupling to a yawing base on the lab's arm).
+  const ArmRotationalInertia links = arm_rotational_inertia(arm.arm, q_bar);
+  mass.block<3, 3>(kAccAng, kAccAng) += rz * links.total * rz.transpose();
+  mass.block<3, 3>(kAccAng, kAccArm) += rz * links.joint_map;
+  mass.block<3, 3>(kAccArm, kAccAng) += links.joint_map.transpose() * rz.transpose();
   mass.block<3, 3>(kAccLin, kAccArm) = rz * h_transpose;
   mass.block<3, 3>(kAccArm, kAccLin) = h_transpose.transpose() * rz.transpose();
 

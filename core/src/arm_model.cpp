@@ -150,6 +150,21 @@ Mat3 arm_mass_matrix(const ArmParams& arm, double payload_kg, const Vec3& q) {
   return m;
 }
 
+ArmRotationalInertia arm_rotational_inertia(const ArmParams& arm, const Vec3& q) {
+  const ArmPose pose = arm_forward_kinematics(arm, q);
+  ArmRotationalInertia out;
+  const auto add = [&](int link, const Mat3& rotation, const ArmLink& params) {
+    if (!has_mass(params)) return;
+    const Mat3 inertia = rotation * params.inertia * rotation.transpose();
+    out.total += inertia;
+    out.joint_map += inertia * point_jacobians(arm, pose, q, link, arm_link_com(arm, pose, link)).angular;
+  };
+  add(0, pose.link0_rotation, arm.link0);
+  add(1, pose.link1_rotation, arm.link1);
+  add(2, pose.link2_rotation, arm.link2);
+  return out;
+}
+
 Vec3 arm_gravity_torque(const ArmParams& arm, double payload_kg, const Vec3& q) {
   return arm_gravity_torque(arm, payload_kg, q, Vec3(0, 0, -kGravity));
 }

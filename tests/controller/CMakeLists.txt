@@ -41,6 +41,10 @@ if(TARGET zimp_sim)
   zimp_add_test(controller_observer_plant_test SOURCES observer_plant_test.cpp LIBS zimp_controller_closed_loop
     LABELS controller)
 
+  # The ARMPC's arm on a moving base against MuJoCo's dynamics of the plant (controller/README.md).
+  zimp_add_test(controller_armpc_plant_test SOURCES armpc_plant_test.cpp LIBS zimp_controller_closed_loop
+    LABELS controller)
+
   # The structured solver against Ipopt on problems of walking sessions (controller/README.md).
   add_executable(zimp_mpc_solver_bench mpc_solver_bench.cpp)
   target_link_libraries(zimp_mpc_solver_bench PRIVATE zimp_controller_closed_loop benchmark::benchmark)

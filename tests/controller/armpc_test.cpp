@@ -114,9 +114,12 @@ TEST_F(Armpc, LinearMomentumAndTheArmsJointsBalance) {
     momentum_rate += pts.mass[i] * (frame_acc + pts.jacobian[i] * q_ddot);
     generalized_inertial += pts.jacobian[i].transpose() * pts.mass[i] * frame_acc;
   }
-  // Angular momentum about the robot's CoM: I w' + sum l_i x m_i a_i = the ground's, the arm's
-  // weight's and the end-effector force's moments.
-  Vec3 angular_rate = p.mpc.inertia.asDiagonal() * w_dot, moments = Vec3::Zero();
+  // The links' own rotational inertia turns with the base (core's arm_rotational_inertia).
+  const ArmRotationalInertia links = arm_rotational_inertia(p.armpc.arm, q);
+  generalized_inertial += links.joint_map.transpose() * w_dot;
+  // Angular momentum about the robot's CoM: I w' + sum l_i x m_i a_i + the links' I_i w_i' = the
+  // ground's, the arm's weight's and the end-effector force's moments.
+  Vec3 angular_rate = p.mpc.inertia.asDiagonal() * w_dot + links.total * w_dot + links.joint_map * q_ddot, moments = Vec3::Zero();
   for (std::size_t i = 0; i < kArmMassPoints; ++i) {
     const Vec3 lever = pts.position[i] - p.mpc.com_offset;
     const Vec3 acc = v_dot + w_dot.cross(lever) + pts.jacobian[i] * q_ddot;
@@ -167,6 +170,7 @@ TEST_F(Armpc, ATiltedBaseTiltsTheArmsGravity) {
     const Vec3 lever = pts.position[i] - p.mpc.com_offset;
     generalized += pts.jacobian[i].transpose() * pts.mass[i] * (Vec3(acc.segment<3>(0)) + Vec3(acc.segment<3>(3)).cross(lever));
   }
+  generalized += arm_rotational_inertia(p.armpc.arm, q).joint_map.transpose() * Vec3(acc.segment<3>(3));
   EXPECT_LT((generalized - tau_change).norm(), 1e-3 * tau_change.norm());
 }
 

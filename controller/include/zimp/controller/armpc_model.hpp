@@ -10,7 +10,9 @@
 //   angular: sum m_i [l_i]x v' + (I_w + sum m_i [l_i]x [l_i]x') w' + sum m_i [l_i]x R J_i q''
 //                                       = sum (p_j - c) x f_j + sum l_i x m_i g + l_e x f_e
 //   arm:     H R' v' - sum m_i J_i' R' [l_i]x w' + M_a q''      = -K (q - q0) - C q' + tau_g + J_e' R' f_e
-// with m_t the robot, arm and payload, H = sum m_i J_i' (so tau_g = H g), tau_g linearised in q
+// plus the links' own rotational inertia (core's arm_rotational_inertia: sum I_i w' + sum I_i J_w,i q''
+// in the angular row, its transpose on w' in the arm's), with m_t the robot, arm and payload,
+// H = sum m_i J_i' (so tau_g = H g), tau_g linearised in q
 // and in the base's roll and pitch delta (gravity in the base frame g + g x delta: H [g]x delta),
 // and f_e the estimated end-effector force (the observer's, or none). Its inverse mass matrix
 // turns this into x' = A_c x + B_c u + c_c, discretised exactly for inputs held over a node

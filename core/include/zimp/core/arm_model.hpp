@@ -58,6 +58,16 @@ Vec3 arm_spring_damper_torque(const ArmJointSprings& springs, const Vec3& q, con
 Mat3 arm_mass_matrix(const ArmParams& arm, double payload_kg, const Vec3& q);
 // Generalised gravity force (positive where gravity pushes the joint): -dV/dq.
 Vec3 arm_gravity_torque(const ArmParams& arm, double payload_kg, const Vec3& q);
+// The links' rotational inertia about their centres of mass (base frame) as the moving base feels
+// it, beyond what their point masses give: `total` = sum I_i, and `joint_map` = sum I_i J_w,i
+// (J_w,i link i's angular velocity Jacobian), so that the links' angular momentum about their
+// CoMs is total w + joint_map dq for a base turning at w. On a turning base the joints feel
+// -joint_map' w' (the payload is a point: it has none).
+struct ArmRotationalInertia {
+  Mat3 total = Mat3::Zero();
+  Mat3 joint_map = Mat3::Zero();
+};
+ArmRotationalInertia arm_rotational_inertia(const ArmParams& arm, const Vec3& q);
 // The same for any uniform field in the base frame: on a base that accelerates by a (and does not
 // turn), the arm moves as on a fixed base under gravity g - a.
 Vec3 arm_gravity_torque(const ArmParams& arm, double payload_kg, const Vec3& q, const Vec3& gravity_base);
