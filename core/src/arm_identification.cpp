@@ -41,6 +41,10 @@ SampleTerms terms_at(const ArmParams& arm, const ArmSample& s) {
   Mat3 lever1;
   base_frame_terms(arm, 0.0, s, t.torque0, t.lever0);
   base_frame_terms(arm, 1.0, s, torque1, lever1);
+  // The links' own rotational inertia under the base's angular acceleration: -sum J_w,i' I_i w'.
+  const Mat3 rotational = arm_rotational_inertia(arm, s.q).joint_map.transpose();
+  t.lever0 -= rotational;
+  lever1 -= rotational;
   t.torque0 += arm_momentum_velocity_term(arm, 0.0, s.q, s.dq);
   t.torque_per_kg = torque1 + arm_momentum_velocity_term(arm, 1.0, s.q, s.dq) - t.torque0;
   t.lever_per_kg = lever1 - t.lever0;
