@@ -67,6 +67,7 @@ LiveSessionResult run_live_session(const LiveSessionOptions& o) {
   ro.robot = sc.robot;
   ro.session_id = "live-" + sc.name + "-" + utc_now("%Y%m%dT%H%M%SZ");
   ro.note = "zimp live --link sim";
+  ro.status_channel = channel::kRecorderStatus;  // for the operator's terminal
   // The promoted config as promoted (its own robot and gait files); the scenario says the load.
   const replay::NodeSpec ctl{"controller",
                              {c.controller, "--config", c.config, "--payload", sc.role("payload"), "--regime", sc.regime},

@@ -47,6 +47,12 @@ void observe_event(OperatorStatus& s, const event_t& m) {
   if (m.kind == "supervisor_fault") s.fault = m.text;
 }
 
+void observe_recorder(OperatorStatus& s, const event_t& m) {
+  s.recorder = m.text;
+  s.recorder_stopped = m.kind == "recorder_stopped";
+  s.recorder_silent_s = 0.0;
+}
+
 std::string status_line(const OperatorStatus& s) {
   std::ostringstream o;
   o << std::fixed;
@@ -62,6 +68,12 @@ std::string status_line(const OperatorStatus& s) {
   if (!s.last_event.empty()) o << ": " << s.last_event;
   if (!s.fault.empty()) o << " | FAULT " << s.fault;
   if (s.teleop_sent > 0) o << " | sent " << s.teleop_sent;
+  if (s.recorder.empty()) {
+    o << " | rec: no status";  // nothing says the session is being recorded
+  } else {
+    o << (s.recorder_stopped ? " | REC STOPPED " : " | rec ") << s.recorder;
+    if (s.recorder_silent_s > kRecorderSilentAfterS) o << " (silent " << std::setprecision(0) << s.recorder_silent_s << " s)";
+  }
   return o.str();
 }
 

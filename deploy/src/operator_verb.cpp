@@ -65,6 +65,12 @@ int run_operator(const OperatorOptions& o) {
       lcm, channel::kAliengoCommand, [&](const lcm::ReceiveBuffer&, const aliengo_command_t& m) { observe_command(status, m); });
   CheckedSubscription<plan_t> plans(lcm, channel::kPlan, [&](const lcm::ReceiveBuffer&, const plan_t& m) { observe_plan(status, m); });
   CheckedSubscription<event_t> events(lcm, channel::kEvent, [&](const lcm::ReceiveBuffer&, const event_t& m) { observe_event(status, m); });
+  using Clock = std::chrono::steady_clock;
+  Clock::time_point recorder_heard{};
+  CheckedSubscription<event_t> recorder(lcm, channel::kRecorderStatus, [&](const lcm::ReceiveBuffer&, const event_t& m) {
+    observe_recorder(status, m);
+    recorder_heard = Clock::now();
+  });
 
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
@@ -72,7 +78,6 @@ int run_operator(const OperatorOptions& o) {
   const bool tty_out = isatty(STDOUT_FILENO) != 0;
   std::cerr << "zimp operator on " << o.lcm_url << ": s start, x stop, e or space e-stop, q quit\n";
   const Eigen::Vector3d velocity(o.velocity[0], o.velocity[1], o.velocity[2]);
-  using Clock = std::chrono::steady_clock;
   auto next_print = Clock::now();
   bool input_open = true;
   while (!g_stop) {
@@ -96,6 +101,7 @@ int run_operator(const OperatorOptions& o) {
       if (!input_open) break;
     }
     if (Clock::now() >= next_print) {
+      if (!status.recorder.empty()) status.recorder_silent_s = std::chrono::duration<double>(Clock::now() - recorder_heard).count();
       // On a terminal one line redrawn in place; into a file or pipe one line a second.
       std::cout << (tty_out ? "\r\033[K" : "") << status_line(status) << (tty_out ? "" : "\n") << std::flush;
       next_print = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(tty_out ? o.refresh_s : 1.0));

@@ -20,6 +20,8 @@
 #include "zimp/recorder/log_stats.hpp"
 #include "zimp/recorder/log_tools.hpp"
 #include "zimp/recorder/log_writer.hpp"
+#include "zimp/channels.hpp"
+#include "zimp/event_t.hpp"
 
 namespace zimp::recorder {
 namespace {
@@ -77,6 +79,9 @@ struct Recorder::Impl {
 
   MessageQueue queue;
   lcm_t* lcm = nullptr;
+  lcm_t* status_lcm = nullptr;  // the writer thread's own, for the status events
+  Clock::time_point last_status_event{};
+  std::int64_t status_seq = 0;
   std::thread receiver;
   std::thread writer;
   std::atomic<bool> stop_receiving{false};
@@ -239,6 +244,31 @@ struct Recorder::Impl {
     status.pieces = piece_index + 1;
   }
 
+  // The status as an event on the bus every status_period_s (and once more at the end), from
+  // the writer thread: what it says is what the log holds.
+  void publish_status_event(bool final) {
+    if (status_lcm == nullptr) return;
+    const Clock::time_point now = Clock::now();
+    if (!final && now - last_status_event < std::chrono::duration<double>(opt.status_period_s)) return;
+    last_status_event = now;
+    RecorderStatus snapshot;
+    {
+      std::lock_guard lock(status_mutex);
+      snapshot = status;
+    }
+    event_t e{};
+    e.utime = wall_utime();
+    e.seq = status_seq++;
+    e.source = "zimp-record";
+    e.kind = snapshot.error.empty() ? "recorder_status" : "recorder_stopped";
+    e.text = format_status_short(snapshot);
+    e.value = static_cast<double>(snapshot.bytes);
+    e.n_inputs = 0;
+    std::vector<std::uint8_t> buf(static_cast<std::size_t>(e.getEncodedSize()));
+    e.encode(buf.data(), 0, static_cast<int>(buf.size()));
+    lcm_publish(status_lcm, opt.status_channel.c_str(), buf.data(), static_cast<unsigned int>(buf.size()));
+  }
+
   bool piece_is_full(std::int64_t utime) const {
     if (opt.split_bytes > 0 && piece->bytes() >= opt.split_bytes) return true;
     return opt.split_seconds > 0 && static_cast<double>(utime - piece_start_utime) * 1e-6 >= opt.split_seconds;
@@ -273,6 +303,7 @@ struct Recorder::Impl {
           last_sync = Clock::now();
         }
         publish_status(queue.bytes());
+        publish_status_event(false);
         if (last_round) break;
       }
       last_socket_check = {};
@@ -284,6 +315,7 @@ struct Recorder::Impl {
     }
     last_socket_check = {};
     publish_status(queue.bytes());
+    publish_status_event(true);
   }
 };
 
@@ -302,6 +334,7 @@ Recorder::Recorder(RecorderOptions options) : impl_(std::make_unique<Impl>(std::
   if (d.opt.queue_bytes < (1u << 20)) throw RecorderError("queue_bytes: must be at least 1 MiB");
   if (d.opt.split_seconds < 0) throw RecorderError("split_seconds: must be >= 0");
   if (d.opt.sync_interval_s <= 0) throw RecorderError("sync_interval_s: must be > 0");
+  if (!d.opt.status_channel.empty() && !(d.opt.status_period_s > 0)) throw RecorderError("status_period_s: must be > 0");
   parse_source(d.opt.source);
   d.configs = read_configs(d.opt.config_paths);
   d.split = d.opt.split_bytes > 0 || d.opt.split_seconds > 0;
@@ -338,6 +371,14 @@ void Recorder::start() {
     lcm_subscription_t* sub = lcm_subscribe(d.lcm, ".*", &Impl::on_message, &d);
     // The recorder's own queue is the bounded one; LCM's per-subscription limit (30) would drop.
     lcm_subscription_set_queue_capacity(sub, 0);
+    if (!d.opt.status_channel.empty()) {
+      d.status_lcm = lcm_create(d.url.c_str());
+      if (!d.status_lcm) {
+        lcm_destroy(d.lcm);
+        d.lcm = nullptr;
+        throw RecorderError("lcm_url: cannot open '" + d.url + "' to publish the status");
+      }
+    }
   }
   d.session_start_utime = wall_utime();
   d.session_id = d.opt.session_id.empty() ? generated_session_id(d.session_start_utime) : d.opt.session_id;
@@ -347,7 +388,9 @@ void Recorder::start() {
     d.open_piece(d.session_start_utime);
   } catch (const LogError& e) {
     if (d.lcm) lcm_destroy(d.lcm);
+    if (d.status_lcm) lcm_destroy(d.status_lcm);
     d.lcm = nullptr;
+    d.status_lcm = nullptr;
     throw RecorderError(e.what());
   }
   d.started = true;
@@ -373,7 +416,9 @@ nlohmann::json Recorder::stop() {
   d.queue.wake();
   d.writer.join();
   if (d.lcm) lcm_destroy(d.lcm);
+  if (d.status_lcm) lcm_destroy(d.status_lcm);
   d.lcm = nullptr;
+  d.status_lcm = nullptr;
   std::vector<nlohmann::json> pieces = d.finisher->wait_all();
 
   nlohmann::json m = d.common_fields();
@@ -408,6 +453,13 @@ std::string format_status(const RecorderStatus& s) {
                 static_cast<double>(s.queue_bytes) / 1e6, static_cast<double>(s.queue_peak_bytes) / 1e6,
                 s.error.empty() ? "" : "  STOPPED: ", s.error.c_str());
   return buf;
+}
+
+std::string format_status_short(const RecorderStatus& s) {
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "%llu events, %.1f MB, %llu dropped, %llu missing", static_cast<unsigned long long>(s.events),
+                static_cast<double>(s.bytes) / 1e6, static_cast<unsigned long long>(s.drops), static_cast<unsigned long long>(s.gaps));
+  return s.error.empty() ? std::string(buf) : std::string(buf) + ", STOPPED: " + s.error;
 }
 
 }  // namespace zimp::recorder

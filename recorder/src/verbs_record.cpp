@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "verbs_internal.hpp"
+#include "zimp/channels.hpp"
 #include "zimp/recorder/recorder.hpp"
 #include "zimp/common/error.hpp"
 #include "zimp/common/json.hpp"
@@ -72,6 +73,7 @@ int run_record(RecordOptions opt) {
 void register_record_verb(CLI::App& app, int& exit_code) {
   auto opt = std::make_shared<RecordOptions>();
   RecorderOptions& r = opt->rec;
+  r.status_channel = channel::kRecorderStatus;
   CLI::App* sub = app.add_subcommand("record", "record an LCM bus into a session log with a manifest (Ctrl-C to stop)");
   sub->add_option("--output,-o", r.output, "log path (pieces are STEM-000.EXT ... when splitting; .zst compresses)")->required();
   sub->add_option("--lcm-url", r.lcm_url, "LCM URL")->capture_default_str();
@@ -94,6 +96,9 @@ void register_record_verb(CLI::App& app, int& exit_code) {
   sub->add_option("--session-id", r.session_id, "session id (default: UTC start time and pid)");
   sub->add_option("--duration", opt->duration_s, "stop after this many seconds (default: until SIGINT/SIGTERM)");
   sub->add_option("--status-interval", opt->status_interval_s, "seconds between status lines on stderr (0: none)")
+      ->capture_default_str();
+  sub->add_option("--status-channel", r.status_channel,
+                  "channel of the status events for the operator's terminal, one a second (\"\": none)")
       ->capture_default_str();
   sub->add_flag("--json", opt->json, "print the session manifest as one JSON document");
   sub->callback([opt, &exit_code] { exit_code = run_record(*opt); });

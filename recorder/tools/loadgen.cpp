@@ -36,8 +36,10 @@ std::vector<std::uint8_t> encode_default() {
 
 std::vector<Channel> all_channels() {
   std::vector<Channel> out;
-#define ZIMP_LOADGEN_CHANNEL(name, Type) \
-  if (std::string(name) != ::zimp::channel::kSession) out.push_back(Channel{name, encode_default<Type>(), {}, 0, 0, 0});
+  // The session event and the recorder's status are the recorder's own, not the robot's traffic.
+#define ZIMP_LOADGEN_CHANNEL(name, Type)                                                        \
+  if (std::string(name) != ::zimp::channel::kSession && std::string(name) != ::zimp::channel::kRecorderStatus) \
+    out.push_back(Channel{name, encode_default<Type>(), {}, 0, 0, 0});
   ZIMP_FOR_EACH_CHANNEL(ZIMP_LOADGEN_CHANNEL)
 #undef ZIMP_LOADGEN_CHANNEL
   return out;

@@ -70,5 +70,25 @@ TEST(OperatorConsole, StatusLineShowsModeTiltMarginAndTheSupervisorsFault) {
   EXPECT_EQ(s.state_utime, 12'340'000);
 }
 
+TEST(OperatorConsole, StatusLineShowsTheRecordersStatus) {
+  OperatorStatus s;
+  observe_state(s, state_at(1'000'000, 0.0));
+  EXPECT_NE(status_line(s).find("| rec: no status"), std::string::npos) << status_line(s);
+  event_t e{};
+  e.source = "zimp-record";
+  e.kind = "recorder_status";
+  e.text = "1234 events, 5.6 MB, 0 dropped, 0 missing";
+  observe_recorder(s, e);
+  EXPECT_NE(status_line(s).find("| rec 1234 events, 5.6 MB, 0 dropped, 0 missing"), std::string::npos) << status_line(s);
+  EXPECT_EQ(status_line(s).find("silent"), std::string::npos);
+  s.recorder_silent_s = 4.2;  // the terminal's clock: nothing heard for 4.2 s
+  EXPECT_NE(status_line(s).find("0 missing (silent 4 s)"), std::string::npos) << status_line(s);
+  e.kind = "recorder_stopped";
+  e.text = "1300 events, 5.9 MB, 0 dropped, 0 missing, STOPPED: disk quota reached";
+  observe_recorder(s, e);
+  EXPECT_NE(status_line(s).find("| REC STOPPED 1300 events"), std::string::npos) << status_line(s);
+  EXPECT_EQ(s.recorder_silent_s, 0.0);
+}
+
 }  // namespace
 }  // namespace zimp::deploy

@@ -13,7 +13,9 @@
 #include "../../recorder/src/socket_drops.hpp"
 #include "../cli/run_command.hpp"
 #include "log_fixtures.hpp"
+#include "zimp/channels.hpp"
 #include "zimp/common/lcm_url.hpp"
+#include "zimp/event_t.hpp"
 #include "process.hpp"
 #include "zimp/recorder/log_tools.hpp"
 #include "zimp/recorder/recorder.hpp"
@@ -63,7 +65,12 @@ TEST(Recorder, TwentyThousandPerSecondForThreeSecondsLosesNothing) {
   rec.signal(SIGINT);
   ASSERT_EQ(wait_exit(rec), 0) << slurp(rec.spec().stderr_path);
   const auto info = info_json(dir + "/run.lcmlog");
-  EXPECT_EQ(info["events"], sent["sent"].get<int>() + 1);  // + the ZIMP_SESSION event
+  // + the ZIMP_SESSION event and the recorder's own status events, one a second (it records the
+  // bus it speaks on)
+  ASSERT_TRUE(info["channels"].contains("ZIMP_RECORDER"));
+  const int status_events = info["channels"]["ZIMP_RECORDER"]["count"].get<int>();
+  EXPECT_GE(status_events, 2);
+  EXPECT_EQ(info["events"], sent["sent"].get<int>() + 1 + status_events);
   EXPECT_EQ(info["damaged_bytes"], 0);
   expect_counts_match(sent, info);
   for (const auto& [name, c] : info["channels"].items()) EXPECT_EQ(c["gaps"], 0) << name;
@@ -105,6 +112,40 @@ TEST(Recorder, ManifestReportsExactlyTheSkippedSequenceNumbers) {
   // The per-piece manifest beside the file says the same.
   const auto piece = nlohmann::json::parse(slurp(dir + "/gaps.lcmlog.json"));
   EXPECT_EQ(piece["channels"]["ARM_STATE"]["gaps"], 3);
+}
+
+// What the operator's terminal shows: the recorder's status as events on its channel, the last
+// one (at the stop) with the manifest's count.
+TEST(Recorder, PublishesItsStatusOnTheBusForTheOperator) {
+  const std::string dir = scratch_dir("rec_status");
+  recorder::RecorderOptions opt;
+  const auto port = LcmPortReservation::reserve();
+  opt.lcm_url = port.url();
+  opt.output = dir + "/status.lcmlog";
+  opt.status_channel = channel::kRecorderStatus;
+  opt.status_period_s = 0.2;
+  lcm::LCM listener(opt.lcm_url);
+  ASSERT_TRUE(listener.good());
+  std::vector<event_t> heard;
+  struct Sink {
+    std::vector<event_t>* out;
+    void on(const lcm::ReceiveBuffer*, const std::string&, const event_t* m) { out->push_back(*m); }
+  } sink{&heard};
+  listener.subscribe(channel::kRecorderStatus, &Sink::on, &sink);
+  recorder::Recorder rec(opt);
+  rec.start();
+  run_loadgen(opt.lcm_url, 1000, 1);
+  const nlohmann::json m = rec.stop();
+  for (int i = 0; i < 50; ++i) listener.handleTimeout(20);
+  ASSERT_GE(heard.size(), 3u);
+  for (const event_t& e : heard) {
+    EXPECT_EQ(e.source, "zimp-record");
+    EXPECT_EQ(e.kind, "recorder_status");
+  }
+  for (std::size_t i = 1; i < heard.size(); ++i) EXPECT_EQ(heard[i].seq, heard[i - 1].seq + 1);
+  EXPECT_EQ(heard.back().text.rfind(std::to_string(m["events"].get<long>()) + " events, ", 0), 0u) << heard.back().text;
+  EXPECT_NE(heard.back().text.find("0 dropped, 0 missing"), std::string::npos) << heard.back().text;
+  EXPECT_EQ(heard.back().value, static_cast<double>(m["bytes"].get<std::uint64_t>()));
 }
 
 TEST(Recorder, SessionEventOpensTheLogWithConfigsAndNote) {
@@ -191,7 +232,7 @@ TEST(Recorder, SplitsBySizeIntoCompressedPiecesEachAValidLog) {
     session_t s;
     s.decode(events[0].data.data(), 0, static_cast<int>(events[0].data.size()));
     EXPECT_EQ(s.piece, i);
-    total += events.size() - 1;
+    for (std::size_t e = 1; e < events.size(); ++e) total += events[e].channel == "ZIMP_RECORDER" ? 0 : 1;  // the status events
     EXPECT_EQ(run_command(kZimp + " log verify " + path).exit_code, 0) << path;
   }
   EXPECT_GE(pieces, 3);  // ~5.3 MB of messages in 1 MB pieces

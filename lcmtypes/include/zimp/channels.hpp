@@ -25,6 +25,7 @@ inline constexpr const char* kTeleop = "ZIMP_TELEOP";
 inline constexpr const char* kTerrain = "ZIMP_TERRAIN";
 inline constexpr const char* kEvent = "ZIMP_EVENT";
 inline constexpr const char* kSimTruth = "SIM_TRUTH";
+inline constexpr const char* kRecorderStatus = "ZIMP_RECORDER";  // event_t: the recorder's status (live)
 }  // namespace zimp::channel
 
 // X-macro over every published (channel, type) pair, for code that must handle all of them
@@ -40,4 +41,5 @@ inline constexpr const char* kSimTruth = "SIM_TRUTH";
   X(::zimp::channel::kTeleop, ::zimp::teleop_t)              \
   X(::zimp::channel::kTerrain, ::zimp::terrain_t)            \
   X(::zimp::channel::kEvent, ::zimp::event_t)                \
-  X(::zimp::channel::kSimTruth, ::zimp::sim_truth_t)
+  X(::zimp::channel::kSimTruth, ::zimp::sim_truth_t)         \
+  X(::zimp::channel::kRecorderStatus, ::zimp::event_t)

@@ -59,6 +59,12 @@ struct RecorderOptions {
   std::uint64_t recv_buf_size = 16ull << 20;  // socket receive buffer asked of the kernel (udpm)
   std::uint64_t disk_quota = 0;               // stop cleanly past this many log bytes (0: none)
   double sync_interval_s = 1.0;               // fdatasync period (power loss loses at most this)
+  // The recorder's status on the bus for the operator's terminal (channel::kRecorderStatus, an
+  // event_t from "zimp-record" every status_period_s, kind recorder_status or recorder_stopped);
+  // empty: none. Off for a session that runs its nodes in process (its log must stay a function
+  // of the nodes' outputs); on for `zimp record` and `zimp live`.
+  std::string status_channel;
+  double status_period_s = 1.0;
   // What the ZIMP_SESSION event says.
   std::vector<std::string> config_paths;      // read now; text and SHA-256 go in the event
   std::string note;
@@ -107,5 +113,7 @@ class Recorder {
 
 // "one line" status: "12.0 s  240012 events  5.2 MB  0 dropped  0 missing by seq  queue 0.1 MB"
 std::string format_status(const RecorderStatus& s);
+// "1234 events, 5.6 MB, 0 dropped, 0 missing" (+ ", STOPPED: why"): the status event's text.
+std::string format_status_short(const RecorderStatus& s);
 
 }  // namespace zimp::recorder
