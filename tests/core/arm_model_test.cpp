@@ -158,6 +158,24 @@ TEST(LabArm, ZeroPoseIsTheReleasedModelsAndTheInverseKinematicsRoundTrips) {
   }
 }
 
+// The links' rotational inertia as a turning base feels it (what the ARMPC's mass matrix and the
+// identification add; ArmOnAMovingBase checks it against MuJoCo): every link turns with the yaw
+// joint about the base's z, so the map's yaw column is the total's z column, and the links'
+// rotational share of the mass matrix's yaw entry is z' total z.
+TEST(LabArm, RotationalInertiaIsTheMassMatrixsRotationalShare) {
+  const ArmParams a = test::stock_arm();
+  const double payload = 2.0;
+  for (const Vec3& q : {Vec3(0.3, 0.2, -0.4), Vec3(-0.8, 0.6, 0.1), Vec3(0.0, 0.0, 0.0)}) {
+    const ArmRotationalInertia r = arm_rotational_inertia(a, q);
+    EXPECT_LT((r.joint_map.col(0) - r.total.col(2)).norm(), 1e-15) << q.transpose();
+    double point_share = 0.0;
+    for (const ArmPoint& p : arm_points(a, payload, q)) point_share += p.mass * p.jacobian.col(0).squaredNorm();
+    EXPECT_NEAR(arm_mass_matrix(a, payload, q)(0, 0) - point_share, r.total(2, 2), 1e-12) << q.transpose();
+    EXPECT_GT(r.total(2, 2), 1e-3);  // the lab's three links: some 1e-3 kg m^2 each about the vertical
+    EXPECT_LT((r.total - r.total.transpose()).norm(), 1e-15);
+  }
+}
+
 TEST(LabArm, GravityTorqueIsMinusThePotentialsGradient) {
   const ArmParams a = test::stock_arm();
   const double payload = 2.0;
