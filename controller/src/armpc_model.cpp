@@ -43,12 +43,31 @@ ArmMassPoints arm_mass_points(const ArmParams& arm, double payload_kg, const Vec
   return m;
 }
 
+ArmpcArmTerms armpc_arm_terms(const ArmpcParams& arm, const Vec3& q_bar) {
+  ArmpcArmTerms t;
+  t.q_bar = q_bar;
+  t.points = arm_mass_points(arm.arm, arm.payload_kg, q_bar);
+  t.mass = arm_mass_matrix(arm.arm, arm.payload_kg, q_bar);
+  t.links = arm_rotational_inertia(arm.arm, q_bar);
+  t.gravity_gradient = arm_gravity_torque_gradient(arm.arm, arm.payload_kg, q_bar);
+  t.gravity_torque = arm_gravity_torque(arm.arm, arm.payload_kg, q_bar);
+  t.ee_jacobian = arm_ee_jacobian(arm.arm, q_bar);
+  t.end_effector = arm_forward_kinematics(arm.arm, q_bar).end_effector;
+  return t;
+}
+
 ContinuousModel armpc_continuous_model(const MpcParams& mpc, const ArmpcParams& arm, const SrbdStage& st, const Vec3& q_bar,
                                        const Vec3& ee_force) {
+  return armpc_continuous_model(mpc, arm, armpc_arm_terms(arm, q_bar), st, ee_force);
+}
+
+ContinuousModel armpc_continuous_model(const MpcParams& mpc, const ArmpcParams& arm, const ArmpcArmTerms& terms,
+                                       const SrbdStage& st, const Vec3& ee_force) {
+  const Vec3& q_bar = terms.q_bar;
   const Mat3 rz = yaw_rotation(st.reference.rpy.z());
   const Mat3 inertia_body = mpc.inertia.asDiagonal();
   const Mat3 inertia_world = rz * inertia_body * rz.transpose();
-  const ArmMassPoints pts = arm_mass_points(arm.arm, arm.payload_kg, q_bar);
+  const ArmMassPoints& pts = terms.points;
   const double arm_mass = pts.mass[0] + pts.mass[1] + pts.mass[2] + pts.mass[3];
   const double total_mass = mpc.mass + arm_mass;
   const Vec3 gravity(0, 0, -kGravity);
@@ -59,7 +78,7 @@ ContinuousModel armpc_continuous_model(const MpcParams& mpc, const ArmpcParams& 
   Vec3 gravity_moment = Vec3::Zero();  // sum l_i x m_i g at q_bar
   mass.block<3, 3>(kAccLin, kAccLin) = total_mass * Mat3::Identity();
   mass.block<3, 3>(kAccAng, kAccAng) = inertia_world;
-  mass.block<3, 3>(kAccArm, kAccArm) = arm_mass_matrix(arm.arm, arm.payload_kg, q_bar);
+  mass.block<3, 3>(kAccArm, kAccArm) = terms.mass;
   for (std::size_t i = 0; i < kArmMassPoints; ++i) {
     const double m = pts.mass[i];
     const Mat3 l = skew(rz * (pts.position[i] - mpc.com_offset));
@@ -74,7 +93,7 @@ ContinuousModel armpc_continuous_model(const MpcParams& mpc, const ArmpcParams& 
   }
   // The links' own rotational inertia: their angular momentum I w + I J_w dq (base frame) turns
   // with the base (about 2 % of the yaw joint's coupling to a yawing base on the lab's arm).
-  const ArmRotationalInertia links = arm_rotational_inertia(arm.arm, q_bar);
+  const ArmRotationalInertia& links = terms.links;
   mass.block<3, 3>(kAccAng, kAccAng) += rz * links.total * rz.transpose();
   mass.block<3, 3>(kAccAng, kAccArm) += rz * links.joint_map;
   mass.block<3, 3>(kAccArm, kAccAng) += links.joint_map.transpose() * rz.transpose();
@@ -87,10 +106,10 @@ ContinuousModel armpc_continuous_model(const MpcParams& mpc, const ArmpcParams& 
   Eigen::Matrix<double, 9, 1> f_0 = Eigen::Matrix<double, 9, 1>::Zero();
   // tau_g(q) ~ tau_g(q_bar) + G (q - q_bar): gravity softens (or stiffens) the springs.
   const Mat3 springs = arm.springs.stiffness.asDiagonal();
-  const Mat3 gravity_gradient = arm_gravity_torque_gradient(arm.arm, arm.payload_kg, q_bar);
-  const Vec3 gravity_torque = arm_gravity_torque(arm.arm, arm.payload_kg, q_bar);
-  const Mat3 ee_jacobian = arm_ee_jacobian(arm.arm, q_bar);
-  const Vec3 ee_lever = rz * (arm_forward_kinematics(arm.arm, q_bar).end_effector - mpc.com_offset);
+  const Mat3& gravity_gradient = terms.gravity_gradient;
+  const Vec3& gravity_torque = terms.gravity_torque;
+  const Mat3& ee_jacobian = terms.ee_jacobian;
+  const Vec3 ee_lever = rz * (terms.end_effector - mpc.com_offset);
   // The load's shift moves its weight's moment: d(sum l_i x m_i g) = -[g]x R H' dq.
   f_x.block<3, 3>(kAccAng, kQ) = -skew(gravity) * rz * h_transpose;
   f_x.block<3, 3>(kAccArm, kQ) = gravity_gradient - springs;
@@ -143,14 +162,15 @@ MpcProblem build_armpc_problem(const MpcParams& mpc, const ArmpcParams& arm, con
   SrbdStage level = stages.front();
   level.reference.rpy.z() = 0.0;
   Eigen::MatrixXd big = Eigen::MatrixXd::Zero(2 * kArmpcStates, 2 * kArmpcStates);
-  big.topLeftCorner(kArmpcStates, kArmpcStates) = armpc_continuous_model(mpc, arm, level, arm0.q, ee_force).a * mpc.dt;
+  const ArmpcArmTerms terms = armpc_arm_terms(arm, arm0.q);  // every node's
+  big.topLeftCorner(kArmpcStates, kArmpcStates) = armpc_continuous_model(mpc, arm, terms, level, ee_force).a * mpc.dt;
   big.topRightCorner(kArmpcStates, kArmpcStates) = Eigen::MatrixXd::Identity(kArmpcStates, kArmpcStates) * mpc.dt;
   const Eigen::MatrixXd e = big.exp();
   const MatArmpc phi_level = e.topLeftCorner(kArmpcStates, kArmpcStates);
   const MatArmpc gamma_level = e.topRightCorner(kArmpcStates, kArmpcStates);
   for (std::size_t k = 0; k < stages.size(); ++k) {
     const SrbdStage& st = stages[k];
-    const ContinuousModel c = armpc_continuous_model(mpc, arm, st, arm0.q, ee_force);
+    const ContinuousModel c = armpc_continuous_model(mpc, arm, terms, st, ee_force);
     const Mat3 rz = yaw_rotation(st.reference.rpy.z());
     const MatArmpc gamma = turned(gamma_level, rz);
     const Eigen::Matrix<double, kArmpcStates, kSrbdInputs> b_c = c.b;

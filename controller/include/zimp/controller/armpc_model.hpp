@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "zimp/controller/srbd_mpc.hpp"
+#include "zimp/core/arm_model.hpp"
 
 namespace zimp::controller {
 
@@ -35,7 +36,35 @@ struct ArmJointState {
   Vec3 dq = Vec3::Zero();
 };
 
-// The continuous model of one node, linearised at the joints q_bar.
+// The arm as point masses at its links' centres of mass and the payload (in that order: link 0,
+// 1, 2, payload; link 0 massless on this project's arm): masses, base-frame positions and
+// Jacobians (exposed for tests: sum m_i J_i' g must be core's gravity torque).
+inline constexpr std::size_t kArmMassPoints = 4;
+inline constexpr std::size_t kPayloadPoint = 3;
+struct ArmMassPoints {
+  std::array<double, kArmMassPoints> mass{};
+  std::array<Vec3, kArmMassPoints> position{};
+  std::array<Mat3, kArmMassPoints> jacobian{};
+};
+ArmMassPoints arm_mass_points(const ArmParams& arm, double payload_kg, const Vec3& q);
+
+// What the arm contributes at the joints q_bar, in the base frame: the same for every node of a
+// problem (each node only turns it by its yaw), so computed once a problem.
+struct ArmpcArmTerms {
+  Vec3 q_bar = Vec3::Zero();
+  ArmMassPoints points;
+  Mat3 mass = Mat3::Zero();              // core's arm_mass_matrix
+  ArmRotationalInertia links;            // the links' own rotational inertia
+  Mat3 gravity_gradient = Mat3::Zero();  // d tau_g / dq
+  Vec3 gravity_torque = Vec3::Zero();
+  Mat3 ee_jacobian = Mat3::Zero();
+  Vec3 end_effector = Vec3::Zero();
+};
+ArmpcArmTerms armpc_arm_terms(const ArmpcParams& arm, const Vec3& q_bar);
+
+// The continuous model of one node, linearised at the joints q_bar (the terms', or computed).
+ContinuousModel armpc_continuous_model(const MpcParams& mpc, const ArmpcParams& arm, const ArmpcArmTerms& terms,
+                                       const SrbdStage& st, const Vec3& ee_force);
 ContinuousModel armpc_continuous_model(const MpcParams& mpc, const ArmpcParams& arm, const SrbdStage& st, const Vec3& q_bar,
                                        const Vec3& ee_force);
 
@@ -58,16 +87,5 @@ struct EndEffectorTarget {
 void add_end_effector_cost(MpcProblem& prob, const MpcParams& mpc, const ArmpcParams& arm, const ArmJointState& arm0,
                            const std::vector<SrbdStage>& stages, const EndEffectorTarget& target);
 
-// The arm as point masses at its links' centres of mass and the payload (in that order: link 0,
-// 1, 2, payload; link 0 massless on this project's arm): masses, base-frame positions and
-// Jacobians (exposed for tests: sum m_i J_i' g must be core's gravity torque).
-inline constexpr std::size_t kArmMassPoints = 4;
-inline constexpr std::size_t kPayloadPoint = 3;
-struct ArmMassPoints {
-  std::array<double, kArmMassPoints> mass{};
-  std::array<Vec3, kArmMassPoints> position{};
-  std::array<Mat3, kArmMassPoints> jacobian{};
-};
-ArmMassPoints arm_mass_points(const ArmParams& arm, double payload_kg, const Vec3& q);
 
 }  // namespace zimp::controller

@@ -1,9 +1,9 @@
 #pragma once
-// `zimp operator`, the operator's terminal beside a live session: what the robot and the
-// controller are doing (mode, tilt, the plan's margin, the supervisor's faults and the events)
-// and the recorder's status) and the keyboard: s start, x stop, e or space e-stop, q quit. The pure part: the status the
-// bus's messages make, its one-line rendering, and the ZIMP_TELEOP a key sends. The terminal and
-// the bus are src/operator_verb.cpp's.
+// `zimp operator`, the operator's terminal beside a live session: what the robot, the controller
+// and the recorder are doing (mode, tilt, the plan's margin, the supervisor's faults, the events,
+// the recorder's status) and the keyboard: s start, x stop, e or space e-stop, q quit. The pure
+// part: the status the bus's messages make, its one-line rendering, and the ZIMP_TELEOP a key
+// sends. The terminal and the bus are src/operator_verb.cpp's.
 
 #include <Eigen/Core>
 #include <cstdint>
