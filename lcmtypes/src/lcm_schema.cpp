@@ -118,11 +118,14 @@ std::int64_t element_count(const SchemaMember& m, const MemberInts& ints, std::i
   return count <= budget ? count : -1;
 }
 
-// Walks one struct from `at`; false at the first field that does not fit.
-bool walk(const SchemaStruct& s, const std::uint8_t* data, std::size_t size, std::size_t& at) {
+// Walks one struct from `at`; false at the first field that does not fit. With `offsets`, each
+// member's first byte into offsets[member] (this level only).
+bool walk(const SchemaStruct& s, const std::uint8_t* data, std::size_t size, std::size_t& at,
+          std::size_t* offsets = nullptr) {
   MemberInts ints{};
   for (std::size_t mi = 0; mi < s.members.size(); ++mi) {
     const SchemaMember& m = s.members[mi];
+    if (offsets != nullptr) offsets[mi] = at;
     const std::size_t left = size - at;
     if (m.fixed_bytes > 0) {  // most members: no counts to check
       if (left < m.fixed_bytes) return false;
@@ -317,6 +320,14 @@ std::optional<std::size_t> SchemaSet::encoded_size(const SchemaStruct& s, const 
   if (size < 8) return std::nullopt;
   std::size_t at = 8;  // the type hash; nested structs carry none
   if (!walk(s, data, size, at)) return std::nullopt;
+  return at;
+}
+
+std::optional<std::size_t> SchemaSet::member_offsets(const SchemaStruct& s, const std::uint8_t* data, std::size_t size,
+                                                     std::span<std::size_t> offsets) {
+  if (size < 8 || offsets.size() < s.members.size()) return std::nullopt;
+  std::size_t at = 8;
+  if (!walk(s, data, size, at, offsets.data())) return std::nullopt;
   return at;
 }
 

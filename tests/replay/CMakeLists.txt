@@ -26,3 +26,7 @@ zimp_add_test(replay_harness_test SOURCES harness_test.cpp LIBS zimp_replay LABE
 
 # Recorded against replayed outputs field by field (compare.hpp): bits, rules, variable-length arrays.
 zimp_add_test(replay_compare_test SOURCES compare_test.cpp LIBS zimp_replay LABELS replay)
+
+# Message headers read off the wire through the schema (replay/src/wire.hpp) against the generated decode.
+zimp_add_test(replay_wire_test SOURCES wire_test.cpp LIBS zimp_replay LABELS replay)
+target_include_directories(replay_wire_test PRIVATE ${PROJECT_SOURCE_DIR}/replay/src)

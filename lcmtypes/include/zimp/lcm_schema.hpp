@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <map>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -81,6 +82,12 @@ class SchemaSet {
   // past `size`, a count is negative, or a string has no room for its NUL. Never allocates.
   std::optional<std::size_t> encoded_size(std::string_view name, const std::uint8_t* data, std::size_t size) const;
   static std::optional<std::size_t> encoded_size(const SchemaStruct& s, const std::uint8_t* data, std::size_t size);
+  // The same walk, also writing where each of the struct's members starts (offsets[i] for
+  // s.members[i], from the start of `data`): a reader that wants a few fields of a large
+  // message takes them from there instead of decoding it all. nullopt as encoded_size, or when
+  // `offsets` is shorter than the struct's members.
+  static std::optional<std::size_t> member_offsets(const SchemaStruct& s, const std::uint8_t* data, std::size_t size,
+                                                   std::span<std::size_t> offsets);
 
   // Decodes a message of struct `name` into its fields in field order. Throws
   // std::runtime_error unless the data is exactly one such message.
