@@ -25,6 +25,10 @@
 #include "zimp/deploy/bridge.hpp"
 #include "zimp/deploy/loop_timing.hpp"
 #include "zimp/deploy/robot_link.hpp"
+#include "zimp/deploy/unitree_low_level.hpp"
+#ifdef ZIMP_HAVE_UNITREE_SDK
+#include "zimp/deploy/unitree_link.hpp"
+#endif
 #include "zimp/replay/session.hpp"
 
 namespace {
@@ -190,8 +194,9 @@ int main(int argc, char** argv) {
       "(base from the state estimator, base_source BASE_FROM_ESTIMATOR) and ARM_STATE, takes ALIENGO_COMMAND through "
       "the safety supervisor (watchdogs, clamps, e-stop from ZIMP_TELEOP or 'e' on the terminal; damping then lying "
       "down on a fault, the reason on ZIMP_EVENT). --link sim: zimp-sim in realtime on a private LCM URL is the "
-      "robot. See deploy/README.md."};
-  std::string config_path, url = default_lcm_url(), link_name = "sim", scenario, sim_url, sim_log;
+      "robot; --link unitree: the Aliengo through the Unitree legacy SDK (a build with -DZIMP_UNITREE_SDK_DIR). See "
+      "deploy/README.md."};
+  std::string config_path, url = default_lcm_url(), link_name = "sim", scenario, sim_url, sim_log, unitree_config;
   double duration = -1.0;
   bool json = false, no_realtime = false;
   app.add_option("--config", config_path, "bridge YAML (datasets/configs/bridge.yaml)")->required();
@@ -202,6 +207,7 @@ int main(int argc, char** argv) {
   app.add_option("--sim-lcm-url", sim_url, "--link sim: zimp-sim's private LCM URL (default: a reserved port)");
   app.add_option("--sim-log", sim_log, "--link sim: zimp-sim's stdout and stderr to this file");
   app.add_option("--duration", duration, "--link sim: seconds of sim time, instead of the scenario's");
+  app.add_option("--unitree-config", unitree_config, "--link unitree: the link's YAML (datasets/configs/unitree_link.yaml)");
   app.add_flag("--json", json, "print the run's summary as one JSON document on stdout");
   app.add_flag("--no-realtime", no_realtime, "do not ask for SCHED_FIFO and mlockall");
   try {
@@ -214,7 +220,24 @@ int main(int argc, char** argv) {
   return run_reporting_errors("zimp-bridge", [&] {
     const BridgeParams params = load_bridge_config(config_path);
     if (link_name == "unitree") {
-      throw InputError("--link unitree: this build has no Unitree link (it is not written yet; deploy/README.md)");
+      if (unitree_config.empty()) throw InputError("--link unitree: --unitree-config FILE is required");
+      const UnitreeLinkParams up = load_unitree_link_config(unitree_config);
+#ifdef ZIMP_HAVE_UNITREE_SDK
+      lcm::LCM bus_lcm(url);
+      if (!bus_lcm.good()) throw InputError("--lcm-url '" + url + "': cannot open LCM");
+      std::signal(SIGINT, on_signal);
+      std::signal(SIGTERM, on_signal);
+      Bus bus(bus_lcm);
+      if (!no_realtime) try_realtime(false);
+      UnitreeLink link(up);
+      const RunSummary r = run(params, link, bus_lcm, bus, isatty(STDIN_FILENO) != 0);
+      std::cerr << "zimp-bridge: " << r.end << "; " << describe_timing(r.timing) << "; supervisor " << r.mode
+                << (r.fault.empty() ? "" : " after " + r.fault) << "\n";
+      return g_stop != 0 ? kExitOk : kExitFailed;
+#else
+      (void)up;
+      throw InputError("--link unitree: this build has no Unitree SDK (configure with -DZIMP_UNITREE_SDK_DIR=...; deploy/README.md)");
+#endif
     }
     if (link_name != "sim") throw InputError("--link '" + link_name + "': expected sim or unitree");
     if (scenario.empty()) throw InputError("--link sim: --scenario FILE is required");

@@ -60,7 +60,8 @@ LiveCheck check_bridge_config(const std::string& path) {
 LiveCheck check_link(const LiveOptions& o) {
   if (o.link == "unitree") {
     return {"robot_link", false,
-            "--link unitree: the Unitree link is not written in this build (deploy/README.md, zimp-bridge); only --link sim"};
+            "--link unitree: zimp live starts the sim link only; on the robot, zimp-bridge --link unitree --unitree-config "
+            "FILE (a build with -DZIMP_UNITREE_SDK_DIR, deploy/README.md)"};
   }
   const std::string sim = replay::sim_binary();
   const std::optional<std::string> found = find_program(sim);

@@ -22,3 +22,6 @@ add_dependencies(deploy_bridge_cli_test zimp-bridge zimp-sim)
 # and the record's library.
 zimp_add_test(deploy_promotion_test SOURCES promotion_test.cpp LIBS zimp_deploy_promotion LABELS deploy)
 add_dependencies(deploy_promotion_test zimp zimp-controller zimp-observer zimp-sim zimp-bridge)
+
+# The Unitree link's mapping and config, on structs shaped as the SDK's (no SDK needed).
+zimp_add_test(deploy_unitree_low_level_test SOURCES unitree_low_level_test.cpp LIBS zimp_deploy_bridge LABELS deploy)

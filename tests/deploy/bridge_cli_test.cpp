@@ -23,7 +23,7 @@ int lines(const std::string& s) {
 // A copy of bridge.yaml (naming copies of its configs) in `dir`, `name`'s text edited.
 std::string configs_with(const std::string& dir, const std::string& name, const std::string& from, const std::string& to) {
   std::filesystem::create_directories(dir);
-  for (const char* f : {"bridge.yaml", "aliengo.yaml", "estimator.yaml", "supervisor.yaml"}) {
+  for (const char* f : {"bridge.yaml", "aliengo.yaml", "estimator.yaml", "supervisor.yaml", "unitree_link.yaml"}) {
     std::string text = slurp(kConfigs + "/" + f);
     if (name == f) {
       const std::size_t at = text.find(from);
@@ -50,6 +50,8 @@ TEST(BridgeCli, BadInputIsOneLineAndExit2) {
   };
   const std::string misspelt_bridge = configs_with(dir + "/a", "bridge.yaml", "supervisor:", "supervisr:");
   const std::string misspelt_supervisor = configs_with(dir + "/b", "supervisor.yaml", "max_tilt_rad:", "max_tilt:");
+  configs_with(dir + "/d", "unitree_link.yaml", "contact_force_n:", "contact_force:");
+  const std::string misspelt_link = dir + "/d/unitree_link.yaml";
   const std::string negative = configs_with(dir + "/c", "supervisor.yaml", "command_timeout_s: 0.02", "command_timeout_s: -1");
   for (const Case& c : std::vector<Case>{
            {"--config " + misspelt_bridge + " --scenario " + scenario, "bridge.supervisr: unknown key, did you mean supervisor?"},
@@ -58,7 +60,11 @@ TEST(BridgeCli, BadInputIsOneLineAndExit2) {
            {"--config " + dir + "/none.yaml --scenario " + scenario, "none.yaml: cannot read"},
            {"--config " + kConfigs + "/bridge.yaml", "--scenario FILE is required"},
            {"--config " + kConfigs + "/bridge.yaml --scenario " + dir + "/none.yaml", "none.yaml"},
-           {"--config " + kConfigs + "/bridge.yaml --link unitree", "--link unitree: this build has no Unitree link"},
+           {"--config " + kConfigs + "/bridge.yaml --link unitree", "--link unitree: --unitree-config FILE is required"},
+           {"--config " + kConfigs + "/bridge.yaml --link unitree --unitree-config " + kConfigs + "/unitree_link.yaml",
+            "--link unitree: this build has no Unitree SDK"},
+           {"--config " + kConfigs + "/bridge.yaml --link unitree --unitree-config " + misspelt_link,
+            "unitree_link.contact_force: unknown key"},
            {"--config " + kConfigs + "/bridge.yaml --link can --scenario " + scenario, "--link 'can'"},
            {"--config", "--config"},
        }) {

@@ -103,10 +103,10 @@ TEST(Promotion, LiveRefusesUnpromotedThenPassesAfterPromoteAndRefusesAChangedByt
   r = run_command(live(config, records, "--json"));
   EXPECT_EQ(r.exit_code, 0);
   EXPECT_TRUE(nlohmann::json::parse(r.out)["ok"].get<bool>());
-  // The Unitree link is not written: the promoted build still does not go live on it.
+  // zimp live does not start the Unitree link: the promoted build still does not go live on it.
   r = run_command(live(config, records, "--link unitree"));
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_NE(r.out.find("FAIL  robot_link: --link unitree: the Unitree link is not written"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("FAIL  robot_link: --link unitree: zimp live starts the sim link only"), std::string::npos) << r.out;
 
   // The live session itself, 3 s against the realtime sim through the bridge: every node
   // started, watched and ended with the scenario, one log.

@@ -1,8 +1,8 @@
 #pragma once
 // The robot's low-level side as zimp-bridge sees it: the latest sensor state (with when it came,
-// on the bridge's clock) and a command sent each tick. One implementation so far: SimLink
-// (zimp-sim in realtime on a private LCM URL, below). The Unitree legacy SDK's UDP link is not
-// written (deploy/README.md says what it would target).
+// on the bridge's clock) and a command sent each tick. SimLink (zimp-sim in realtime on a
+// private LCM URL, below) and UnitreeLink (unitree_link.hpp: the Unitree legacy SDK's UDP, in a
+// build with the SDK).
 
 #include <lcm/lcm-cpp.hpp>
 
