@@ -178,6 +178,11 @@ ControllerParams parse_controller_config(const std::string& yaml_text, const std
   p.mpc.dt = mpc.positive("dt");
   p.mpc.horizon = positive_int(mpc, "horizon");
   p.mpc.update_every = positive_int(mpc, "update_every");
+  const double after = mpc.number_or("apply_after_ticks", 0.0);
+  if (after != std::floor(after) || after < 0 || after >= p.mpc.update_every) {
+    mpc.fail("apply_after_ticks", "must be an integer from 0 to update_every - 1");
+  }
+  p.mpc.apply_after_ticks = static_cast<int>(after);
   p.mpc.mass = mpc.positive("mass");
   const RigidBodyModel body = rigid_body_from_model(robot);
   p.mpc.inertia = vec3_or_model(mpc, "inertia", body.inertia);

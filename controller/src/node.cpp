@@ -26,19 +26,58 @@ double seconds_on(SolveClock clock) {
 ControllerNode::ControllerNode(ControllerParams params, SolveClock clock)
     : params_(std::move(params)), clock_(clock), solver_(make_mpc_solver(params_.mpc)) {}
 
-ControllerNode::~ControllerNode() = default;
+ControllerNode::~ControllerNode() {
+  if (!worker_.joinable()) return;
+  if (in_flight_) done_.acquire();
+  stopping_ = true;
+  start_.release();
+  worker_.join();
+}
+
+void ControllerNode::solve_thread() {
+  for (;;) {
+    start_.acquire();
+    if (stopping_) return;
+    const double t0 = seconds_on(clock_);
+    job_.finished.result = solver_->solve(job_.request.problem, job_.request.warm);
+    job_.elapsed_s = seconds_on(clock_) - t0;
+    done_.release();
+  }
+}
+
+void ControllerNode::start_solve(SolveRequest request, std::optional<double> recorded_solve_time_s) {
+  if (!worker_.joinable()) worker_ = std::thread([this] { solve_thread(); });
+  job_.finished.plan_seq = request.plan_seq;
+  job_.request = std::move(request);
+  job_.recorded_solve_time_s = recorded_solve_time_s;
+  job_.ticks_left = params_.mpc.apply_after_ticks;
+  in_flight_ = true;
+  start_.release();
+}
 
 NodeOutputs ControllerNode::on_state(const aliengo_state_t& msg, std::optional<double> recorded_solve_time_s) {
   last_state_utime_ = msg.utime;
-  const ControllerInputs in{&msg, ptr(arm_), ptr(wrench_), ptr(teleop_), ptr(terrain_), last_solve_time_s_};
+  ControllerInputs in{&msg, ptr(arm_), ptr(wrench_), ptr(teleop_), ptr(terrain_), last_solve_time_s_};
   last_solve_time_s_.reset();  // each solve's time is given once, to the tick after it
+  std::optional<double> finished_time_s;
+  if (in_flight_ && --job_.ticks_left <= 0) {
+    // Its tick: the plan is applied now, however long the solve took. A tick has nothing else to
+    // do meanwhile, so it polls for the first while: a blocked thread's wake-up cost 0.1 ms here.
+    bool done = false;
+    for (int i = 0; i < 20000 && !done; ++i) done = done_.try_acquire();
+    if (!done) done_.acquire();
+    in_flight_ = false;
+    in.finished_solve = &job_.finished;
+    finished_time_s = job_.recorded_solve_time_s.value_or(job_.elapsed_s);
+  }
   const double t0 = seconds_on(clock_);
   ControllerOutputs out = step(params_, state_, in, *solver_);
-  const double elapsed = recorded_solve_time_s.value_or(seconds_on(clock_) - t0);
+  const double elapsed = finished_time_s ? *finished_time_s : recorded_solve_time_s.value_or(seconds_on(clock_) - t0);
   if (out.plan) {
     out.plan->solve_time_s = elapsed;  // measured here (or given by the log) so that replay reads it as data
     last_solve_time_s_ = elapsed;
   }
+  if (out.solve_request) start_solve(std::move(*out.solve_request), recorded_solve_time_s);
   return {std::move(out.events), std::move(out.gait), std::move(out.plan), out.command};
 }
 

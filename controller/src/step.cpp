@@ -112,6 +112,7 @@ void enter_damping(ControllerState& state, ControllerOutputs& out, const aliengo
                                     {state_ref(s)}));
   }
   state.mode = Mode::Damping;
+  state.walk.pending_plan.reset();  // a plan being solved is not applied in damping
 }
 
 const char* to_string(Mode m) {
@@ -174,7 +175,8 @@ ControllerOutputs step(const ControllerParams& p, ControllerState& state, const 
   if (state.mode == Mode::Stand) {
     fill_stand_command(p, state, body, t, c);
   } else if (state.mode == Mode::Walk || state.mode == Mode::Hold) {
-    WalkInputs walk_in{fresh(in.arm, s, p.safety), fresh(in.wrench, s, p.safety), in.last_solve_time_s, std::nullopt};
+    WalkInputs walk_in{fresh(in.arm, s, p.safety), fresh(in.wrench, s, p.safety), in.last_solve_time_s, std::nullopt,
+                       in.finished_solve};
     if (state.ee_target) {
       walk_in.ee_target = state.ee_target;
       walk_in.ee_target->position += (t - state.ee_target_time) * state.ee_target->velocity;

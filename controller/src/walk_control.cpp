@@ -117,36 +117,25 @@ MpcProblem build_problem(const ControllerParams& p, const SrbdState& x0, const H
   return prob;
 }
 
-void update_plan(const ControllerParams& p, ControllerState& state, const BodyState& body, const aliengo_state_t& s,
-                 const SrbdState& x_now, const Disturbance& d, const WalkInputs& in, const MpcSolver& solver, double t,
-                 ControllerOutputs& out, const std::vector<input_ref_t>& refs) {
+// A solved plan (its solution, good or not) into the walk: a good one replaces the current plan,
+// a failed one holds it (and too many in a row go to damping). `s` is the tick applying it.
+void apply_plan(const ControllerParams& p, ControllerState& state, const PlanAsked& asked, const SolveResult& result,
+                const std::string& solver_name, const aliengo_state_t& s, ControllerOutputs& out) {
   WalkState& w = state.walk;
-  w.force_solve = false;
-  w.ticks_since_solve = 0;
-  SrbdState x0 = x_now;
-  // Unwrap the measured yaw next to the reference yaw.
-  x0.rpy.z() = w.reference_position.z() + std::remainder(x0.rpy.z() - w.reference_position.z(), 2 * M_PI);
-  // The sway aims the static ZMP: the arm's static weight, never the observer's end-effector
-  // force (a 1 Hz force swung the reference with it; Table I sinusoid violations 2.1 -> 0.9 %
-  // for the nominal on the observer, 2.8 -> 1.8 % for the ARMPC on it, one seed).
-  const Horizon h = plan_horizon(p, state, body, x0, static_arm_wrench(p, body), t);
-  const MpcProblem prob = build_problem(p, x0, h, d, in);
-  const SolveResult result = solver.solve(prob, w.plan.valid ? shift_solution(w.plan.trajectory, t - w.plan.time, p.mpc.dt) : WarmStart{});
-  out.solved = true;
   const bool ok = result.status == SolveStatus::Ok && !result.solution.empty();
-  plan_t msg = make_plan_message(p.mpc, solver.name(), x0, h.stages, result, s.utime, state.plan_seq++);
-  set_inputs(msg, refs);
-  if (!msg.arm_state.empty() && prob.x0.size() == kArmpcStates) {  // node 0: the measured arm
-    for (int i = 0; i < 6; ++i) msg.arm_state[0][static_cast<std::size_t>(i)] = prob.x0[kSrbdStates + i];
+  plan_t msg = make_plan_message(p.mpc, solver_name, asked.x0, asked.stages, result, asked.utime, asked.seq);
+  set_inputs(msg, asked.refs);
+  if (!msg.arm_state.empty() && asked.problem_x0.size() == kArmpcStates) {  // node 0: the measured arm
+    for (int i = 0; i < 6; ++i) msg.arm_state[0][static_cast<std::size_t>(i)] = asked.problem_x0[kSrbdStates + i];
   }
   if (ok) {
     w.plan.valid = true;
-    w.plan.time = t;
-    w.plan.utime = s.utime;
+    w.plan.time = asked.time;
+    w.plan.utime = asked.utime;
     w.plan.seq = msg.seq;
     w.plan.trajectory = result.solution;
     w.plan.contacts.clear();
-    for (const SrbdStage& st : h.stages) w.plan.contacts.push_back(st.contact);
+    for (const SrbdStage& st : asked.stages) w.plan.contacts.push_back(st.contact);
     w.solver_failures = 0;
     state.mode = Mode::Walk;
   } else {
@@ -161,6 +150,56 @@ void update_plan(const ControllerParams& p, ControllerState& state, const BodySt
     }
   }
   out.plan = msg;
+}
+
+// One MPC problem over the horizon from the state now: solved and applied here, or (with
+// mpc.apply_after_ticks) handed to the shell's solve beside the ticks and applied when its
+// solution comes back.
+void update_plan(const ControllerParams& p, ControllerState& state, const BodyState& body, const aliengo_state_t& s,
+                 const SrbdState& x_now, const Disturbance& d, const WalkInputs& in, const MpcSolver& solver, double t,
+                 ControllerOutputs& out, const std::vector<input_ref_t>& refs) {
+  WalkState& w = state.walk;
+  w.force_solve = false;
+  w.ticks_since_solve = 0;
+  SrbdState x0 = x_now;
+  // Unwrap the measured yaw next to the reference yaw.
+  x0.rpy.z() = w.reference_position.z() + std::remainder(x0.rpy.z() - w.reference_position.z(), 2 * M_PI);
+  // The sway aims the static ZMP: the arm's static weight, never the observer's end-effector
+  // force (a 1 Hz force swung the reference with it; Table I sinusoid violations 2.1 -> 0.9 %
+  // for the nominal on the observer, 2.8 -> 1.8 % for the ARMPC on it, one seed).
+  Horizon h = plan_horizon(p, state, body, x0, static_arm_wrench(p, body), t);
+  MpcProblem prob = build_problem(p, x0, h, d, in);
+  WarmStart warm = w.plan.valid ? shift_solution(w.plan.trajectory, t - w.plan.time, p.mpc.dt) : WarmStart{};
+  PlanAsked asked{x0, std::move(h.stages), t, s.utime, state.plan_seq++, refs, prob.x0};
+  if (p.mpc.apply_after_ticks == 0) {
+    const SolveResult result = solver.solve(prob, warm);
+    out.solved = true;
+    apply_plan(p, state, asked, result, solver.name(), s, out);
+    return;
+  }
+  out.solve_request = SolveRequest{asked.seq, std::move(prob), std::move(warm)};
+  w.pending_plan = PendingPlan{std::move(asked), 0};
+}
+
+// The plan asked for apply_after_ticks ago: applied when the shell gives its solution, dropped
+// (a failed solve) when the tick it was due passes without one.
+void apply_pending_plan(const ControllerParams& p, ControllerState& state, const aliengo_state_t& s, const WalkInputs& in,
+                        const MpcSolver& solver, ControllerOutputs& out) {
+  WalkState& w = state.walk;
+  if (!w.pending_plan) return;
+  if (in.finished_solve != nullptr && in.finished_solve->plan_seq == w.pending_plan->asked.seq) {
+    const PendingPlan pending = std::move(*w.pending_plan);
+    w.pending_plan.reset();
+    apply_plan(p, state, pending.asked, in.finished_solve->result, solver.name(), s, out);
+    return;
+  }
+  if (++w.pending_plan->ticks <= p.mpc.apply_after_ticks) return;
+  SolveResult none;
+  none.status = SolveStatus::Failed;
+  none.message = "no solution by its tick (" + std::to_string(p.mpc.apply_after_ticks) + " after it was asked for)";
+  const PendingPlan pending = std::move(*w.pending_plan);
+  w.pending_plan.reset();
+  apply_plan(p, state, pending.asked, none, solver.name(), s, out);
 }
 
 // Forces now: the plan's node for this time (held, the last one, when it runs out); the weight
@@ -355,14 +394,24 @@ void walk_tick(const ControllerParams& p, ControllerState& state, const BodyStat
   if (changed) state.ground_height = ground_estimate(p.robot, body, contact);
   w.contacts = contact;
 
+  if (w.pending_plan) {
+    apply_pending_plan(p, state, s, in, solver, out);
+    if (state.mode == Mode::Damping) {
+      if (changed) publish_gait(p, state, body, t, s.utime, refs, out);
+      return;
+    }
+  }
   if (!check_solve_deadline(p, state, s, in, out)) return;
 
-  // The MPC at its rate, and at every contact change (so no plan assumes a foot that lifted).
+  // The MPC at its rate, and at every contact change (so no plan assumes a foot that lifted);
+  // while a plan is being solved beside the ticks, the next waits for it.
   if (!wrench_used.channel.empty()) refs.push_back(wrench_used);
   if (in.arm != nullptr) refs.push_back(ref(channel::kArmState, in.arm->seq, in.arm->utime));
-  if (changed || w.force_solve || w.ticks_since_solve + 1 >= p.mpc.update_every || !w.plan.valid) {
+  const bool due = changed || w.force_solve || w.ticks_since_solve + 1 >= p.mpc.update_every || !w.plan.valid;
+  if (due && !w.pending_plan) {
     update_plan(p, state, body, s, x_now, d, in, solver, t, out, refs);
   } else {
+    if (changed) w.force_solve = true;
     ++w.ticks_since_solve;
   }
   if (changed) publish_gait(p, state, body, t, s.utime, refs, out);

@@ -52,6 +52,7 @@ controller:
     dt: 0.05                     # s between nodes
     horizon: 20                  # nodes: 1.0 s, sees the next two lift-offs
     update_every: 10             # ALIENGO_STATE ticks between solves (20 ms at 500 Hz)
+    apply_after_ticks: 0         # 0: solve and apply in the tick; d: solve beside the ticks, apply d ticks later
     mass: 24.64                  # kg, robot without arm; arm and payload enter as the disturbance wrench
     inertia: model               # kg m^2 about the CoM, base axes: trunk and legs in the standing pose (0.241, 0.895, 0.912)
     com_offset: model            # base frame: their CoM (-0.0026, 0.0021, -0.0142); or a vector

@@ -32,6 +32,7 @@ TEST(ControllerConfig, StockFileLoads) {
   EXPECT_EQ(p.mpc.horizon, 20);
   EXPECT_EQ(p.wrench_source, WrenchSource::StaticArm);
   EXPECT_EQ(p.mpc.solver, MpcSolverKind::Structured);
+  EXPECT_EQ(p.mpc.apply_after_ticks, 0);  // solved and applied in the tick that asks
   EXPECT_NEAR(p.robot.fall.max_tilt_rad, 40 * M_PI / 180, 1e-12);  // the robot config's fall, the controller's too
 }
 
@@ -59,6 +60,12 @@ TEST(ControllerConfig, BadFieldIsNamed) {
   EXPECT_NE(message("mu: 0.5,", "").find("controller.mpc.mu: missing"), std::string::npos);
   EXPECT_EQ(message("solver: structured", "solver: qpoases"),
             "c.yaml: controller.mpc.solver: unknown solver 'qpoases' (expected structured or ipopt)");
+  // A plan applied later than the next one is asked for would never be the one in use.
+  EXPECT_EQ(message("update_every: 25,", "update_every: 25, apply_after_ticks: 25,"),
+            "c.yaml: controller.mpc.apply_after_ticks: must be an integer from 0 to update_every - 1");
+  EXPECT_EQ(message("update_every: 25,", "update_every: 25, apply_after_ticks: 1.5,"),
+            "c.yaml: controller.mpc.apply_after_ticks: must be an integer from 0 to update_every - 1");
+  EXPECT_EQ(message("update_every: 25,", "update_every: 25, apply_after_ticks: 24,"), "no error");
 }
 
 // The trunk and legs in the standing pose as one body: the values an independent sum of the

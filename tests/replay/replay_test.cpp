@@ -316,6 +316,64 @@ TEST(ReplayTiming, TheLateSolveDecisionComesFromTheRecordedSolveTime) {
   EXPECT_EQ(j["first_divergence"]["replayed"].get<int>(), int{aliengo_command_t::MODE_HOLD});
 }
 
+// mpc.apply_after_ticks 2: the solve runs on the controller's own thread beside the ticks and its
+// plan is applied two ticks after the state it was asked for, both in lockstep (in process) and
+// in realtime (the node binaries, the wall clock: the live path); either log replays bit for bit
+// through the node binary, and every plan is first used by the command two states later.
+TEST(ReplayBesideTheTicks, APlanSolvedBesideTheTicksIsAppliedTwoTicksLaterAndReplaysBitExactly) {
+  const std::string dir = scratch_dir("replay_beside");
+  const std::string config = controller_config_with(dir, "apply_after_ticks: 0 ", "apply_after_ticks: 2 ");
+  for (const std::string timing : {"lockstep", "realtime"}) {
+    SCOPED_TRACE(timing);
+    std::string scenario = slurp(kSource + "/datasets/sessions/scenarios/walk.yaml");
+    for (std::size_t at; (at = scenario.find("../../")) != std::string::npos;) scenario.replace(at, 6, kSource + "/datasets/");
+    scenario.replace(scenario.find(kSource + "/datasets/configs/controller.yaml"), (kSource + "/datasets/configs/controller.yaml").size(), config);
+    scenario.replace(scenario.find("duration: 4.0"), 13, "duration: 3.0");
+    scenario.replace(scenario.find("timing: lockstep"), 16, "timing: " + timing);
+    write_file(dir + "/" + timing + ".yaml", scenario);
+    const std::string out = dir + "/" + timing;
+    const CommandResult s = run_command(kZimp + " session --scenario " + dir + "/" + timing + ".yaml --out " + out + " --json");
+    ASSERT_EQ(s.exit_code, 0) << s.err;
+    EXPECT_FALSE(json_of(s).value("fell", true));
+    const std::string log = out + "/session.lcmlog";
+
+    std::map<std::int64_t, std::int64_t> asked_at;  // plan seq -> the state seq it names
+    std::set<std::int64_t> used;
+    int plans = 0, checked = 0;
+    recorder::LogReader reader(log);
+    while (const recorder::LogEvent* ev = reader.next()) {
+      if (ev->channel == channel::kPlan) {
+        plan_t p;
+        ASSERT_TRUE(safe_decode(ev->data, ev->size, p));
+        ASSERT_FALSE(p.inputs.empty());
+        EXPECT_EQ(p.inputs[0].channel, channel::kAliengoState);
+        asked_at[p.seq] = p.inputs[0].seq;
+        ++plans;
+      } else if (ev->channel == channel::kAliengoCommand) {
+        aliengo_command_t c;
+        ASSERT_TRUE(safe_decode(ev->data, ev->size, c));
+        std::int64_t state_seq = -1, plan_seq = -1;
+        for (const input_ref_t& r : c.inputs) {
+          if (r.channel == channel::kAliengoState) state_seq = r.seq;
+          if (r.channel == channel::kPlan) plan_seq = r.seq;
+        }
+        if (plan_seq >= 0 && used.insert(plan_seq).second) {
+          ASSERT_TRUE(asked_at.count(plan_seq)) << "a command names plan " << plan_seq << " before it was published";
+          EXPECT_EQ(state_seq, asked_at[plan_seq] + 2) << "plan " << plan_seq;
+          ++checked;
+        }
+      }
+    }
+    EXPECT_GT(plans, 100);
+    EXPECT_GT(checked, 100);
+    for (int run = 0; run < 2; ++run) {
+      const CommandResult r = run_command(kZimp + " replay " + log + " --json");
+      EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+      EXPECT_TRUE(json_of(r).value("identical", false)) << r.out;
+    }
+  }
+}
+
 // A scenario without `gait:` stands on the gait its controller config names: the session records
 // that file too (every file a recorded config names, in turn), so the log replays and
 // resimulates without anything given.

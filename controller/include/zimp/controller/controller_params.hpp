@@ -96,6 +96,10 @@ struct MpcParams {
   double dt{};  // s between horizon nodes
   int horizon{};  // nodes
   int update_every{};  // ALIENGO_STATE ticks between solves (lockstep)
+  // 0: a plan is solved and applied in the tick that asks for it. d > 0: the solve runs beside
+  // the ticks (the node's own thread) and its plan is applied d ticks later, whatever the clock
+  // says (the tick waits for it there): the same bits live, in lockstep and in replay.
+  int apply_after_ticks{};
   double mass{};  // kg, the robot without the arm (arm and payload: disturbance wrench)
   Vec3 inertia = Vec3::Zero();  // body-frame inertia of trunk + legs lumped, kg m^2 (`model`: rigid_body_from_model)
   Vec3 com_offset = Vec3::Zero();  // CoM in the base frame, m (`model`: rigid_body_from_model)

@@ -4,10 +4,18 @@
 // the next tick and recorded in ZIMP_PLAN.solve_time_s so that a replay reads it as data), and
 // returns the outputs in the order the node publishes them (ALIENGO_COMMAND last: in lockstep it
 // releases the sim). The LCM shell (node/main.cpp) and the in-process session run this.
+//
+// With mpc.apply_after_ticks d > 0 the solve runs beside the ticks: a tick that asks for a plan
+// returns its command at once and the node solves on a thread of its own; d ticks later it waits
+// for that solve (if it is still running) and gives its solution to the step, which applies it.
+// When a plan is applied is then a count of ticks, not a clock: live, lockstep and replay give
+// the same bits.
 
 #include <memory>
 #include <optional>
+#include <semaphore>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "zimp/controller/step.hpp"
@@ -64,6 +72,24 @@ class ControllerNode {
   std::optional<terrain_t> terrain_;
   std::int64_t last_state_utime_ = 0;
   std::optional<double> last_solve_time_s_;  // of the solve in the previous tick
+
+  // The solve beside the ticks (mpc.apply_after_ticks > 0), on one thread the node keeps (a thread
+  // started for each solve cost more than the solve: 15.7x real time against 19.5x in lockstep).
+  // Between `start` and the release of `done` the thread alone touches the solver and `job`.
+  struct SolveJob {
+    SolveRequest request;
+    FinishedSolve finished;
+    double elapsed_s = 0.0;
+    std::optional<double> recorded_solve_time_s;  // replay: what the log recorded for it
+    int ticks_left = 0;
+  };
+  void solve_thread();
+  void start_solve(SolveRequest request, std::optional<double> recorded_solve_time_s);
+  SolveJob job_;
+  bool in_flight_ = false;
+  bool stopping_ = false;
+  std::binary_semaphore start_{0}, done_{0};
+  std::thread worker_;  // started with the first solve beside the ticks
 };
 
 }  // namespace zimp::controller

@@ -24,6 +24,17 @@ namespace zimp::controller {
 
 class MpcSolver;
 
+// A plan's problem for the solve beside the ticks (mpc.apply_after_ticks > 0), and its solution.
+struct SolveRequest {
+  int64_t plan_seq = -1;
+  MpcProblem problem;
+  WarmStart warm;
+};
+struct FinishedSolve {
+  int64_t plan_seq = -1;  // the request's
+  SolveResult result;
+};
+
 // The latest message of each channel when an ALIENGO_STATE arrives (nullptr: none yet).
 struct ControllerInputs {
   const aliengo_state_t* state = nullptr;  // required: the tick
@@ -35,6 +46,9 @@ struct ControllerInputs {
   // ZIMP_PLAN.solve_time_s recorded, so a replay gives the same). Checked against
   // safety.solve_deadline_s.
   std::optional<double> last_solve_time_s;
+  // mpc.apply_after_ticks > 0: the solution of the plan asked for that many ticks ago, given at
+  // exactly that tick (the shell waits for it there), so that when it is applied is no clock's.
+  const FinishedSolve* finished_solve = nullptr;
 };
 
 enum class Mode { Stand, Walk, Hold, Damping };
@@ -67,6 +81,7 @@ struct ControllerOutputs {
   std::optional<gait_t> gait;        // when the contact set changes
   std::vector<event_t> events;
   bool solved = false;               // an MPC solve ran in this step (the shell times it)
+  std::optional<SolveRequest> solve_request;  // mpc.apply_after_ticks > 0: a plan to solve beside the ticks
 };
 
 // One ALIENGO_STATE tick. Never throws on bad input and never returns a non-finite command.

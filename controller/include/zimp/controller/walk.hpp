@@ -3,10 +3,14 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
+#include <vector>
 
 #include "zimp/controller/body_state.hpp"
 #include "zimp/controller/gait.hpp"
 #include "zimp/controller/mpc_problem.hpp"
+#include "zimp/controller/srbd_mpc.hpp"
+#include "zimp/input_ref_t.hpp"
 
 namespace zimp::controller {
 
@@ -23,6 +27,24 @@ struct CurrentPlan {
   int64_t seq = -1;               // its ZIMP_PLAN seq
   MpcTrajectory trajectory;
   std::vector<Contacts> contacts;  // per node
+};
+
+// What a plan's tick knew when it asked for the plan: the plan message and the plan itself are
+// made from it and the solution, in that tick (mpc.apply_after_ticks 0) or d ticks later.
+struct PlanAsked {
+  SrbdState x0;
+  std::vector<SrbdStage> stages;
+  double time = 0.0;   // s, of the tick that asked (the plan's node 0)
+  int64_t utime = 0;
+  int64_t seq = -1;    // its ZIMP_PLAN seq
+  std::vector<input_ref_t> refs;  // what the plan was computed from
+  Eigen::VectorXd problem_x0;     // the problem's start state (the ARMPC's holds the measured arm)
+};
+
+// A plan asked for and not applied yet (mpc.apply_after_ticks > 0).
+struct PendingPlan {
+  PlanAsked asked;
+  int ticks = 0;  // walking ticks since it was asked for
 };
 
 struct WalkState {
@@ -43,6 +65,7 @@ struct WalkState {
   int64_t ticks_since_solve = 0;
   bool force_solve = false;                   // solve at the next tick (after a start)
   CurrentPlan plan;
+  std::optional<PendingPlan> pending_plan;
   int solver_failures = 0;
   int late_solves = 0;  // consecutive solves over safety.solve_deadline_s
   // A command that needs another leg sequence (GaitClock::direction: backward after forward,

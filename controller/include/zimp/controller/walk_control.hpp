@@ -15,6 +15,7 @@ struct WalkInputs {
   const wrench_t* wrench = nullptr;
   std::optional<double> last_solve_time_s;  // see ControllerInputs
   std::optional<EndEffectorTarget> ee_target;  // moved on to this tick's time
+  const FinishedSolve* finished_solve = nullptr;  // see ControllerInputs
 };
 
 // Standing on four feet under the MPC, no steps (the stand's PD holds the base where it is): what
