@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <ctime>
+#include <utility>
 
 #include "zimp/controller/messages.hpp"
 #include "zimp/controller/solvers.hpp"
@@ -23,8 +24,33 @@ double seconds_on(SolveClock clock) {
 
 }  // namespace
 
+// The solver as step() sees it, timing each solve on the node's clock: the clock is read around
+// the solves only (a thread-CPU clock read is a system call; twice a tick it was 2.6 % of a
+// lockstep session's time).
+class ControllerNode::TimedSolver final : public MpcSolver {
+ public:
+  TimedSolver(const MpcSolver& inner, SolveClock clock) : inner_(inner), clock_(clock) {}
+  SolveResult solve(const MpcProblem& problem, const WarmStart& warm) const override {
+    const double t0 = seconds_on(clock_);
+    SolveResult r = inner_.solve(problem, warm);
+    elapsed_s_ = seconds_on(clock_) - t0;
+    return r;
+  }
+  std::string name() const override { return inner_.name(); }
+  // The last solve's time, once (nullopt when none ran since the last take).
+  std::optional<double> take_elapsed() const { return std::exchange(elapsed_s_, std::nullopt); }
+
+ private:
+  const MpcSolver& inner_;
+  SolveClock clock_;
+  mutable std::optional<double> elapsed_s_;
+};
+
 ControllerNode::ControllerNode(ControllerParams params, SolveClock clock)
-    : params_(std::move(params)), clock_(clock), solver_(make_mpc_solver(params_.mpc)) {}
+    : params_(std::move(params)),
+      clock_(clock),
+      solver_(make_mpc_solver(params_.mpc)),
+      timed_(std::make_unique<TimedSolver>(*solver_, clock_)) {}
 
 ControllerNode::~ControllerNode() {
   if (!worker_.joinable()) return;
@@ -70,9 +96,9 @@ NodeOutputs ControllerNode::on_state(const aliengo_state_t& msg, std::optional<d
     in.finished_solve = &job_.finished;
     finished_time_s = job_.recorded_solve_time_s.value_or(job_.elapsed_s);
   }
-  const double t0 = seconds_on(clock_);
-  ControllerOutputs out = step(params_, state_, in, *solver_);
-  const double elapsed = finished_time_s ? *finished_time_s : recorded_solve_time_s.value_or(seconds_on(clock_) - t0);
+  ControllerOutputs out = step(params_, state_, in, *timed_);
+  const std::optional<double> solved_s = timed_->take_elapsed();
+  const double elapsed = finished_time_s ? *finished_time_s : recorded_solve_time_s.value_or(solved_s.value_or(0.0));
   if (out.plan) {
     out.plan->solve_time_s = elapsed;  // measured here (or given by the log) so that replay reads it as data
     last_solve_time_s_ = elapsed;

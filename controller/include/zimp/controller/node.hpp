@@ -1,6 +1,6 @@
 #pragma once
 // The zimp-controller node without its transport: it keeps the latest message of each input
-// channel, runs one step() per ALIENGO_STATE, times the MPC solve (the node's only clock, given to
+// channel, runs one step() per ALIENGO_STATE, times each MPC solve (the node's only clock, given to
 // the next tick and recorded in ZIMP_PLAN.solve_time_s so that a replay reads it as data), and
 // returns the outputs in the order the node publishes them (ALIENGO_COMMAND last: in lockstep it
 // releases the sim). The LCM shell (node/main.cpp) and the in-process session run this.
@@ -66,6 +66,8 @@ class ControllerNode {
   SolveClock clock_;
   ControllerState state_;
   std::unique_ptr<MpcSolver> solver_;  // the one mpc.solver names
+  class TimedSolver;
+  std::unique_ptr<TimedSolver> timed_;  // solver_ as step() sees it, each solve timed
   std::optional<arm_state_t> arm_;
   std::optional<wrench_t> wrench_;
   std::optional<teleop_t> teleop_;
