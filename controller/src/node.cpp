@@ -103,7 +103,15 @@ NodeOutputs ControllerNode::on_state(const aliengo_state_t& msg, std::optional<d
     out.plan->solve_time_s = elapsed;  // measured here (or given by the log) so that replay reads it as data
     last_solve_time_s_ = elapsed;
   }
-  if (out.solve_request) start_solve(std::move(*out.solve_request), recorded_solve_time_s);
+  if (out.solve_request) {
+    // A step asks again before the last request's tick only after dropping that plan (damping,
+    // then a new start): its solve is waited for and its solution discarded.
+    if (in_flight_) {
+      done_.acquire();
+      in_flight_ = false;
+    }
+    start_solve(std::move(*out.solve_request), recorded_solve_time_s);
+  }
   return {std::move(out.events), std::move(out.gait), std::move(out.plan), out.command};
 }
 

@@ -41,6 +41,10 @@ if(TARGET zimp_sim)
   zimp_add_test(controller_observer_plant_test SOURCES observer_plant_test.cpp LIBS zimp_controller_closed_loop
     LABELS controller)
 
+  # The MPC beside the ticks: applied d ticks later, the same bits twice, faults with a solve in flight.
+  zimp_add_test(controller_node_beside_test SOURCES node_beside_test.cpp LIBS zimp_controller_closed_loop
+    LABELS controller)
+
   # The ARMPC's arm on a moving base against MuJoCo's dynamics of the plant (controller/README.md).
   zimp_add_test(controller_armpc_plant_test SOURCES armpc_plant_test.cpp LIBS zimp_controller_closed_loop
     LABELS controller)
