@@ -37,8 +37,14 @@ if(ZIMP_UNITREE_SDK_DIR)
   zimp_defaults(zimp_deploy_unitree)
 endif()
 
+# zimp-bridge --replay: a live log's ticks through bridge_tick again, compared (replay/'s comparison).
+add_library(zimp_deploy_bridge_replay src/bridge_replay.cpp)
+target_include_directories(zimp_deploy_bridge_replay PUBLIC include)
+target_link_libraries(zimp_deploy_bridge_replay PUBLIC zimp_deploy_bridge zimp_replay)
+zimp_defaults(zimp_deploy_bridge_replay)
+
 add_executable(zimp-bridge apps/zimp_bridge_main.cpp)
-target_link_libraries(zimp-bridge PRIVATE zimp_deploy_bridge zimp_replay CLI11::CLI11)
+target_link_libraries(zimp-bridge PRIVATE zimp_deploy_bridge zimp_deploy_bridge_replay zimp_replay CLI11::CLI11)
 if(TARGET zimp_deploy_unitree)
   target_link_libraries(zimp-bridge PRIVATE zimp_deploy_unitree)
 endif()

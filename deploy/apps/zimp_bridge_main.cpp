@@ -23,6 +23,7 @@
 #include "zimp/common/json.hpp"
 #include "zimp/common/lcm_url.hpp"
 #include "zimp/deploy/bridge.hpp"
+#include "zimp/deploy/bridge_replay.hpp"
 #include "zimp/deploy/loop_timing.hpp"
 #include "zimp/deploy/robot_link.hpp"
 #include "zimp/deploy/unitree_low_level.hpp"
@@ -108,6 +109,36 @@ std::string describe_timing(const LoopTimingSummary& t) {
   return s.str();
 }
 
+// What the tick had in hand and sent (bridge_tick_t): zimp-bridge --replay rebuilds its input
+// from this and the states and command it names.
+bridge_tick_t tick_record(int64_t tick, const BridgeInput& in, const std::vector<aliengo_state_t>& arrived,
+                          const aliengo_command_t& sent, int loop_events) {
+  bridge_tick_t r;
+  r.utime = in.now_us;
+  r.seq = tick;
+  r.n_arrived = static_cast<int32_t>(arrived.size());
+  for (const aliengo_state_t& m : arrived) r.arrived_seq.push_back(m.seq);
+  r.robot_seq = in.robot != nullptr ? in.robot->seq : -1;
+  r.robot_received_us = in.robot_received_us;
+  r.command_seq = in.command != nullptr ? in.command->seq : -1;
+  r.command_utime = in.command != nullptr ? in.command->utime : 0;
+  r.command_received_us = in.command_received_us;
+  r.estop = in.estop;
+  r.loop_events = loop_events;
+  r.sent = sent;
+  auto add = [&](const char* ch, int64_t seq, int64_t utime) {
+    input_ref_t ref;
+    ref.channel = ch;
+    ref.seq = seq;
+    ref.utime = utime;
+    r.inputs.push_back(ref);
+  };
+  if (in.robot != nullptr) add(channel::kRobotState, in.robot->seq, in.robot->utime);
+  if (in.command != nullptr) add(channel::kAliengoCommand, in.command->seq, in.command->utime);
+  r.n_inputs = static_cast<int32_t>(r.inputs.size());
+  return r;
+}
+
 struct RunSummary {
   LoopTimingSummary timing;
   std::string end, fault, mode;
@@ -126,6 +157,8 @@ RunSummary run(const BridgeParams& params, RobotLink& link, lcm::LCM& bus_lcm, B
   auto next = t0;
   auto last_wake = t0;
   int64_t next_report_us = 10'000'000;
+  int64_t robot_seq = 0;
+  aliengo_state_t latest{};
   for (int64_t tick = 0; g_stop == 0; ++tick) {
     const auto wake = clock::now();
     if (tick > 0) timing.period(std::chrono::duration<double, std::micro>(wake - last_wake).count());
@@ -140,15 +173,20 @@ RunSummary run(const BridgeParams& params, RobotLink& link, lcm::LCM& bus_lcm, B
     if (keyboard && keyboard_estop()) bus.press_estop();
     BridgeInput in;
     in.now_us = now_us;
-    in.robot = link.latest_state();
+    // The link's states numbered as they arrive (ZIMP_ROBOT_STATE seq): a link's own seqs need not
+    // be unique (a robot restarted, a test's injected copies), the replay's must.
+    std::vector<aliengo_state_t> arrived = link.take_arrived();
+    for (aliengo_state_t& m : arrived) m.seq = robot_seq++;
+    if (!arrived.empty()) latest = arrived.back();
+    in.robot = link.latest_state() != nullptr ? &latest : nullptr;
     in.robot_received_us = link.latest_state_received_us();
-    const std::vector<aliengo_state_t> arrived = link.take_arrived();
     in.arrived = &arrived;
     in.command = bus.command();
     in.command_received_us = bus.command_received_us();
     in.estop = bus.estop();
     BridgeOutput out = bridge_tick(params, state, in);
     link.send(out.command);
+    for (const aliengo_state_t& m : arrived) bus_lcm.publish(channel::kRobotState, &m);  // what the tick was given
     for (const aliengo_state_t& m : out.states) bus_lcm.publish(channel::kAliengoState, &m);
     r.states_published += static_cast<int64_t>(out.states.size());
     for (const event_t& e : out.events) {
@@ -159,7 +197,10 @@ RunSummary run(const BridgeParams& params, RobotLink& link, lcm::LCM& bus_lcm, B
       r.max_command_age_active_s =
           std::max(r.max_command_age_active_s, static_cast<double>(now_us - in.command_received_us) * 1e-6);
     }
-    if (now_us >= next_report_us) {  // loop timing on the bus, every 10 s
+    const bool report = now_us >= next_report_us;
+    const bridge_tick_t record = tick_record(tick, in, arrived, out.command, report ? 1 : 0);
+    bus_lcm.publish(channel::kBridgeTick, &record);
+    if (report) {  // loop timing on the bus, every 10 s
       next_report_us += 10'000'000;
       const LoopTimingSummary t = timing.summary();
       const event_t e = bridge_event(state, in.robot ? in.robot->utime : now_us, "loop_timing", describe_timing(t), t.jitter_p99_us);
@@ -186,6 +227,32 @@ RunSummary run(const BridgeParams& params, RobotLink& link, lcm::LCM& bus_lcm, B
   return r;
 }
 
+int replay_ticks(const BridgeParams& params, const std::string& log, bool json) {
+  const BridgeReplayResult r = replay_bridge(params, log);
+  const replay::Comparison& c = r.comparison;
+  if (json) {
+    nlohmann::json first = nullptr;
+    if (c.first) {
+      first = {{"utime", c.first->utime}, {"channel", c.first->channel}, {"seq", c.first->seq}, {"field", c.first->field},
+               {"recorded", c.first->recorded}, {"replayed", c.first->replayed}};
+    }
+    nlohmann::json fields = nlohmann::json::array();
+    for (const replay::FieldSummary& f : c.fields) {
+      fields.push_back({{"field", f.field}, {"messages", f.messages}, {"max_abs", f.max_abs}, {"max_rel", f.max_rel}});
+    }
+    print_json({{"identical", r.identical()}, {"ticks", r.ticks}, {"compared", c.compared}, {"differences", c.differences},
+                {"first_divergence", first}, {"fields", fields}});
+  } else if (r.identical()) {
+    std::cout << log << " through zimp-bridge: identical, " << c.compared << " messages of " << r.ticks << " ticks\n";
+  } else {
+    const replay::Divergence& d = *c.first;
+    std::cout << log << " through zimp-bridge: " << c.differences << " of " << c.compared << " messages differ\n"
+              << "  first divergence: utime " << d.utime << " " << d.channel << " seq " << d.seq << " " << d.field
+              << ": recorded " << d.recorded << ", replayed " << d.replayed << "\n";
+  }
+  return r.identical() ? kExitOk : kExitFailed;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -196,7 +263,7 @@ int main(int argc, char** argv) {
       "down on a fault, the reason on ZIMP_EVENT). --link sim: zimp-sim in realtime on a private LCM URL is the "
       "robot; --link unitree: the Aliengo through the Unitree legacy SDK (a build with -DZIMP_UNITREE_SDK_DIR). See "
       "deploy/README.md."};
-  std::string config_path, url = default_lcm_url(), link_name = "sim", scenario, sim_url, sim_log, unitree_config;
+  std::string config_path, url = default_lcm_url(), link_name = "sim", scenario, sim_url, sim_log, unitree_config, replay_log;
   double duration = -1.0;
   bool json = false, no_realtime = false;
   app.add_option("--config", config_path, "bridge YAML (datasets/configs/bridge.yaml)")->required();
@@ -208,7 +275,10 @@ int main(int argc, char** argv) {
   app.add_option("--sim-log", sim_log, "--link sim: zimp-sim's stdout and stderr to this file");
   app.add_option("--duration", duration, "--link sim: seconds of sim time, instead of the scenario's");
   app.add_option("--unitree-config", unitree_config, "--link unitree: the link's YAML (datasets/configs/unitree_link.yaml)");
-  app.add_flag("--json", json, "print the run's summary as one JSON document on stdout");
+  app.add_option("--replay", replay_log,
+                 "replay a live log's bridge ticks (ZIMP_BRIDGE_TICK) through this build's estimator and supervisor with "
+                 "--config, and compare what they publish and send with the log (exit 0 identical, 1 not)");
+  app.add_flag("--json", json, "print the run's summary (or the replay's comparison) as one JSON document on stdout");
   app.add_flag("--no-realtime", no_realtime, "do not ask for SCHED_FIFO and mlockall");
   try {
     app.parse(argc, argv);
@@ -219,6 +289,7 @@ int main(int argc, char** argv) {
   }
   return run_reporting_errors("zimp-bridge", [&] {
     const BridgeParams params = load_bridge_config(config_path);
+    if (!replay_log.empty()) return replay_ticks(params, replay_log, json);
     if (link_name == "unitree") {
       if (unitree_config.empty()) throw InputError("--link unitree: --unitree-config FILE is required");
       const UnitreeLinkParams up = load_unitree_link_config(unitree_config);

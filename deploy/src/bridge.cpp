@@ -32,7 +32,7 @@ void estimate_and_publish(const BridgeParams& p, BridgeState& s, const aliengo_s
   published.seq = s.seq_state++;
   published.n_inputs = 1;
   published.inputs.assign(1, input_ref_t{});
-  published.inputs[0].channel = "ROBOT_STATE";  // the link's state (on the sim link, zimp-sim's ALIENGO_STATE)
+  published.inputs[0].channel = channel::kRobotState;  // the link's state as the bridge numbered it
   published.inputs[0].seq = robot.seq;
   published.inputs[0].utime = robot.utime;
   out.states.push_back(std::move(published));

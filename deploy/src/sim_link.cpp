@@ -7,6 +7,18 @@
 
 namespace zimp::deploy {
 
+aliengo_state_t sensors_only(const aliengo_state_t& m) {
+  aliengo_state_t s = m;
+  s.base_source = aliengo_state_t::BASE_FROM_ESTIMATOR;
+  for (int i = 0; i < 3; ++i) {
+    s.base_position[i] = 0.0;
+    s.base_linear_velocity[i] = 0.0;
+    s.base_angular_velocity[i] = m.imu_gyro[i];
+  }
+  for (int i = 0; i < 4; ++i) s.base_orientation[i] = m.imu_orientation[i];
+  return s;
+}
+
 SimLink::SimLink(const SimLinkOptions& o, lcm::LCM& public_bus) : public_bus_(public_bus) {
   if (o.private_url.empty()) {
     port_ = LcmPortReservation::reserve();
@@ -18,8 +30,8 @@ SimLink::SimLink(const SimLinkOptions& o, lcm::LCM& public_bus) : public_bus_(pu
   if (!lcm_->good()) throw InputError("--sim-lcm-url '" + url_ + "': cannot open LCM");
   states_ = std::make_unique<CheckedSubscription<aliengo_state_t>>(
       *lcm_, channel::kAliengoState, [this](const lcm::ReceiveBuffer&, const aliengo_state_t& m) {
-        state_ = m;
-        arrived_.push_back(m);
+        state_ = sensors_only(m);
+        arrived_.push_back(state_);
         have_state_ = true;
         state_received_us_ = polling_us_;
       });

@@ -2,7 +2,8 @@
 // robot): zimp-controller walks the robot on the bridge's estimated state, then one fault. Each
 // must end in the supervisor's damping within its configured time, be on ZIMP_EVENT with its
 // reason, then lie the robot down without tipping it over (the simulator's true base tilt, read
-// on the sim's private bus, which only the test and the bridge see).
+// on the sim's private bus, which only the test and the bridge see). Each run, recorded, then
+// replays bit for bit through zimp-bridge --replay, the fault included.
 #include <gtest/gtest.h>
 
 #include <lcm/lcm-cpp.hpp>
@@ -98,7 +99,13 @@ class LivePath {
           if (seen_.fault_utime >= 0) seen_.max_tilt_after_fault = std::max(seen_.max_tilt_after_fault, tilt_of(s.base_orientation));
         }) {
     const std::string scenario = write_walk_scenario(dir_, duration, "realtime");
-    const std::string bridge_config = write_bridge_config(dir_);
+    bridge_config_ = write_bridge_config(dir_);
+    const std::string& bridge_config = bridge_config_;
+    // The public bus recorded, for the bridge's replay of the run (expect_bridge_replays).
+    recorder_.emplace(Process::start({"recorder",
+                                      {std::string(ZIMP_BINARY), "record", "-o", dir_ + "/live.lcmlog", "--lcm-url", pub_.url()},
+                                      dir_ + "/recorder.out", dir_ + "/recorder.err"}));
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));  // subscribed before the bridge's first tick
     if (with_controller) {
       std::vector<std::string> argv = {std::string(ZIMP_BINARY_DIR) + "/controller/zimp-controller", "--config",
                                        kConfigs + "/controller.yaml", "--lcm-url", pub_.url()};
@@ -143,6 +150,9 @@ class LivePath {
     listen_for(0.1);
     const auto st = bridge_->wait_for(5.0);
     EXPECT_TRUE(st && st->ok()) << (st ? st->describe() : "still running") << "\n" << read_text_file(dir_ + "/bridge.err");
+    recorder_->signal(SIGINT);
+    const auto rec = recorder_->wait_for(10.0);
+    EXPECT_TRUE(rec && rec->ok()) << read_text_file(dir_ + "/recorder.err");
     const std::string out = read_text_file(dir_ + "/bridge.json");
     return out.empty() ? nlohmann::json::object() : nlohmann::json::parse(out);
   }
@@ -186,8 +196,34 @@ class LivePath {
   CheckedSubscription<aliengo_command_t> commands_;
   CheckedSubscription<aliengo_state_t> truth_;
   std::optional<Process> controller_;
+  std::optional<Process> recorder_;
   std::optional<Process> bridge_;
+  std::string bridge_config_;
+
+ public:
+  std::string log_path() const { return dir_ + "/live.lcmlog"; }
+  const std::string& bridge_config() const { return bridge_config_; }
+  std::string recorder_text() const { return read_text_file(dir_ + "/recorder.err") + read_text_file(dir_ + "/recorder.out"); }
 };
+
+// The run's bridge ticks through zimp-bridge --replay: the estimated states, the supervisor's
+// events (the fault, the way down) and every command sent replay bit for bit from the log. A
+// record that names a message the recorder lost (UDP: "N missing by seq" in its summary) cannot
+// be replayed; said, not failed.
+void expect_bridge_replays(const LivePath& live) {
+  const CommandResult r = run_command(std::string(ZIMP_BINARY_DIR) + "/deploy/zimp-bridge --config " + live.bridge_config() +
+                                      " --replay " + live.log_path() + " --json");
+  if (r.exit_code == 2 && r.err.find("which the log does not hold") != std::string::npos &&
+      live.recorder_text().find(" 0 missing by seq") == std::string::npos) {
+    std::cout << "note: the recorder lost a message the replay needs: " << r.err;
+    return;
+  }
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(j["identical"].get<bool>()) << r.out;
+  EXPECT_GT(j["ticks"].get<long>(), 1000);
+  EXPECT_GT(j["compared"].get<long>(), 2000);
+}
 
 constexpr int64_t kInjectAt = 2'500'000;  // us of sim time: 1.5 s into the walk
 constexpr double kDuration = 5.0;          // s: the fault, 0.3 s of damping, 1.5 s lying down, down
@@ -227,6 +263,7 @@ void expect_safe_landing(LivePath& live, int64_t injected_utime, const std::stri
   EXPECT_TRUE(seen.all_estimated);
   EXPECT_EQ(summary.value("supervisor_mode", ""), "down");
   EXPECT_EQ(summary.value("fault", ""), kind);
+  expect_bridge_replays(live);
   std::cout << "[ bridge   ] " << kind << " in damping " << latency * 1e3 << " ms after the injection; max tilt after "
             << seen.max_tilt_after_fault << " rad; base down at " << seen.last_truth.base_position[2] << " m; loop p99 jitter "
             << summary.value("jitter_p99_us", -1.0) << " us\n";

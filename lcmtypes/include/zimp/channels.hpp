@@ -4,6 +4,7 @@
 #include "zimp/aliengo_command_t.hpp"
 #include "zimp/aliengo_state_t.hpp"
 #include "zimp/arm_state_t.hpp"
+#include "zimp/bridge_tick_t.hpp"
 #include "zimp/event_t.hpp"
 #include "zimp/gait_t.hpp"
 #include "zimp/plan_t.hpp"
@@ -26,6 +27,10 @@ inline constexpr const char* kTerrain = "ZIMP_TERRAIN";
 inline constexpr const char* kEvent = "ZIMP_EVENT";
 inline constexpr const char* kSimTruth = "SIM_TRUTH";
 inline constexpr const char* kRecorderStatus = "ZIMP_RECORDER";  // event_t: the recorder's status (live)
+// Live only, from zimp-bridge: the robot link's states as they came (before the estimator), and
+// one record a loop tick (what it had in hand, what it sent): the bridge replays from them.
+inline constexpr const char* kRobotState = "ZIMP_ROBOT_STATE";  // aliengo_state_t
+inline constexpr const char* kBridgeTick = "ZIMP_BRIDGE_TICK";  // bridge_tick_t
 }  // namespace zimp::channel
 
 // X-macro over every published (channel, type) pair, for code that must handle all of them
@@ -42,4 +47,6 @@ inline constexpr const char* kRecorderStatus = "ZIMP_RECORDER";  // event_t: the
   X(::zimp::channel::kTerrain, ::zimp::terrain_t)            \
   X(::zimp::channel::kEvent, ::zimp::event_t)                \
   X(::zimp::channel::kSimTruth, ::zimp::sim_truth_t)         \
-  X(::zimp::channel::kRecorderStatus, ::zimp::event_t)
+  X(::zimp::channel::kRecorderStatus, ::zimp::event_t)     \
+  X(::zimp::channel::kRobotState, ::zimp::aliengo_state_t)  \
+  X(::zimp::channel::kBridgeTick, ::zimp::bridge_tick_t)

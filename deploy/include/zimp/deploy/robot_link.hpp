@@ -36,6 +36,12 @@ class RobotLink {
   virtual bool ended_cleanly() const = 0;  // the end was the robot's own (the scenario ran out)
 };
 
+// A robot state as a robot gives it: the simulator's true base pose and twist dropped (position
+// and linear velocity zero, orientation and angular velocity the IMU's, BASE_FROM_ESTIMATOR), as
+// the Unitree link's states have them. What a link gives the bridge is what ZIMP_ROBOT_STATE
+// records, so no truth reaches the bus that way either.
+aliengo_state_t sensors_only(const aliengo_state_t& m);
+
 struct SimLinkOptions {
   std::string scenario;       // zimp-sim --config
   std::string sim_binary;     // zimp-sim
@@ -45,7 +51,7 @@ struct SimLinkOptions {
 };
 
 // zimp-sim in realtime on a private URL: its ALIENGO_STATE is the robot's sensors (its base
-// fields, the simulator's truth, are replaced by the estimate before the bus sees them), the
+// fields, the simulator's truth, are dropped as they arrive: sensors_only), the
 // command goes to its ALIENGO_COMMAND. What only the simulator has (SIM_TRUTH), the scenario's
 // operator (ZIMP_TELEOP), its terrain, events and the arm's encoders (ARM_STATE) are forwarded to
 // the public bus as they come. zimp-sim is started and watched here: it never outlives the bridge.
