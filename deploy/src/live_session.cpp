@@ -59,9 +59,13 @@ LiveSessionResult run_live_session(const LiveSessionOptions& o) {
   h.time_limit_s = 60.0 + 2.0 * sc.duration_s;  // realtime: the scenario's duration
   recorder::RecorderOptions& ro = h.recorder;
   ro.output = r.log;
-  std::vector<std::string> configs = {c.config, c.bridge_config};
-  configs.insert(configs.end(), sc.config_files.begin(), sc.config_files.end());
-  ro.config_paths = configs_and_what_they_name(configs);  // as zimp session records them
+  // The scenario first, as zimp session records it (zimp replay describes the first recorded
+  // config as the scenario, and takes each node's config roles from it), then the promoted
+  // config and the bridge's.
+  std::vector<std::string> configs = sc.config_files;
+  configs.push_back(c.config);
+  configs.push_back(c.bridge_config);
+  ro.config_paths = configs_and_what_they_name(configs);
   ro.scenario = sc.name;
   ro.source = "sim";  // the sim link: the bridge's robot is zimp-sim
   ro.robot = sc.robot;

@@ -21,6 +21,7 @@ namespace fs = std::filesystem;
 const std::string kSource = ZIMP_SOURCE_DIR;
 const std::string kZimp = std::string(ZIMP_BINARY_DIR) + "/cli/zimp";
 const std::string kController = std::string(ZIMP_BINARY_DIR) + "/controller/zimp-controller";
+const std::string kBridge = std::string(ZIMP_BINARY_DIR) + "/deploy/zimp-bridge";
 
 // datasets/configs copied to `dir`, so one byte of them can change.
 std::string copy_configs(const std::string& dir) {
@@ -137,6 +138,14 @@ TEST(Promotion, LiveRefusesUnpromotedThenPassesAfterPromoteAndRefusesAChangedByt
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("ALIENGO_COMMAND"), std::string::npos);
   EXPECT_NE(r.out.find("ZIMP_WRENCH"), std::string::npos);
+  // The live log replays: the controller with the promoted config (the scenario recorded first
+  // gives the load), the bridge's ticks with its config; bit for bit, whatever the run ended on.
+  r = run_command(kZimp + " replay " + dir + "/live/live.lcmlog --config " + config + " --json");
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_TRUE(nlohmann::json::parse(r.out).value("identical", false)) << r.out;
+  r = run_command(kBridge + " --config " + kSource + "/datasets/configs/bridge.yaml --replay " + dir + "/live/live.lcmlog --json");
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_TRUE(nlohmann::json::parse(r.out).value("identical", false)) << r.out;
 
   // One byte of the config: another config, never promoted.
   const std::string original = slurp(config);
