@@ -56,7 +56,7 @@ std::string run_session_in_process(const replay::InProcessRun& run) {
   // Lockstep: a solve is late by its own CPU time (controller/node.hpp SolveClock).
   controller::ControllerNode ctl(controller::load_controller_params(run.controller_config, run.robot_config, run.gait_config,
                                                                     run.payload_kg, run.regime),
-                                 controller::SolveClock::ThreadCpu);
+                                 controller::SolveClock::ThreadCpu, controller::SolveExecution::Inline);
   std::optional<controller::ObserverNode> observer;
   if (!run.observer_config.empty()) {
     observer.emplace(controller::load_observer_params(run.observer_config, run.arm_config, run.payload_kg, run.regime));

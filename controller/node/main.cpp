@@ -31,7 +31,13 @@ void on_signal(int) { g_stop = 1; }
 class LcmShell {
  public:
   LcmShell(lcm::LCM& lcm, zimp::controller::ControllerParams params, zimp::controller::SolveClock clock, bool wait_for_wrench)
-      : lcm_(lcm), node_(std::move(params), clock), wait_for_wrench_(wait_for_wrench) {}
+      : lcm_(lcm),
+        // Lockstep (thread-cpu): nothing runs beside a solve, so it is solved in the tick that
+        // asks; live, on the node's own thread (node.hpp SolveExecution). The same bits.
+        node_(std::move(params), clock,
+              clock == zimp::controller::SolveClock::Wall ? zimp::controller::SolveExecution::Thread
+                                                          : zimp::controller::SolveExecution::Inline),
+        wait_for_wrench_(wait_for_wrench) {}
 
   void subscribe() {
     namespace ch = zimp::channel;

@@ -28,7 +28,7 @@ std::string describe_io() {
 
 void replay_feed(ControllerParams params, const std::string& feed_path, const std::string& out_path) {
   node_replay::ReplayFiles files(feed_path, out_path);
-  ControllerNode node(std::move(params));
+  ControllerNode node(std::move(params), SolveClock::Wall, SolveExecution::Inline);  // the solve time is the log's
   std::optional<double> recorded_solve_time_s;  // of the recorded plan of the coming tick
   namespace ch = channel;
   const std::string recorded_plan = std::string(node_replay::kRecordedPrefix) + ch::kPlan;

@@ -46,15 +46,16 @@ class ControllerNode::TimedSolver final : public MpcSolver {
   mutable std::optional<double> elapsed_s_;
 };
 
-ControllerNode::ControllerNode(ControllerParams params, SolveClock clock)
+ControllerNode::ControllerNode(ControllerParams params, SolveClock clock, SolveExecution execution)
     : params_(std::move(params)),
       clock_(clock),
+      execution_(execution),
       solver_(make_mpc_solver(params_.mpc)),
       timed_(std::make_unique<TimedSolver>(*solver_, clock_)) {}
 
 ControllerNode::~ControllerNode() {
   if (!worker_.joinable()) return;
-  if (in_flight_) done_.acquire();
+  if (in_flight_) wait_for_solve();
   stopping_ = true;
   start_.release();
   worker_.join();
@@ -72,13 +73,30 @@ void ControllerNode::solve_thread() {
 }
 
 void ControllerNode::start_solve(SolveRequest request, std::optional<double> recorded_solve_time_s) {
-  if (!worker_.joinable()) worker_ = std::thread([this] { solve_thread(); });
   job_.finished.plan_seq = request.plan_seq;
   job_.request = std::move(request);
   job_.recorded_solve_time_s = recorded_solve_time_s;
   job_.ticks_left = params_.mpc.apply_after_ticks;
   in_flight_ = true;
+  if (execution_ == SolveExecution::Inline) {
+    const double t0 = seconds_on(clock_);
+    job_.finished.result = solver_->solve(job_.request.problem, job_.request.warm);
+    job_.elapsed_s = seconds_on(clock_) - t0;
+    return;
+  }
+  if (!worker_.joinable()) worker_ = std::thread([this] { solve_thread(); });
   start_.release();
+}
+
+void ControllerNode::wait_for_solve() {
+  if (execution_ == SolveExecution::Thread) {
+    // A tick has nothing else to do meanwhile, so it polls for the first while: a blocked
+    // thread's wake-up cost 0.1 ms here.
+    bool done = false;
+    for (int i = 0; i < 20000 && !done; ++i) done = done_.try_acquire();
+    if (!done) done_.acquire();
+  }
+  in_flight_ = false;
 }
 
 NodeOutputs ControllerNode::on_state(const aliengo_state_t& msg, std::optional<double> recorded_solve_time_s) {
@@ -87,12 +105,7 @@ NodeOutputs ControllerNode::on_state(const aliengo_state_t& msg, std::optional<d
   last_solve_time_s_.reset();  // each solve's time is given once, to the tick after it
   std::optional<double> finished_time_s;
   if (in_flight_ && --job_.ticks_left <= 0) {
-    // Its tick: the plan is applied now, however long the solve took. A tick has nothing else to
-    // do meanwhile, so it polls for the first while: a blocked thread's wake-up cost 0.1 ms here.
-    bool done = false;
-    for (int i = 0; i < 20000 && !done; ++i) done = done_.try_acquire();
-    if (!done) done_.acquire();
-    in_flight_ = false;
+    wait_for_solve();  // its tick: the plan is applied now, however long the solve took
     in.finished_solve = &job_.finished;
     finished_time_s = job_.recorded_solve_time_s.value_or(job_.elapsed_s);
   }
@@ -106,10 +119,7 @@ NodeOutputs ControllerNode::on_state(const aliengo_state_t& msg, std::optional<d
   if (out.solve_request) {
     // A step asks again before the last request's tick only after dropping that plan (damping,
     // then a new start): its solve is waited for and its solution discarded.
-    if (in_flight_) {
-      done_.acquire();
-      in_flight_ = false;
-    }
+    if (in_flight_) wait_for_solve();
     start_solve(std::move(*out.solve_request), recorded_solve_time_s);
   }
   return {std::move(out.events), std::move(out.gait), std::move(out.plan), out.command};

@@ -37,9 +37,16 @@ struct NodeOutputs {
 // solve would take on this machine alone, not what the machine's other jobs made of it).
 enum class SolveClock { Wall, ThreadCpu };
 
+// Where a plan solved beside the ticks (mpc.apply_after_ticks > 0) is solved: on the node's own
+// thread (live: the tick that asks returns at once), or in the tick that asks (lockstep sessions
+// and replay, where nothing runs meanwhile: a thread's hand-over only cost time). It is applied d
+// ticks later either way, so the bits are the same.
+enum class SolveExecution { Thread, Inline };
+
 class ControllerNode {
  public:
-  explicit ControllerNode(ControllerParams params, SolveClock clock = SolveClock::Wall);
+  explicit ControllerNode(ControllerParams params, SolveClock clock = SolveClock::Wall,
+                          SolveExecution execution = SolveExecution::Thread);
   ~ControllerNode();
   ControllerNode(const ControllerNode&) = delete;
   ControllerNode& operator=(const ControllerNode&) = delete;
@@ -64,6 +71,7 @@ class ControllerNode {
  private:
   ControllerParams params_;
   SolveClock clock_;
+  SolveExecution execution_;
   ControllerState state_;
   std::unique_ptr<MpcSolver> solver_;  // the one mpc.solver names
   class TimedSolver;
@@ -87,6 +95,7 @@ class ControllerNode {
   };
   void solve_thread();
   void start_solve(SolveRequest request, std::optional<double> recorded_solve_time_s);
+  void wait_for_solve();
   SolveJob job_;
   bool in_flight_ = false;
   bool stopping_ = false;
