@@ -66,6 +66,9 @@ TEST(BridgeCli, BadInputIsOneLineAndExit2) {
            {"--config " + kConfigs + "/bridge.yaml --link unitree --unitree-config " + misspelt_link,
             "unitree_link.contact_force: unknown key"},
            {"--config " + kConfigs + "/bridge.yaml --link can --scenario " + scenario, "--link 'can'"},
+           {"--config " + kConfigs + "/bridge.yaml --replay " + dir + "/none.lcmlog", "none.lcmlog: cannot open"},
+           {"--config " + kConfigs + "/bridge.yaml --replay " + std::string(ZIMP_SOURCE_DIR) + "/datasets/sessions/walk.lcmlog.zst",
+            "no ZIMP_BRIDGE_TICK"},
            {"--config", "--config"},
        }) {
     const CommandResult r = run_command(kBridge + " " + c.args);
