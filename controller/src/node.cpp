@@ -61,13 +61,17 @@ ControllerNode::~ControllerNode() {
   worker_.join();
 }
 
+void ControllerNode::solve_job() {
+  const double t0 = seconds_on(clock_);
+  job_.finished.result = solver_->solve(job_.request.problem, job_.request.warm);
+  job_.elapsed_s = seconds_on(clock_) - t0;
+}
+
 void ControllerNode::solve_thread() {
   for (;;) {
     start_.acquire();
     if (stopping_) return;
-    const double t0 = seconds_on(clock_);
-    job_.finished.result = solver_->solve(job_.request.problem, job_.request.warm);
-    job_.elapsed_s = seconds_on(clock_) - t0;
+    solve_job();
     done_.release();
   }
 }
@@ -79,9 +83,7 @@ void ControllerNode::start_solve(SolveRequest request, std::optional<double> rec
   job_.ticks_left = params_.mpc.apply_after_ticks;
   in_flight_ = true;
   if (execution_ == SolveExecution::Inline) {
-    const double t0 = seconds_on(clock_);
-    job_.finished.result = solver_->solve(job_.request.problem, job_.request.warm);
-    job_.elapsed_s = seconds_on(clock_) - t0;
+    solve_job();
     return;
   }
   if (!worker_.joinable()) worker_ = std::thread([this] { solve_thread(); });

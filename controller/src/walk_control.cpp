@@ -187,19 +187,16 @@ void apply_pending_plan(const ControllerParams& p, ControllerState& state, const
                         const MpcSolver& solver, ControllerOutputs& out) {
   WalkState& w = state.walk;
   if (!w.pending_plan) return;
-  if (in.finished_solve != nullptr && in.finished_solve->plan_seq == w.pending_plan->asked.seq) {
-    const PendingPlan pending = std::move(*w.pending_plan);
-    w.pending_plan.reset();
-    apply_plan(p, state, pending.asked, in.finished_solve->result, solver.name(), s, out);
-    return;
-  }
-  if (++w.pending_plan->ticks <= p.mpc.apply_after_ticks) return;
-  SolveResult none;
-  none.status = SolveStatus::Failed;
-  none.message = "no solution by its tick (" + std::to_string(p.mpc.apply_after_ticks) + " after it was asked for)";
+  const bool solved = in.finished_solve != nullptr && in.finished_solve->plan_seq == w.pending_plan->asked.seq;
+  if (!solved && ++w.pending_plan->ticks <= p.mpc.apply_after_ticks) return;
   const PendingPlan pending = std::move(*w.pending_plan);
   w.pending_plan.reset();
-  apply_plan(p, state, pending.asked, none, solver.name(), s, out);
+  SolveResult none;
+  if (!solved) {
+    none.status = SolveStatus::Failed;
+    none.message = "no solution by its tick (" + std::to_string(p.mpc.apply_after_ticks) + " after it was asked for)";
+  }
+  apply_plan(p, state, pending.asked, solved ? in.finished_solve->result : none, solver.name(), s, out);
 }
 
 // Forces now: the plan's node for this time (held, the last one, when it runs out); the weight

@@ -30,6 +30,7 @@
 #ifdef ZIMP_HAVE_UNITREE_SDK
 #include "zimp/deploy/unitree_link.hpp"
 #endif
+#include "zimp/replay/replay.hpp"
 #include "zimp/replay/session.hpp"
 
 namespace {
@@ -229,26 +230,13 @@ RunSummary run(const BridgeParams& params, RobotLink& link, lcm::LCM& bus_lcm, B
 
 int replay_ticks(const BridgeParams& params, const std::string& log, bool json) {
   const BridgeReplayResult r = replay_bridge(params, log);
-  const replay::Comparison& c = r.comparison;
   if (json) {
-    nlohmann::json first = nullptr;
-    if (c.first) {
-      first = {{"utime", c.first->utime}, {"channel", c.first->channel}, {"seq", c.first->seq}, {"field", c.first->field},
-               {"recorded", c.first->recorded}, {"replayed", c.first->replayed}};
-    }
-    nlohmann::json fields = nlohmann::json::array();
-    for (const replay::FieldSummary& f : c.fields) {
-      fields.push_back({{"field", f.field}, {"messages", f.messages}, {"max_abs", f.max_abs}, {"max_rel", f.max_rel}});
-    }
-    print_json({{"identical", r.identical()}, {"ticks", r.ticks}, {"compared", c.compared}, {"differences", c.differences},
-                {"first_divergence", first}, {"fields", fields}});
-  } else if (r.identical()) {
-    std::cout << log << " through zimp-bridge: identical, " << c.compared << " messages of " << r.ticks << " ticks\n";
+    nlohmann::json j = replay::comparison_json(r.comparison);
+    j["ticks"] = r.ticks;
+    print_json(j);
   } else {
-    const replay::Divergence& d = *c.first;
-    std::cout << log << " through zimp-bridge: " << c.differences << " of " << c.compared << " messages differ\n"
-              << "  first divergence: utime " << d.utime << " " << d.channel << " seq " << d.seq << " " << d.field
-              << ": recorded " << d.recorded << ", replayed " << d.replayed << "\n";
+    std::cout << log << " through zimp-bridge: "
+              << replay::describe_comparison(r.comparison, " of " + std::to_string(r.ticks) + " ticks");
   }
   return r.identical() ? kExitOk : kExitFailed;
 }

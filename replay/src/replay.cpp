@@ -123,20 +123,24 @@ ReplayResult run_replay(const ReplayOptions& o) {
   return r;
 }
 
-nlohmann::json to_json(const ReplayResult& r) {
+nlohmann::json comparison_json(const Comparison& c) {
   nlohmann::json first = nullptr;
-  if (const auto& d = r.comparison.first) {
+  if (const auto& d = c.first) {
     first = {{"utime", d->utime}, {"channel", d->channel}, {"seq", d->seq}, {"field", d->field},
              {"recorded", value_json_text(d->recorded)}, {"replayed", value_json_text(d->replayed)}};
   }
   nlohmann::json fields = nlohmann::json::array();
-  for (const FieldSummary& f : r.comparison.fields) {
+  for (const FieldSummary& f : c.fields) {
     fields.push_back({{"field", f.field}, {"messages", f.messages}, {"max_abs", f.max_abs}, {"max_rel", f.max_rel}});
   }
-  nlohmann::json j = {{"identical", r.identical()},       {"compared", r.comparison.compared},
-                      {"differences", r.comparison.differences}, {"first_divergence", first},
-                      {"fields", fields},                  {"wall_time_s", r.wall_time_s},
-                      {"log_duration_s", r.log_duration_s}};
+  return {{"identical", c.differences == 0}, {"compared", c.compared}, {"differences", c.differences},
+          {"first_divergence", first}, {"fields", fields}};
+}
+
+nlohmann::json to_json(const ReplayResult& r) {
+  nlohmann::json j = comparison_json(r.comparison);
+  j["wall_time_s"] = r.wall_time_s;
+  j["log_duration_s"] = r.log_duration_s;
   j["log"] = r.log;
   j["node"] = r.node;
   j["steps"] = r.steps;
@@ -149,15 +153,10 @@ nlohmann::json to_json(const ReplayResult& r) {
   return j;
 }
 
-std::string describe(const ReplayResult& r) {
-  char speed[160];
-  std::snprintf(speed, sizeof speed, "%ld steps, %.2f s of log in %.2f s (%.1fx real time)", r.steps, r.log_duration_s,
-                r.wall_time_s, r.wall_time_s > 0 ? r.log_duration_s / r.wall_time_s : 0.0);
-  const Comparison& c = r.comparison;
-  std::string s = r.log + " through " + r.node + ": ";
-  if (r.identical()) return s + "identical, " + std::to_string(c.compared) + " messages; " + speed + "\n";
+std::string describe_comparison(const Comparison& c, const std::string& after_count) {
+  if (c.differences == 0) return "identical, " + std::to_string(c.compared) + " messages" + after_count + "\n";
   const Divergence& d = *c.first;
-  s += std::to_string(c.differences) + " of " + std::to_string(c.compared) + " messages differ; " + speed + "\n";
+  std::string s = std::to_string(c.differences) + " of " + std::to_string(c.compared) + " messages differ" + after_count + "\n";
   s += "  first divergence: utime " + std::to_string(d.utime) + " " + d.channel + " seq " + std::to_string(d.seq) + " " +
        d.field + ": recorded " + d.recorded + ", replayed " + d.replayed + "\n";
   for (const FieldSummary& f : c.fields) {
@@ -167,6 +166,13 @@ std::string describe(const ReplayResult& r) {
     s += line;
   }
   return s;
+}
+
+std::string describe(const ReplayResult& r) {
+  char speed[160];
+  std::snprintf(speed, sizeof speed, "; %ld steps, %.2f s of log in %.2f s (%.1fx real time)", r.steps, r.log_duration_s,
+                r.wall_time_s, r.wall_time_s > 0 ? r.log_duration_s / r.wall_time_s : 0.0);
+  return r.log + " through " + r.node + ": " + describe_comparison(r.comparison, speed);
 }
 
 void rewrite_outputs(const std::string& log, const ReplayResult& r, const std::string& tick_output) {

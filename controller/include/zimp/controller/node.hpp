@@ -93,6 +93,7 @@ class ControllerNode {
     std::optional<double> recorded_solve_time_s;  // replay: what the log recorded for it
     int ticks_left = 0;
   };
+  void solve_job();  // solves job_.request into job_.finished, timed
   void solve_thread();
   void start_solve(SolveRequest request, std::optional<double> recorded_solve_time_s);
   void wait_for_solve();

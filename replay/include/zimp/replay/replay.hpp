@@ -44,6 +44,12 @@ struct ReplayResult {
 ReplayResult run_replay(const ReplayOptions& options);
 
 nlohmann::json to_json(const ReplayResult& r);
+// A comparison's part of to_json: identical, compared, differences, first_divergence (or null)
+// and the per-field summary, for any replayer that compares through compare_outputs.
+nlohmann::json comparison_json(const Comparison& c);
+// Its text: "identical, N messages" or "K of N messages differ", each followed by `after_count`,
+// then the first divergence and the per-field summary.
+std::string describe_comparison(const Comparison& c, const std::string& after_count);
 // "NODE: recorded by build A, replayed with build B" when they differ, else empty.
 std::string build_note(const ReplayResult& r);
 // "identical: 512 messages, 10.0 s of log in 0.41 s (24x)" or the first divergence and summary.
