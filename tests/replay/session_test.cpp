@@ -81,6 +81,30 @@ std::vector<Message> messages(const std::string& log) {
   return out;
 }
 
+using Streams = std::map<std::string, std::vector<std::string>>;
+
+// Each channel's messages in the order its publisher sent them.
+Streams by_channel(const std::vector<Message>& log) {
+  Streams out;
+  for (const Message& m : log) out[m.channel].push_back(m.bytes);
+  return out;
+}
+
+// Channel by channel, bit for bit: each publisher's stream is the run's. The interleaving of
+// different publishers' messages is the order the recorder's socket received them, which the
+// kernel decides (a state's multicast can reach the observer, and the observer's wrench the
+// recorder, before the state itself reaches the recorder): replay never relies on it (every
+// output names its inputs; ../shared/DESIGN.md "Determinism").
+void expect_same_streams(const Streams& a, const Streams& b) {
+  ASSERT_EQ(a.size(), b.size());
+  for (const auto& [name, stream] : a) {
+    const auto other = b.find(name);
+    ASSERT_NE(other, b.end()) << name;
+    ASSERT_EQ(stream.size(), other->second.size()) << name;
+    for (std::size_t i = 0; i < stream.size(); ++i) ASSERT_TRUE(stream[i] == other->second[i]) << name << " message " << i;
+  }
+}
+
 TEST(Session, TwoLockstepRunsAtOnceGiveIdenticalLogs) {
   const std::string dir = scratch_dir("session_determinism");
   const std::string scenario = write_scenario(
@@ -102,22 +126,17 @@ TEST(Session, TwoLockstepRunsAtOnceGiveIdenticalLogs) {
 
   const std::vector<Message> ma = messages(a["log"]), mb = messages(b["log"]);
   ASSERT_EQ(ma.size(), mb.size());
-  std::size_t states = 0, commands = 0, events = 0, wrenches = 0;
-  std::int64_t last_wrench_state = -1;
-  for (std::size_t i = 0; i < ma.size(); ++i) {
-    ASSERT_EQ(ma[i].channel, mb[i].channel) << "message " << i;
-    ASSERT_TRUE(ma[i].bytes == mb[i].bytes) << "message " << i << " on " << ma[i].channel;
-    states += ma[i].channel == channel::kAliengoState;
-    commands += ma[i].channel == channel::kAliengoCommand;
-    events += ma[i].channel == channel::kEvent;
-    if (ma[i].channel == channel::kWrench) {
-      ++wrenches;
-      last_wrench_state = state_seq<wrench_t>(ma[i].bytes);
-    }
-    if (ma[i].channel == channel::kAliengoCommand) {  // the tick's wrench is in before its command
-      EXPECT_EQ(state_seq<aliengo_command_t>(ma[i].bytes), last_wrench_state) << "message " << i;
-    }
+  Streams by_channel_a = by_channel(ma);
+  expect_same_streams(by_channel_a, by_channel(mb));
+  if (HasFatalFailure()) return;
+  const std::vector<std::string>& wrench_stream = by_channel_a[channel::kWrench];
+  const std::vector<std::string>& command_stream = by_channel_a[channel::kAliengoCommand];
+  ASSERT_EQ(wrench_stream.size(), command_stream.size());
+  for (std::size_t i = 0; i < command_stream.size(); ++i) {  // each tick's command answers the state its wrench does
+    EXPECT_EQ(state_seq<aliengo_command_t>(command_stream[i]), state_seq<wrench_t>(wrench_stream[i])) << "tick " << i;
   }
+  const std::size_t states = by_channel_a[channel::kAliengoState].size(), commands = command_stream.size(),
+                    events = by_channel_a[channel::kEvent].size(), wrenches = wrench_stream.size();
   EXPECT_EQ(ma.front().channel, channel::kSession);
   EXPECT_EQ(states, 1501u);  // 3 s at 500 Hz and the initial state
   EXPECT_EQ(commands, 1501u);
@@ -177,24 +196,24 @@ TEST(Session, InProcessAndProcessesGiveTheSameLog) {
   mi.erase(mi.begin());
   mp.erase(mp.begin());
   ASSERT_EQ(mi.size(), mp.size());
-  std::size_t plans = 0, plans_with_wrench = 0;
+  const Streams streams = by_channel(mi);
+  expect_same_streams(streams, by_channel(mp));
+  if (HasFatalFailure()) return;
   std::map<std::int64_t, std::int64_t> wrench_state;  // wrench seq -> the state it was computed from
-  for (std::size_t i = 0; i < mi.size(); ++i) {
-    ASSERT_EQ(mi[i].channel, mp[i].channel) << "message " << i;
-    ASSERT_TRUE(mi[i].bytes == mp[i].bytes) << "message " << i << " on " << mi[i].channel;
-    if (mi[i].channel == channel::kWrench) {
-      wrench_t w;
-      w.decode(mi[i].bytes.data(), 0, static_cast<int>(mi[i].bytes.size()));
-      wrench_state[w.seq] = state_seq<wrench_t>(mi[i].bytes);
-    }
-    if (mi[i].channel != channel::kPlan) continue;
+  for (const std::string& bytes : streams.at(channel::kWrench)) {
+    wrench_t w;
+    w.decode(bytes.data(), 0, static_cast<int>(bytes.size()));
+    wrench_state[w.seq] = state_seq<wrench_t>(bytes);
+  }
+  std::size_t plans = 0, plans_with_wrench = 0;
+  for (const std::string& bytes : streams.at(channel::kPlan)) {
     ++plans;
     plan_t p;
-    p.decode(mi[i].bytes.data(), 0, static_cast<int>(mi[i].bytes.size()));
+    p.decode(bytes.data(), 0, static_cast<int>(bytes.size()));
     for (const input_ref_t& ref : p.inputs) {
       if (ref.channel != channel::kWrench) continue;
       ++plans_with_wrench;
-      EXPECT_EQ(wrench_state.at(ref.seq), state_seq<plan_t>(mi[i].bytes)) << "plan seq " << p.seq;
+      EXPECT_EQ(wrench_state.at(ref.seq), state_seq<plan_t>(bytes)) << "plan seq " << p.seq;
     }
   }
   EXPECT_GT(plans, 50u);  // it walked
