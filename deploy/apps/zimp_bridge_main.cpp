@@ -14,6 +14,7 @@
 #include <csignal>
 #include <cstring>
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -35,8 +36,10 @@
 
 namespace {
 
+// Signals received: with a stop that lies the robot down, the first one starts it and a second
+// ends the loop at once.
 volatile std::sig_atomic_t g_stop = 0;
-void on_signal(int) { g_stop = 1; }
+void on_signal(int) { g_stop = g_stop + 1; }
 
 using namespace zimp;
 using namespace zimp::deploy;
@@ -147,7 +150,16 @@ struct RunSummary {
   double max_command_age_active_s = 0;  // the longest a passed command had been waiting
 };
 
-RunSummary run(const BridgeParams& params, RobotLink& link, lcm::LCM& bus_lcm, Bus& bus, bool keyboard) {
+// How the loop ends besides its link ending. With lie_down_on_stop (the robot link's default: a
+// robot must not be dropped standing), a signal or the end of the duration presses the e-stop
+// (recorded as the tick's e-stop, so a replay agrees) and the loop ends once the supervisor has
+// the robot down; without it, a signal ends the loop at once (the sim link: zimp-sim ends with it).
+struct StopRule {
+  bool lie_down_on_stop = false;
+  std::optional<int64_t> end_after_us;  // the loop's own duration (--duration on the robot link)
+};
+
+RunSummary run(const BridgeParams& params, RobotLink& link, lcm::LCM& bus_lcm, Bus& bus, bool keyboard, const StopRule& stop) {
   using clock = std::chrono::steady_clock;
   const auto period = std::chrono::microseconds(static_cast<int64_t>(std::llround(params.robot.control_period_s * 1e6)));
   const double period_us = static_cast<double>(period.count());
@@ -160,7 +172,8 @@ RunSummary run(const BridgeParams& params, RobotLink& link, lcm::LCM& bus_lcm, B
   int64_t next_report_us = 10'000'000;
   int64_t robot_seq = 0;
   aliengo_state_t latest{};
-  for (int64_t tick = 0; g_stop == 0; ++tick) {
+  std::string stopping;  // why the robot is being brought down before the loop ends
+  for (int64_t tick = 0; stop.lie_down_on_stop ? g_stop < 2 : g_stop == 0; ++tick) {
     const auto wake = clock::now();
     if (tick > 0) timing.period(std::chrono::duration<double, std::micro>(wake - last_wake).count());
     last_wake = wake;
@@ -172,6 +185,17 @@ RunSummary run(const BridgeParams& params, RobotLink& link, lcm::LCM& bus_lcm, B
       break;
     }
     if (keyboard && keyboard_estop()) bus.press_estop();
+    if (stopping.empty() && (g_stop > 0 || (stop.end_after_us && now_us >= *stop.end_after_us))) {
+      stopping = g_stop > 0 ? "stopped by a signal" : "duration reached";
+      if (stop.lie_down_on_stop) {
+        bus.press_estop();
+        std::cerr << "zimp-bridge: " << stopping << ": e-stop, the robot is brought down (a second signal ends at once)\n";
+      }
+    }
+    if (!stopping.empty() && (!stop.lie_down_on_stop || state.supervisor.mode == SupervisorMode::Down)) {
+      r.end = stopping + (stop.lie_down_on_stop ? ", robot down" : "");
+      break;
+    }
     BridgeInput in;
     in.now_us = now_us;
     // The link's states numbered as they arrive (ZIMP_ROBOT_STATE seq): a link's own seqs need not
@@ -228,6 +252,27 @@ RunSummary run(const BridgeParams& params, RobotLink& link, lcm::LCM& bus_lcm, B
   return r;
 }
 
+// How the run ended, on stderr, and with --json its summary on stdout (zimp live reads it).
+void report(const RunSummary& r, const std::string& sim_lcm_url, bool json) {
+  std::cerr << "zimp-bridge: " << r.end << "; " << describe_timing(r.timing) << "; supervisor " << r.mode
+            << (r.fault.empty() ? "" : " after " + r.fault) << "\n";
+  if (!json) return;
+  nlohmann::json j = {{"end", r.end},
+                      {"ticks", r.timing.ticks},
+                      {"overruns", r.timing.overruns},
+                      {"jitter_p50_us", r.timing.jitter_p50_us},
+                      {"jitter_p99_us", r.timing.jitter_p99_us},
+                      {"jitter_max_us", r.timing.jitter_max_us},
+                      {"supervisor_mode", r.mode},
+                      {"fault", r.fault},
+                      {"states_published", r.states_published},
+                      {"commands_passed", r.commands_passed},
+                      {"values_clamped", r.values_clamped},
+                      {"max_command_age_active_s", r.max_command_age_active_s}};
+  if (!sim_lcm_url.empty()) j["sim_lcm_url"] = sim_lcm_url;
+  print_json(j);
+}
+
 int replay_ticks(const BridgeParams& params, const std::string& log, bool json) {
   const BridgeReplayResult r = replay_bridge(params, log);
   if (json) {
@@ -253,26 +298,45 @@ int main(int argc, char** argv) {
       "deploy/README.md."};
   std::string config_path, url = default_lcm_url(), link_name = "sim", scenario, sim_url, sim_log, unitree_config, replay_log;
   double duration = -1.0;
-  bool json = false, no_realtime = false;
-  app.add_option("--config", config_path, "bridge YAML (datasets/configs/bridge.yaml)")->required();
+  bool json = false, no_realtime = false, describe_links = false, lie_down_on_stop = false;
+  app.add_option("--config", config_path, "bridge YAML (datasets/configs/bridge.yaml); required unless --describe-links");
   app.add_option("--lcm-url", url, "LCM provider URL of the bus")->capture_default_str();
   app.add_option("--link", link_name, "the robot: sim (zimp-sim, realtime) or unitree (only in a build with the SDK)")
       ->capture_default_str();
   app.add_option("--scenario", scenario, "--link sim: the scenario zimp-sim runs");
   app.add_option("--sim-lcm-url", sim_url, "--link sim: zimp-sim's private LCM URL (default: a reserved port)");
   app.add_option("--sim-log", sim_log, "--link sim: zimp-sim's stdout and stderr to this file");
-  app.add_option("--duration", duration, "--link sim: seconds of sim time, instead of the scenario's");
+  app.add_option("--duration", duration,
+                 "--link sim: seconds of sim time, instead of the scenario's; --link unitree: seconds the loop runs, then "
+                 "the robot is brought down and it ends (default: until a signal)");
   app.add_option("--unitree-config", unitree_config, "--link unitree: the link's YAML (datasets/configs/unitree_link.yaml)");
   app.add_option("--replay", replay_log,
                  "replay a live log's bridge ticks (ZIMP_BRIDGE_TICK) through this build's estimator and supervisor with "
                  "--config, and compare what they publish and send with the log (exit 0 identical, 1 not)");
   app.add_flag("--json", json, "print the run's summary (or the replay's comparison) as one JSON document on stdout");
   app.add_flag("--no-realtime", no_realtime, "do not ask for SCHED_FIFO and mlockall");
+  app.add_flag("--lie-down-on-stop", lie_down_on_stop,
+               "--link sim: on a signal, e-stop and end once the supervisor has the robot down, as --link unitree always "
+               "does (a second signal ends at once)");
+  app.add_flag("--describe-links", describe_links,
+               "print the robot links this build has as JSON ({\"links\": [...], \"unitree_sdk\": bool}) and exit");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);  // --help
     std::cerr << "zimp-bridge: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  if (describe_links) {
+#ifdef ZIMP_HAVE_UNITREE_SDK
+    print_json({{"links", {"sim", "unitree"}}, {"unitree_sdk", true}});
+#else
+    print_json({{"links", {"sim"}}, {"unitree_sdk", false}});
+#endif
+    return kExitOk;
+  }
+  if (config_path.empty()) {
+    std::cerr << "zimp-bridge: --config is required\n";
     return kExitBadInput;
   }
   return run_reporting_errors("zimp-bridge", [&] {
@@ -289,10 +353,11 @@ int main(int argc, char** argv) {
       Bus bus(bus_lcm);
       if (!no_realtime) try_realtime(false);
       UnitreeLink link(up);
-      const RunSummary r = run(params, link, bus_lcm, bus, isatty(STDIN_FILENO) != 0);
-      std::cerr << "zimp-bridge: " << r.end << "; " << describe_timing(r.timing) << "; supervisor " << r.mode
-                << (r.fault.empty() ? "" : " after " + r.fault) << "\n";
-      return g_stop != 0 ? kExitOk : kExitFailed;
+      StopRule stop{true, std::nullopt};
+      if (duration > 0) stop.end_after_us = static_cast<int64_t>(std::llround(duration * 1e6));
+      const RunSummary r = run(params, link, bus_lcm, bus, isatty(STDIN_FILENO) != 0, stop);
+      report(r, "", json);
+      return r.mode == to_string(SupervisorMode::Down) ? kExitOk : kExitFailed;
 #else
       (void)up;
       throw InputError("--link unitree: this build has no Unitree SDK (configure with -DZIMP_UNITREE_SDK_DIR=...; deploy/README.md)");
@@ -318,25 +383,9 @@ int main(int argc, char** argv) {
     // normal priority was late by 22 ms under load, a stale state to the supervisor).
     if (!no_realtime) try_realtime(false);
     SimLink link(so, bus_lcm);
-    const RunSummary r = run(params, link, bus_lcm, bus, isatty(STDIN_FILENO) != 0);
+    const RunSummary r = run(params, link, bus_lcm, bus, isatty(STDIN_FILENO) != 0, StopRule{lie_down_on_stop, std::nullopt});
     link.stop();
-    std::cerr << "zimp-bridge: " << r.end << "; " << describe_timing(r.timing) << "; supervisor " << r.mode
-              << (r.fault.empty() ? "" : " after " + r.fault) << "\n";
-    if (json) {
-      print_json({{"end", r.end},
-                  {"sim_lcm_url", link.private_url()},
-                  {"ticks", r.timing.ticks},
-                  {"overruns", r.timing.overruns},
-                  {"jitter_p50_us", r.timing.jitter_p50_us},
-                  {"jitter_p99_us", r.timing.jitter_p99_us},
-                  {"jitter_max_us", r.timing.jitter_max_us},
-                  {"supervisor_mode", r.mode},
-                  {"fault", r.fault},
-                  {"states_published", r.states_published},
-                  {"commands_passed", r.commands_passed},
-                  {"values_clamped", r.values_clamped},
-                  {"max_command_age_active_s", r.max_command_age_active_s}});
-    }
+    report(r, link.private_url(), json);
     return link.ended_cleanly() || g_stop != 0 ? kExitOk : kExitFailed;
   });
 }

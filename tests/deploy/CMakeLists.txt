@@ -15,7 +15,10 @@ target_compile_definitions(deploy_bridge_fault_test PRIVATE ZIMP_BINARY="$<TARGE
 zimp_add_test(deploy_bridge_closed_loop_test SOURCES bridge_closed_loop_test.cpp
   LIBS zimp_deploy_bridge zimp_sim zimp_controller_config LABELS deploy)
 # zimp-bridge's bad input through the binary: exit 2, one line naming the file and field.
-zimp_add_test(deploy_bridge_cli_test SOURCES bridge_cli_test.cpp LABELS deploy)
+zimp_add_test(deploy_bridge_cli_test SOURCES bridge_cli_test.cpp LIBS nlohmann_json::nlohmann_json LABELS deploy)
+if(TARGET zimp_deploy_unitree)
+  target_compile_definitions(deploy_bridge_cli_test PRIVATE ZIMP_HAVE_UNITREE_SDK=1)
+endif()
 add_dependencies(deploy_bridge_cli_test zimp-bridge zimp-sim)
 
 # The promotion gate through `zimp promote` and `zimp live --dry-run` (one real promotion, ~12 s),

@@ -3,7 +3,9 @@
 // Each is exit 2 with one line naming the file and the field; nothing is started.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "../cli/run_command.hpp"
@@ -42,6 +44,22 @@ TEST(BridgeCli, Help) {
   EXPECT_NE(r.out.find("ZIMP_EVENT"), std::string::npos);
 }
 
+// What zimp live --dry-run asks before it would start a link: this build's links.
+TEST(BridgeCli, DescribeLinksSaysWhetherTheUnitreeLinkIsBuilt) {
+  const CommandResult r = run_command(kBridge + " --describe-links");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  const auto links = j.at("links").get<std::vector<std::string>>();
+  EXPECT_NE(std::find(links.begin(), links.end(), "sim"), links.end());
+#ifdef ZIMP_HAVE_UNITREE_SDK
+  EXPECT_TRUE(j.at("unitree_sdk").get<bool>());
+  EXPECT_NE(std::find(links.begin(), links.end(), "unitree"), links.end());
+#else
+  EXPECT_FALSE(j.at("unitree_sdk").get<bool>());
+  EXPECT_EQ(std::find(links.begin(), links.end(), "unitree"), links.end());
+#endif
+}
+
 TEST(BridgeCli, BadInputIsOneLineAndExit2) {
   const std::string dir = scratch_dir("bridge_cli");
   const std::string scenario = kConfigs + "/scenarios/walk_2kg_cd.yaml";
@@ -70,6 +88,7 @@ TEST(BridgeCli, BadInputIsOneLineAndExit2) {
            {"--config " + kConfigs + "/bridge.yaml --replay " + std::string(ZIMP_SOURCE_DIR) + "/datasets/sessions/walk.lcmlog.zst",
             "no ZIMP_BRIDGE_TICK"},
            {"--config", "--config"},
+           {"--link sim --scenario " + scenario, "--config is required"},
        }) {
     const CommandResult r = run_command(kBridge + " " + c.args);
     EXPECT_EQ(r.exit_code, 2) << c.args << "\n" << r.err;

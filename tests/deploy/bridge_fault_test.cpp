@@ -70,7 +70,7 @@ struct Seen {
 // (deploy/README.md).
 class LivePath {
  public:
-  explicit LivePath(const std::string& name, double duration, bool with_controller = true)
+  explicit LivePath(const std::string& name, double duration, bool with_controller = true, bool lie_down_on_stop = false)
       : dir_(::testing::TempDir() + "bridge_fault/" + name),
         pub_(LcmPortReservation::reserve()),
         priv_(LcmPortReservation::reserve()),
@@ -112,12 +112,12 @@ class LivePath {
       controller_.emplace(Process::start({"controller", argv, dir_ + "/controller.out", ""}));
       std::this_thread::sleep_for(std::chrono::milliseconds(300));  // subscribed before the first state
     }
-    bridge_.emplace(Process::start({"bridge",
-                                    {std::string(ZIMP_BINARY_DIR) + "/deploy/zimp-bridge", "--config",
-                                     bridge_config, "--lcm-url", pub_.url(), "--link", "sim", "--scenario",
-                                     scenario, "--sim-lcm-url", priv_.url(), "--sim-log", dir_ + "/sim.out", "--json",
-                                     "--no-realtime"},
-                                    dir_ + "/bridge.json", dir_ + "/bridge.err"}));
+    std::vector<std::string> bridge_argv = {std::string(ZIMP_BINARY_DIR) + "/deploy/zimp-bridge", "--config",
+                                            bridge_config, "--lcm-url", pub_.url(), "--link", "sim", "--scenario",
+                                            scenario, "--sim-lcm-url", priv_.url(), "--sim-log", dir_ + "/sim.out", "--json",
+                                            "--no-realtime"};
+    if (lie_down_on_stop) bridge_argv.push_back("--lie-down-on-stop");
+    bridge_.emplace(Process::start({"bridge", bridge_argv, dir_ + "/bridge.json", dir_ + "/bridge.err"}));
   }
 
   // Listens until the sim's clock reaches `utime` (or the bridge ends, or 30 s of wall time).
@@ -166,6 +166,7 @@ class LivePath {
   }
 
   std::optional<Process>& controller() { return controller_; }
+  std::optional<Process>& bridge() { return bridge_; }
   lcm::LCM& public_bus() { return pub_lcm_; }
   std::string public_url() const { return pub_.url(); }
   lcm::LCM& private_bus() { return priv_lcm_; }
@@ -301,6 +302,17 @@ TEST(BridgeFault, EstopFromTeleop) {
   t.command = teleop_t::COMMAND_ESTOP;
   live.public_bus().publish(channel::kTeleop, &t);
   expect_safe_landing(live, at, "estop", 0.01);
+}
+
+// A signal to a bridge that lies the robot down on a stop (the Unitree link's way, here on the
+// sim link): the e-stop, damping, lying down, and only then the end, exit 0.
+TEST(BridgeFault, SignalWithLieDownOnStopBringsTheRobotDownFirst) {
+  LivePath live("signal_lie_down", kDuration, true, true);
+  ASSERT_TRUE(live.until_sim(kInjectAt));
+  const int64_t at = live.seen().sim_utime;
+  live.bridge()->signal(SIGINT);
+  expect_safe_landing(live, at, "estop", 0.05);
+  EXPECT_NE(live.stderr_text().find("stopped by a signal, robot down"), std::string::npos) << live.stderr_text();
 }
 
 // The operator's keyboard: `zimp operator` on the session's bus, its e key (here from a pipe).
