@@ -17,6 +17,8 @@
 #include "zimp/common/process.hpp"
 #include "zimp/controller/node_config.hpp"
 #include "zimp/deploy/bridge.hpp"
+#include "zimp/deploy/live_session.hpp"
+#include "zimp/deploy/unitree_low_level.hpp"
 #include "zimp/deploy/promotion.hpp"
 #include "zimp/replay/session.hpp"
 
@@ -56,27 +58,61 @@ LiveCheck check_bridge_config(const std::string& path) {
   }
 }
 
+// What a program prints on stdout for argv, or why it could not (no motor is commanded by it).
+struct Answer {
+  bool ok = false;
+  std::string out, why;
+};
+Answer ask(const std::string& name, const std::vector<std::string>& argv) {
+  const std::string tmp = (fs::temp_directory_path() / ("zimp-live-" + name + "-" + std::to_string(::getpid()))).string();
+  Process p = Process::start({name, argv, tmp + ".out", tmp + ".err"});
+  std::optional<ExitStatus> st = p.wait_for(20.0);
+  if (!st) st = p.stop(1.0);
+  Answer a;
+  a.out = read_all(tmp + ".out");
+  a.ok = st->ok();
+  if (!a.ok) a.why = st->describe() + ": " + p.last_stderr_lines(1);
+  fs::remove(tmp + ".out");
+  fs::remove(tmp + ".err");
+  return a;
+}
+
+// The Unitree link: the bridge that would run was built with the SDK, and the link's config
+// validates. Nothing is sent to the robot (the legacy SDK has no query without a command).
+LiveCheck check_unitree_link(const LiveOptions& o) {
+  const std::string bridge = bridge_binary();
+  const std::optional<std::string> found = find_program(bridge);
+  if (!found) return {"robot_link", false, "--link unitree: zimp-bridge not found ('" + bridge + "': set ZIMP_BRIDGE_BIN or put it on PATH)"};
+  try {
+    load_unitree_link_config(o.unitree_config);
+  } catch (const std::exception& e) {
+    return {"robot_link", false, std::string("--link unitree: ") + e.what()};
+  }
+  try {
+    const Answer a = ask("zimp-bridge", {*found, "--describe-links"});
+    if (!a.ok) return {"robot_link", false, "--link unitree: " + *found + " --describe-links " + a.why};
+    const nlohmann::json doc = parse_json(a.out, "zimp-bridge --describe-links");
+    if (!doc.value("unitree_sdk", false)) {
+      return {"robot_link", false,
+              "--link unitree: " + *found + " has no Unitree link (a build without the SDK: configure with "
+              "-DZIMP_UNITREE_SDK_DIR=..., deploy/README.md \"The Unitree link\")"};
+    }
+    return {"robot_link", true, "--link unitree: " + *found + " has the Unitree link; " + o.unitree_config + " validates"};
+  } catch (const std::exception& e) {
+    return {"robot_link", false, std::string("--link unitree: ") + e.what()};
+  }
+}
+
 // The sim link: zimp-sim found and describing the scenario it would run (no plant is stepped).
 LiveCheck check_link(const LiveOptions& o) {
-  if (o.link == "unitree") {
-    return {"robot_link", false,
-            "--link unitree: zimp live starts the sim link only; on the robot, zimp-bridge --link unitree --unitree-config "
-            "FILE (a build with -DZIMP_UNITREE_SDK_DIR, deploy/README.md)"};
-  }
+  if (o.link == "unitree") return check_unitree_link(o);
   const std::string sim = replay::sim_binary();
   const std::optional<std::string> found = find_program(sim);
   if (!found) return {"robot_link", false, "--link sim: zimp-sim not found ('" + sim + "': set ZIMP_SIM_BIN or put it on PATH)"};
-  const std::string tmp = (fs::temp_directory_path() / ("zimp-live-describe-" + std::to_string(::getpid()))).string();
   try {
-    Process p = Process::start({"zimp-sim", {*found, "--config", o.scenario, "--describe"}, tmp + ".out", tmp + ".err"});
-    std::optional<ExitStatus> st = p.wait_for(20.0);
-    if (!st) st = p.stop(1.0);
-    const std::string out = read_all(tmp + ".out");
-    const std::string err = p.last_stderr_lines(1);
-    fs::remove(tmp + ".out");
-    fs::remove(tmp + ".err");
-    if (!st->ok()) return {"robot_link", false, "--link sim: zimp-sim --describe " + o.scenario + " " + st->describe() + ": " + err};
-    const nlohmann::json doc = parse_json(out, "zimp-sim --describe");
+    const Answer a = ask("zimp-sim", {*found, "--config", o.scenario, "--describe"});
+    if (!a.ok) return {"robot_link", false, "--link sim: zimp-sim --describe " + o.scenario + " " + a.why};
+    const nlohmann::json doc = parse_json(a.out, "zimp-sim --describe");
     return {"robot_link", true,
             "--link sim: " + *found + " runs " + o.scenario + " (scenario " + doc.value("name", "?") + ", in realtime under the bridge)"};
   } catch (const std::exception& e) {

@@ -4,13 +4,16 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <iomanip>
 #include <iostream>
+#include <sstream>
 
 #include "zimp/common/config_files.hpp"
 #include "zimp/common/error.hpp"
 #include "zimp/common/files.hpp"
 #include "zimp/common/json.hpp"
 #include "zimp/channels.hpp"
+#include "zimp/deploy/bridge.hpp"
 #include "zimp/replay/harness.hpp"
 #include "zimp/replay/session.hpp"
 #include "utc_time.hpp"
@@ -26,6 +29,12 @@ constexpr const char* kBuiltBridge = ZIMP_BRIDGE_BINARY;
 constexpr const char* kBuiltBridge = nullptr;
 #endif
 
+
+std::string seconds_text(double s) {
+  std::ostringstream out;
+  out << std::setprecision(17) << s;  // exact, and 3 for 3.0
+  return out.str();
+}
 
 }  // namespace
 
@@ -46,7 +55,8 @@ nlohmann::json LiveSessionResult::to_json() const {
 
 LiveSessionResult run_live_session(const LiveSessionOptions& o) {
   const LiveOptions& c = o.checked;
-  if (c.link != "sim") throw InputError("zimp live: --link " + c.link + ": not written (deploy/README.md)");
+  if (c.link != "sim" && c.link != "unitree") throw InputError("zimp live: --link " + c.link + ": expected sim or unitree");
+  const bool robot = c.link == "unitree";
   const replay::ScenarioFacts sc = replay::describe_scenario(replay::sim_binary(), c.scenario);
   LiveSessionResult r;
   r.out_dir = o.out_dir.empty() ? "out/live/" + utc_now("%Y%m%dT%H%M%SZ") : o.out_dir;
@@ -65,21 +75,31 @@ LiveSessionResult run_live_session(const LiveSessionOptions& o) {
   std::vector<std::string> configs = sc.config_files;
   configs.push_back(c.config);
   configs.push_back(c.bridge_config);
+  if (robot) configs.push_back(c.unitree_config);
   ro.config_paths = configs_and_what_they_name(configs);
   ro.scenario = sc.name;
-  ro.source = "sim";  // the sim link: the bridge's robot is zimp-sim
+  ro.source = robot ? "hardware" : "sim";  // the sim link: the bridge's robot is zimp-sim
   ro.robot = sc.robot;
   ro.session_id = "live-" + sc.name + "-" + utc_now("%Y%m%dT%H%M%SZ");
-  ro.note = "zimp live --link sim";
+  ro.note = "zimp live --link " + c.link;
   ro.status_channel = channel::kRecorderStatus;  // for the operator's terminal
   // The promoted config as promoted (its own robot and gait files); the scenario says the load.
   const replay::NodeSpec ctl{"controller",
                              {c.controller, "--config", c.config, "--payload", sc.role("payload"), "--regime", sc.regime},
                              channel::kAliengoCommand, false, 0.0, true};
-  const replay::NodeSpec bridge{"bridge",
-                                {bridge_binary(), "--config", c.bridge_config, "--link", "sim", "--scenario", c.scenario, "--json"},
-                                channel::kAliengoState, true, 0.0};
-  if (!sc.observer_config.empty()) {
+  // On the robot the bridge commands for the scenario's duration, then lies the robot down and
+  // ends (it always does on a stop there): the harness gives it the time that takes.
+  replay::NodeSpec bridge{"bridge",
+                          {bridge_binary(), "--config", c.bridge_config, "--link", "sim", "--scenario", c.scenario, "--json"},
+                          channel::kAliengoState, true, 0.0};
+  if (robot) {
+    const SupervisorParams& sup = load_bridge_config(c.bridge_config).supervisor;
+    bridge.argv = {bridge_binary(), "--config", c.bridge_config, "--link", "unitree", "--unitree-config", c.unitree_config,
+                   "--duration", seconds_text(sc.duration_s), "--json"};
+    bridge.stop_grace_s = sup.damping_s + sup.lie_down_s + 2.0;
+  }
+  // On the robot no ARM_STATE comes (deploy/README.md "The Unitree link"): no observer then.
+  if (!sc.observer_config.empty() && !robot) {
     const replay::NodeSpec obs{"observer",
                                {replay::observer_binary(), "--config", sc.observer_config, "--arm", sc.arm_config, "--payload",
                                 sc.role("payload"), "--regime", sc.regime},
@@ -89,7 +109,7 @@ LiveSessionResult run_live_session(const LiveSessionOptions& o) {
     h.nodes = {ctl, bridge};
   }
   for (const replay::NodeSpec& n : h.nodes) ro.builds.push_back(recorder::this_build(n.argv[0]));
-  std::cerr << "zimp live: controller, " << (sc.observer_config.empty() ? "" : "observer, ") << "bridge (sim link, " << c.scenario
+  std::cerr << "zimp live: controller, " << (sc.observer_config.empty() || robot ? "" : "observer, ") << "bridge (" << c.link << " link, " << c.scenario
             << ", " << sc.duration_s << " s) and the recorder into " << r.log << "\n";
 
   const replay::HarnessResult hr = replay::run_harness(h);

@@ -62,6 +62,7 @@ int run_live_verb(LiveVerb v) {
   if (v.o.records_dir.empty()) v.o.records_dir = default_records_dir();
   if (v.o.bridge_config.empty()) v.o.bridge_config = configs + "/bridge.yaml";
   if (v.o.scenario.empty()) v.o.scenario = configs + "/scenarios/walk_realtime_2p5kg_cd.yaml";
+  if (v.o.unitree_config.empty()) v.o.unitree_config = configs + "/unitree_link.yaml";
   const LiveReport r = run_live_checks(v.o);
   if (v.json && v.dry_run) {
     nlohmann::json doc = r.to_json();
@@ -121,8 +122,14 @@ void register_live(CLI::App& app, int& exit_code) {
   sub->add_option("--records", v->o.records_dir, "folder of promotion records (as zimp promote)");
   sub->add_option("--bridge-config", v->o.bridge_config, "zimp-bridge's config (default datasets/configs/bridge.yaml)");
   sub->add_option("--scenario", v->o.scenario,
-                  "the sim link's scenario (default datasets/configs/scenarios/walk_realtime_2p5kg_cd.yaml)");
-  sub->add_option("--link", v->o.link, "robot link")->check(CLI::IsMember({"sim", "unitree"}))->capture_default_str();
+                  "the session: its configs, payload, regime and duration; on the sim link also the plant zimp-sim runs "
+                  "(default datasets/configs/scenarios/walk_realtime_2p5kg_cd.yaml)");
+  sub->add_option("--link", v->o.link, "robot link: sim (zimp-sim in realtime) or unitree (the Aliengo; a zimp-bridge "
+                                       "built with the Unitree SDK)")
+      ->check(CLI::IsMember({"sim", "unitree"}))
+      ->capture_default_str();
+  sub->add_option("--unitree-config", v->o.unitree_config,
+                  "--link unitree: the link's config (default datasets/configs/unitree_link.yaml)");
   sub->add_option("--out", v->out_dir, "the live session's folder (log, manifest, each node's output)");
   sub->add_flag("--dry-run", v->dry_run, "make every check, start nothing, command no motor");
   sub->add_flag("--json", v->json, "print one JSON document (the checks; the session's record without --dry-run)");

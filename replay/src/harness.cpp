@@ -209,7 +209,7 @@ HarnessResult run_harness(const HarnessOptions& o) {
   };
 
   auto stop_all = [&](double grace_s) {
-    for (std::size_t i = procs.size(); i-- > 0;) r.nodes[i].status = procs[i].stop(grace_s);
+    for (std::size_t i = procs.size(); i-- > 0;) r.nodes[i].status = procs[i].stop(std::max(grace_s, o.nodes[i].stop_grace_s));
     watch.reset();
     rec.stop();  // flushes and closes the log with its manifest
     r.recorder = rec.status();

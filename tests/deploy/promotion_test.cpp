@@ -104,10 +104,25 @@ TEST(Promotion, LiveRefusesUnpromotedThenPassesAfterPromoteAndRefusesAChangedByt
   r = run_command(live(config, records, "--json"));
   EXPECT_EQ(r.exit_code, 0);
   EXPECT_TRUE(nlohmann::json::parse(r.out)["ok"].get<bool>());
-  // zimp live does not start the Unitree link: the promoted build still does not go live on it.
+  // The Unitree link: this build's bridge has no SDK, so the promoted build does not go live on
+  // it, with or without --dry-run, and says how to build one; a bad link config is named first.
   r = run_command(live(config, records, "--link unitree"));
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_NE(r.out.find("FAIL  robot_link: --link unitree: zimp live starts the sim link only"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("FAIL  robot_link: --link unitree: "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("has no Unitree link (a build without the SDK: configure with -DZIMP_UNITREE_SDK_DIR"), std::string::npos)
+      << r.out;
+  EXPECT_NE(r.err.find("zimp live: refused: robot_link failed"), std::string::npos) << r.err;
+  std::string link_config = slurp(configs + "/unitree_link.yaml");
+  link_config.replace(link_config.find("contact_force_n:"), 16, "contact_force:");
+  write_file(dir + "/unitree_link.yaml", link_config);
+  r = run_command(live(config, records, "--link unitree --unitree-config " + dir + "/unitree_link.yaml"));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.out.find("FAIL  robot_link: --link unitree: "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("unitree_link.contact_force: unknown key"), std::string::npos) << r.out;
+  r = run_command(kZimp + " live --controller " + kController + " --config " + config + " --records " + records +
+                  " --link unitree --out " + dir + "/live_unitree");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_FALSE(fs::exists(dir + "/live_unitree"));
 
   // The live session itself, 3 s against the realtime sim through the bridge: every node
   // started, watched and ended with the scenario, one log.
@@ -146,6 +161,30 @@ TEST(Promotion, LiveRefusesUnpromotedThenPassesAfterPromoteAndRefusesAChangedByt
   r = run_command(kBridge + " --config " + kSource + "/datasets/configs/bridge.yaml --replay " + dir + "/live/live.lcmlog --json");
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
   EXPECT_TRUE(nlohmann::json::parse(r.out).value("identical", false)) << r.out;
+
+  // The Unitree link's wiring, with a stand-in bridge that says it has the link (no robot here):
+  // zimp live starts it on the Unitree link for the scenario's duration with the link's config,
+  // records a hardware session, and ends with the bridge.
+  const std::string fake_bridge = dir + "/fake-bridge";
+  write_file(fake_bridge, "#!/bin/sh\nfor a in \"$@\"; do [ \"$a\" = --describe-links ] && { echo '{\"links\": [\"sim\", "
+                          "\"unitree\"], \"unitree_sdk\": true}'; exit 0; }; done\necho \"$@\" > " + dir +
+                          "/fake-bridge.argv\necho '{\"end\": \"duration reached, robot down\", \"supervisor_mode\": "
+                          "\"down\", \"fault\": \"\"}'\n");
+  fs::permissions(fake_bridge, fs::perms::owner_all);
+  r = run_command("ZIMP_BRIDGE_BIN=" + fake_bridge + " " + live(config, records, "--link unitree"));
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("ok    robot_link: --link unitree: " + fake_bridge + " has the Unitree link"), std::string::npos) << r.out;
+  r = run_command("ZIMP_BRIDGE_BIN=" + fake_bridge + " " + kZimp + " live --controller " + kController + " --config " + config +
+                  " --records " + records + " --scenario " + dir + "/live_3s.yaml --link unitree --out " + dir + "/live_unitree --json");
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  const auto unitree_run = nlohmann::json::parse(r.out);
+  ASSERT_EQ(unitree_run["processes"].size(), 2u) << unitree_run.dump(2);  // no ARM_STATE on the robot: no observer
+  EXPECT_EQ(unitree_run["processes"][1]["name"], "bridge");
+  const std::string argv = slurp(dir + "/fake-bridge.argv");
+  EXPECT_NE(argv.find("--link unitree --unitree-config " + kSource + "/datasets/configs/unitree_link.yaml --duration 3 --json"), std::string::npos) << argv;
+  EXPECT_EQ(argv.find("--scenario"), std::string::npos) << argv;
+  const auto manifest = nlohmann::json::parse(slurp(dir + "/live_unitree/live.lcmlog.json"));
+  EXPECT_NE(manifest.dump().find("\"source\":\"hardware\""), std::string::npos) << manifest.dump(2);
 
   // One byte of the config: another config, never promoted.
   const std::string original = slurp(config);

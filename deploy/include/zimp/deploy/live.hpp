@@ -1,6 +1,6 @@
 #pragma once
 // `zimp live`'s checks (README.md "zimp live"): everything that must hold before a live session
-// commands a motor, each made without commanding one. The session itself is not written yet.
+// commands a motor, each made without commanding one (the session: live_session.hpp).
 
 #include <nlohmann/json.hpp>
 #include <string>
@@ -13,8 +13,12 @@ struct LiveOptions {
   std::string config;         // its controller config
   std::string records_dir;    // promotion records
   std::string bridge_config;  // zimp-bridge's config
-  std::string scenario;       // the sim link's scenario (zimp-sim in realtime as the robot)
+  // The session: robot, arm, controller and observer configs, payload, regime and duration. On
+  // the sim link zimp-sim runs it in realtime as the robot; on the robot the plant's parts of it
+  // (terrain, disturbances) are unused and the duration is how long the bridge commands.
+  std::string scenario;
   std::string link = "sim";   // sim | unitree
+  std::string unitree_config; // --link unitree: the link's YAML (datasets/configs/unitree_link.yaml)
 };
 
 struct LiveCheck {

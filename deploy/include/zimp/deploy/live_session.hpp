@@ -2,7 +2,8 @@
 // `zimp live` without --dry-run, after every check passed (live.hpp): zimp-controller (the
 // promoted binary and config), zimp-observer and zimp-bridge on a private LCM URL with the
 // recorder in process, through replay's harness: every node watched, none outliving zimp, a node
-// that dies named. Only the sim link exists, so the robot is zimp-sim in realtime under the bridge.
+// that dies named. The robot is zimp-sim in realtime under the bridge (--link sim) or the Aliengo
+// (--link unitree: the bridge commands for the scenario's duration, then lies it down).
 
 #include <nlohmann/json.hpp>
 #include <string>

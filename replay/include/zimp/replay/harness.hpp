@@ -35,6 +35,9 @@ struct NodeSpec {
   bool finishes_run = false;      // its exit 0 ends the run (zimp-sim at the end of the scenario)
   double settle_s = 0.0;          // wall time after its start before the next node (to subscribe)
   bool says_ready = false;        // the next node starts once its stdout says "ready" (node_ready.hpp), not after settle_s
+  // SIGINT to SIGKILL at the end, at least (a bridge lying the robot down on its stop needs the
+  // supervisor's damping and lie-down time, even when the run failed); 0: the harness's.
+  double stop_grace_s = 0.0;
 };
 
 struct NodeRecord {
