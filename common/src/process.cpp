@@ -32,8 +32,8 @@ bool is_executable_file(const std::string& path) {
 // The child's side between fork and exec: only async-signal-safe calls. Reports a failure to
 // the parent through `report` (errno), then exits 127.
 [[noreturn]] void exec_child(const char* path, char* const* argv, const char* out, const char* err, const std::vector<int>& keep,
-                             pid_t parent, int report) {
-  ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+                             pid_t parent, int report, int death_signal, bool own_group) {
+  ::prctl(PR_SET_PDEATHSIG, death_signal);
   if (::getppid() != parent) ::_exit(127);  // the parent died before prctl took effect
   // Signals as a fresh program expects them: nothing blocked, SIGINT and SIGTERM default.
   sigset_t none;
@@ -49,6 +49,7 @@ bool is_executable_file(const std::string& path) {
     (void)!::write(report, &e, sizeof e);
     ::_exit(127);
   };
+  if (own_group && ::setpgid(0, 0) != 0) fail();
   const int in_fd = ::open("/dev/null", O_RDONLY);
   if (in_fd < 0 || ::dup2(in_fd, STDIN_FILENO) < 0) fail();
   const int out_fd = ::open(out, O_WRONLY | O_CREAT | O_TRUNC, 0644);
@@ -119,7 +120,10 @@ Process Process::start(const ProcessSpec& spec) {
     ::close(report[1]);
     throw InputError(spec.name + ": cannot start '" + spec.argv[0] + "' (fork: " + std::strerror(e) + ")");
   }
-  if (pid == 0) exec_child(path->c_str(), argv.data(), out.c_str(), err, spec.inherited_fds, parent, report[1]);
+  if (pid == 0) {
+    exec_child(path->c_str(), argv.data(), out.c_str(), err, spec.inherited_fds, parent, report[1], spec.parent_death_signal,
+               spec.own_process_group);
+  }
   ::close(report[1]);
   // The pipe closes on exec (nothing to read) or carries the errno of what failed before it.
   int child_errno = 0;

@@ -193,13 +193,15 @@ GaitParams parse_gait_config(const std::string& yaml_text, const std::string& so
   return g;
 }
 
-namespace {
-
-std::string number_text(double v) {
+std::string exact_number_text(double v) {
   std::ostringstream s;
   s << std::setprecision(17) << v;
   return s.str();
 }
+
+namespace {
+
+std::string number_text(double v) { return exact_number_text(v); }
 
 // Written piece by piece into a stream: GCC 12 mis-warns (-Wrestrict) on "[" + string chains.
 std::string vec_text(const Vec3& v) {

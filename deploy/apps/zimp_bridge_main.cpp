@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -36,10 +37,11 @@
 
 namespace {
 
-// Signals received: with a stop that lies the robot down, the first one starts it and a second
-// ends the loop at once.
-volatile std::sig_atomic_t g_stop = 0;
-void on_signal(int) { g_stop = g_stop + 1; }
+// Signals received (SIGINT, SIGTERM): with a stop that lies the robot down, the first one starts
+// it and a later one ends the loop at once. Lock-free, so counting in the handler is safe.
+std::atomic<int> g_signals{0};
+static_assert(std::atomic<int>::is_always_lock_free);
+void on_signal(int) { g_signals.fetch_add(1); }
 
 using namespace zimp;
 using namespace zimp::deploy;
@@ -145,18 +147,22 @@ bridge_tick_t tick_record(int64_t tick, const BridgeInput& in, const std::vector
 
 struct RunSummary {
   LoopTimingSummary timing;
-  std::string end, fault, mode;
+  std::string end;
+  std::string stop;   // why the bridge brought the robot down itself ("" when it did not)
+  std::string fault;  // the supervisor's fault before that stop ("estop" from the stop is not one)
+  SupervisorMode mode = SupervisorMode::Waiting;
   int64_t states_published = 0, commands_passed = 0, values_clamped = 0;
   double max_command_age_active_s = 0;  // the longest a passed command had been waiting
 };
 
-// How the loop ends besides its link ending. With lie_down_on_stop (the robot link's default: a
-// robot must not be dropped standing), a signal or the end of the duration presses the e-stop
-// (recorded as the tick's e-stop, so a replay agrees) and the loop ends once the supervisor has
-// the robot down; without it, a signal ends the loop at once (the sim link: zimp-sim ends with it).
+// How the loop ends besides its link ending. With lie_down_on_stop (always on the Unitree link: a
+// robot must not be dropped standing; --lie-down-on-stop on the sim link), a signal or the end of
+// --stop-after presses the e-stop (recorded as the tick's e-stop, so a replay agrees) and the loop
+// ends once the supervisor has the robot down, or at once on a later signal; without it, a signal
+// or --stop-after ends the loop at once.
 struct StopRule {
   bool lie_down_on_stop = false;
-  std::optional<int64_t> end_after_us;  // the loop's own duration (--duration on the robot link)
+  std::optional<int64_t> stop_after_us;  // bridge clock
 };
 
 RunSummary run(const BridgeParams& params, RobotLink& link, lcm::LCM& bus_lcm, Bus& bus, bool keyboard, const StopRule& stop) {
@@ -172,8 +178,14 @@ RunSummary run(const BridgeParams& params, RobotLink& link, lcm::LCM& bus_lcm, B
   int64_t next_report_us = 10'000'000;
   int64_t robot_seq = 0;
   aliengo_state_t latest{};
-  std::string stopping;  // why the robot is being brought down before the loop ends
-  for (int64_t tick = 0; stop.lie_down_on_stop ? g_stop < 2 : g_stop == 0; ++tick) {
+  std::string fault_before_stop;
+  int signals_at_stop = 0;
+  for (int64_t tick = 0;; ++tick) {
+    const int signals = g_signals.load();
+    if (!r.stop.empty() && signals > signals_at_stop) {
+      r.end = r.stop + ", then a second signal: ended before the robot was down";
+      break;
+    }
     const auto wake = clock::now();
     if (tick > 0) timing.period(std::chrono::duration<double, std::micro>(wake - last_wake).count());
     last_wake = wake;
@@ -185,15 +197,19 @@ RunSummary run(const BridgeParams& params, RobotLink& link, lcm::LCM& bus_lcm, B
       break;
     }
     if (keyboard && keyboard_estop()) bus.press_estop();
-    if (stopping.empty() && (g_stop > 0 || (stop.end_after_us && now_us >= *stop.end_after_us))) {
-      stopping = g_stop > 0 ? "stopped by a signal" : "duration reached";
-      if (stop.lie_down_on_stop) {
-        bus.press_estop();
-        std::cerr << "zimp-bridge: " << stopping << ": e-stop, the robot is brought down (a second signal ends at once)\n";
+    if (r.stop.empty() && (signals > 0 || (stop.stop_after_us && now_us >= *stop.stop_after_us))) {
+      r.stop = signals > 0 ? "stopped by a signal" : "--stop-after reached";
+      if (!stop.lie_down_on_stop) {
+        r.end = r.stop;
+        break;
       }
+      fault_before_stop = state.supervisor.fault;
+      signals_at_stop = signals;
+      bus.press_estop();
+      std::cerr << "zimp-bridge: " << r.stop << ": e-stop, the robot is brought down (a second signal ends at once)\n";
     }
-    if (!stopping.empty() && (!stop.lie_down_on_stop || state.supervisor.mode == SupervisorMode::Down)) {
-      r.end = stopping + (stop.lie_down_on_stop ? ", robot down" : "");
+    if (!r.stop.empty() && state.supervisor.mode == SupervisorMode::Down) {
+      r.end = r.stop + ", robot down";
       break;
     }
     BridgeInput in;
@@ -238,14 +254,13 @@ RunSummary run(const BridgeParams& params, RobotLink& link, lcm::LCM& bus_lcm, B
     if (clock::now() > next + 10 * period) next = clock::now();  // far behind: do not try to catch up
     std::this_thread::sleep_until(next);
   }
-  if (r.end.empty()) r.end = "stopped by a signal";
   r.timing = timing.summary();
-  r.fault = state.supervisor.fault;
-  r.mode = to_string(state.supervisor.mode);
+  r.fault = r.stop.empty() || !stop.lie_down_on_stop ? state.supervisor.fault : fault_before_stop;
+  r.mode = state.supervisor.mode;
   r.commands_passed = state.supervisor.commands_passed;
   r.values_clamped = state.supervisor.values_clamped;
   const event_t e = bridge_event(state, link.latest_state() ? link.latest_state()->utime : 0, "bridge_end",
-                                 r.end + "; " + describe_timing(r.timing) + "; supervisor " + r.mode +
+                                 r.end + "; " + describe_timing(r.timing) + "; supervisor " + to_string(r.mode) +
                                      (r.fault.empty() ? "" : " after " + r.fault),
                                  r.timing.jitter_p99_us);
   bus_lcm.publish(channel::kEvent, &e);
@@ -254,16 +269,17 @@ RunSummary run(const BridgeParams& params, RobotLink& link, lcm::LCM& bus_lcm, B
 
 // How the run ended, on stderr, and with --json its summary on stdout (zimp live reads it).
 void report(const RunSummary& r, const std::string& sim_lcm_url, bool json) {
-  std::cerr << "zimp-bridge: " << r.end << "; " << describe_timing(r.timing) << "; supervisor " << r.mode
+  std::cerr << "zimp-bridge: " << r.end << "; " << describe_timing(r.timing) << "; supervisor " << to_string(r.mode)
             << (r.fault.empty() ? "" : " after " + r.fault) << "\n";
   if (!json) return;
   nlohmann::json j = {{"end", r.end},
+                      {"stop", r.stop},
                       {"ticks", r.timing.ticks},
                       {"overruns", r.timing.overruns},
                       {"jitter_p50_us", r.timing.jitter_p50_us},
                       {"jitter_p99_us", r.timing.jitter_p99_us},
                       {"jitter_max_us", r.timing.jitter_max_us},
-                      {"supervisor_mode", r.mode},
+                      {"supervisor_mode", to_string(r.mode)},
                       {"fault", r.fault},
                       {"states_published", r.states_published},
                       {"commands_passed", r.commands_passed},
@@ -271,6 +287,12 @@ void report(const RunSummary& r, const std::string& sim_lcm_url, bool json) {
                       {"max_command_age_active_s", r.max_command_age_active_s}};
   if (!sim_lcm_url.empty()) j["sim_lcm_url"] = sim_lcm_url;
   print_json(j);
+}
+
+StopRule stop_rule(bool lie_down_on_stop, double stop_after_s) {
+  StopRule rule{lie_down_on_stop, std::nullopt};
+  if (stop_after_s > 0) rule.stop_after_us = static_cast<int64_t>(std::llround(stop_after_s * 1e6));
+  return rule;
 }
 
 int replay_ticks(const BridgeParams& params, const std::string& log, bool json) {
@@ -297,7 +319,7 @@ int main(int argc, char** argv) {
       "robot; --link unitree: the Aliengo through the Unitree legacy SDK (a build with -DZIMP_UNITREE_SDK_DIR). See "
       "deploy/README.md."};
   std::string config_path, url = default_lcm_url(), link_name = "sim", scenario, sim_url, sim_log, unitree_config, replay_log;
-  double duration = -1.0;
+  double duration = -1.0, stop_after = -1.0;
   bool json = false, no_realtime = false, describe_links = false, lie_down_on_stop = false;
   app.add_option("--config", config_path, "bridge YAML (datasets/configs/bridge.yaml); required unless --describe-links");
   app.add_option("--lcm-url", url, "LCM provider URL of the bus")->capture_default_str();
@@ -306,9 +328,11 @@ int main(int argc, char** argv) {
   app.add_option("--scenario", scenario, "--link sim: the scenario zimp-sim runs");
   app.add_option("--sim-lcm-url", sim_url, "--link sim: zimp-sim's private LCM URL (default: a reserved port)");
   app.add_option("--sim-log", sim_log, "--link sim: zimp-sim's stdout and stderr to this file");
-  app.add_option("--duration", duration,
-                 "--link sim: seconds of sim time, instead of the scenario's; --link unitree: seconds the loop runs, then "
-                 "the robot is brought down and it ends (default: until a signal)");
+  app.add_option("--duration", duration, "--link sim: seconds of sim time, instead of the scenario's");
+  app.add_option("--stop-after", stop_after,
+                 "wall seconds after which the bridge stops as on a signal (with a lie-down stop: brings the robot down "
+                 "first); default: until a signal or the link's end")
+      ->check(CLI::PositiveNumber);
   app.add_option("--unitree-config", unitree_config, "--link unitree: the link's YAML (datasets/configs/unitree_link.yaml)");
   app.add_option("--replay", replay_log,
                  "replay a live log's bridge ticks (ZIMP_BRIDGE_TICK) through this build's estimator and supervisor with "
@@ -316,8 +340,8 @@ int main(int argc, char** argv) {
   app.add_flag("--json", json, "print the run's summary (or the replay's comparison) as one JSON document on stdout");
   app.add_flag("--no-realtime", no_realtime, "do not ask for SCHED_FIFO and mlockall");
   app.add_flag("--lie-down-on-stop", lie_down_on_stop,
-               "--link sim: on a signal, e-stop and end once the supervisor has the robot down, as --link unitree always "
-               "does (a second signal ends at once)");
+               "--link sim: on a signal or at --stop-after, e-stop and end once the supervisor has the robot down, as "
+               "--link unitree always does (a second signal ends at once, exit 1)");
   app.add_flag("--describe-links", describe_links,
                "print the robot links this build has as JSON ({\"links\": [...], \"unitree_sdk\": bool}) and exit");
   try {
@@ -353,11 +377,9 @@ int main(int argc, char** argv) {
       Bus bus(bus_lcm);
       if (!no_realtime) try_realtime(false);
       UnitreeLink link(up);
-      StopRule stop{true, std::nullopt};
-      if (duration > 0) stop.end_after_us = static_cast<int64_t>(std::llround(duration * 1e6));
-      const RunSummary r = run(params, link, bus_lcm, bus, isatty(STDIN_FILENO) != 0, stop);
+      const RunSummary r = run(params, link, bus_lcm, bus, isatty(STDIN_FILENO) != 0, stop_rule(true, stop_after));
       report(r, "", json);
-      return r.mode == to_string(SupervisorMode::Down) ? kExitOk : kExitFailed;
+      return r.mode == SupervisorMode::Down ? kExitOk : kExitFailed;
 #else
       (void)up;
       throw InputError("--link unitree: this build has no Unitree SDK (configure with -DZIMP_UNITREE_SDK_DIR=...; deploy/README.md)");
@@ -383,9 +405,10 @@ int main(int argc, char** argv) {
     // normal priority was late by 22 ms under load, a stale state to the supervisor).
     if (!no_realtime) try_realtime(false);
     SimLink link(so, bus_lcm);
-    const RunSummary r = run(params, link, bus_lcm, bus, isatty(STDIN_FILENO) != 0, StopRule{lie_down_on_stop, std::nullopt});
+    const RunSummary r = run(params, link, bus_lcm, bus, isatty(STDIN_FILENO) != 0, stop_rule(lie_down_on_stop, stop_after));
     link.stop();
     report(r, link.private_url(), json);
-    return link.ended_cleanly() || g_stop != 0 ? kExitOk : kExitFailed;
+    if (r.stop.empty()) return link.ended_cleanly() ? kExitOk : kExitFailed;
+    return !lie_down_on_stop || r.mode == SupervisorMode::Down ? kExitOk : kExitFailed;
   });
 }

@@ -77,9 +77,23 @@ Answer ask(const std::string& name, const std::vector<std::string>& argv) {
   return a;
 }
 
-// The Unitree link: the bridge that would run was built with the SDK, and the link's config
-// validates. Nothing is sent to the robot (the legacy SDK has no query without a command).
+// The Unitree link: the bridge that would run was built with the SDK, the link's config
+// validates, the scenario describes the session (zimp-sim --describe: its configs, load and
+// duration; no plant is stepped), and the controller needs no ARM_STATE (the robot's bus has no
+// arm encoders: no observer, no ARMPC). Nothing is sent to the robot (the legacy SDK has no query
+// without a command).
 LiveCheck check_unitree_link(const LiveOptions& o) {
+  try {
+    const controller::ControllerParams p = controller::load_controller_params(o.config);
+    if (p.mpc.model != controller::MpcModel::Srbd || p.wrench_source == controller::WrenchSource::Observer) {
+      return {"robot_link", false,
+              "--link unitree: " + o.config + " needs ARM_STATE (the ARMPC or wrench_source observer), which the robot's bus "
+              "does not have (deploy/README.md \"The Unitree link\"): use the nominal on static_arm"};
+    }
+    replay::describe_scenario(replay::sim_binary(), o.scenario);
+  } catch (const std::exception& e) {
+    return {"robot_link", false, std::string("--link unitree: ") + e.what()};
+  }
   const std::string bridge = bridge_binary();
   const std::optional<std::string> found = find_program(bridge);
   if (!found) return {"robot_link", false, "--link unitree: zimp-bridge not found ('" + bridge + "': set ZIMP_BRIDGE_BIN or put it on PATH)"};

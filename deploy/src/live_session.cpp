@@ -4,15 +4,14 @@
 
 #include <cstdlib>
 #include <filesystem>
-#include <iomanip>
 #include <iostream>
-#include <sstream>
 
 #include "zimp/common/config_files.hpp"
 #include "zimp/common/error.hpp"
 #include "zimp/common/files.hpp"
 #include "zimp/common/json.hpp"
 #include "zimp/channels.hpp"
+#include "zimp/core/config.hpp"
 #include "zimp/deploy/bridge.hpp"
 #include "zimp/replay/harness.hpp"
 #include "zimp/replay/session.hpp"
@@ -29,12 +28,6 @@ constexpr const char* kBuiltBridge = ZIMP_BRIDGE_BINARY;
 constexpr const char* kBuiltBridge = nullptr;
 #endif
 
-
-std::string seconds_text(double s) {
-  std::ostringstream out;
-  out << std::setprecision(17) << s;  // exact, and 3 for 3.0
-  return out.str();
-}
 
 }  // namespace
 
@@ -71,14 +64,14 @@ LiveSessionResult run_live_session(const LiveSessionOptions& o) {
   ro.output = r.log;
   // The scenario first, as zimp session records it (zimp replay describes the first recorded
   // config as the scenario, and takes each node's config roles from it), then the promoted
-  // config and the bridge's.
+  // config and the bridge's (and on the robot the link's).
   std::vector<std::string> configs = sc.config_files;
   configs.push_back(c.config);
   configs.push_back(c.bridge_config);
   if (robot) configs.push_back(c.unitree_config);
   ro.config_paths = configs_and_what_they_name(configs);
   ro.scenario = sc.name;
-  ro.source = robot ? "hardware" : "sim";  // the sim link: the bridge's robot is zimp-sim
+  ro.source = robot ? "hardware" : "sim";  // on the sim link the bridge's robot is zimp-sim
   ro.robot = sc.robot;
   ro.session_id = "live-" + sc.name + "-" + utc_now("%Y%m%dT%H%M%SZ");
   ro.note = "zimp live --link " + c.link;
@@ -87,16 +80,18 @@ LiveSessionResult run_live_session(const LiveSessionOptions& o) {
   const replay::NodeSpec ctl{"controller",
                              {c.controller, "--config", c.config, "--payload", sc.role("payload"), "--regime", sc.regime},
                              channel::kAliengoCommand, false, 0.0, true};
-  // On the robot the bridge commands for the scenario's duration, then lies the robot down and
-  // ends (it always does on a stop there): the harness gives it the time that takes.
+  // The sim link ends with the scenario. On the robot the bridge commands for the scenario's
+  // duration, then lies the robot down and ends (it always stops so there): the harness gives it
+  // the time that takes and signals it alone (stops_in_order: a Ctrl-C is passed on once).
   replay::NodeSpec bridge{"bridge",
                           {bridge_binary(), "--config", c.bridge_config, "--link", "sim", "--scenario", c.scenario, "--json"},
                           channel::kAliengoState, true, 0.0};
   if (robot) {
     const SupervisorParams& sup = load_bridge_config(c.bridge_config).supervisor;
     bridge.argv = {bridge_binary(), "--config", c.bridge_config, "--link", "unitree", "--unitree-config", c.unitree_config,
-                   "--duration", seconds_text(sc.duration_s), "--json"};
+                   "--stop-after", exact_number_text(sc.duration_s), "--json"};
     bridge.stop_grace_s = sup.damping_s + sup.lie_down_s + 2.0;
+    bridge.stops_in_order = true;
   }
   // On the robot no ARM_STATE comes (deploy/README.md "The Unitree link"): no observer then.
   if (!sc.observer_config.empty() && !robot) {

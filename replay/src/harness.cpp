@@ -218,7 +218,12 @@ HarnessResult run_harness(const HarnessOptions& o) {
   try {
     watch.emplace(ro.lcm_url, heartbeats);
     for (std::size_t i = 0; i < o.nodes.size() && r.failure.empty(); ++i) {
-      procs.push_back(Process::start({o.nodes[i].name, r.nodes[i].argv, r.nodes[i].stdout_path, r.nodes[i].stderr_path}));
+      ProcessSpec spec{o.nodes[i].name, r.nodes[i].argv, r.nodes[i].stdout_path, r.nodes[i].stderr_path};
+      if (o.nodes[i].stops_in_order) {
+        spec.parent_death_signal = SIGINT;
+        spec.own_process_group = true;
+      }
+      procs.push_back(Process::start(spec));
       r.nodes[i].pid = procs.back().pid();
       if (i + 1 == o.nodes.size()) all_started = Clock::now();
       r.failure = o.nodes[i].says_ready ? watch_until_ready(i) : watch_for(o.nodes[i].settle_s);

@@ -1,9 +1,9 @@
 #include "zimp/sim/model.hpp"
 
 #include <cmath>
-#include <iomanip>
 #include <sstream>
 
+#include "zimp/core/config.hpp"
 #include "zimp/core/leg_kinematics.hpp"
 #include "zimp/core/whole_body.hpp"
 
@@ -11,11 +11,7 @@ namespace zimp::sim {
 namespace {
 
 // Numbers in the MJCF at full precision so the model is exactly the config.
-std::string num(double v) {
-  std::ostringstream s;
-  s << std::setprecision(17) << v;
-  return s.str();
-}
+std::string num(double v) { return exact_number_text(v); }
 std::string vec(const Vec3& v) { return num(v.x()) + " " + num(v.y()) + " " + num(v.z()); }
 
 // Collision classes: the ground collides with everything on the robot; robot geoms never

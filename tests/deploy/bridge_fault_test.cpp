@@ -70,7 +70,8 @@ struct Seen {
 // (deploy/README.md).
 class LivePath {
  public:
-  explicit LivePath(const std::string& name, double duration, bool with_controller = true, bool lie_down_on_stop = false)
+  explicit LivePath(const std::string& name, double duration, bool with_controller = true,
+                    const std::vector<std::string>& bridge_options = {})
       : dir_(::testing::TempDir() + "bridge_fault/" + name),
         pub_(LcmPortReservation::reserve()),
         priv_(LcmPortReservation::reserve()),
@@ -116,7 +117,7 @@ class LivePath {
                                             bridge_config, "--lcm-url", pub_.url(), "--link", "sim", "--scenario",
                                             scenario, "--sim-lcm-url", priv_.url(), "--sim-log", dir_ + "/sim.out", "--json",
                                             "--no-realtime"};
-    if (lie_down_on_stop) bridge_argv.push_back("--lie-down-on-stop");
+    bridge_argv.insert(bridge_argv.end(), bridge_options.begin(), bridge_options.end());
     bridge_.emplace(Process::start({"bridge", bridge_argv, dir_ + "/bridge.json", dir_ + "/bridge.err"}));
   }
 
@@ -140,8 +141,9 @@ class LivePath {
       priv_lcm_.handleTimeout(0);
     }
   }
-  // Listens until the bridge exits (the scenario's end), then its exit status and summary.
-  nlohmann::json finish() {
+  // Listens until the bridge exits (the scenario's end), then its exit status (expected 0 unless
+  // `exit_code` says otherwise) and summary.
+  nlohmann::json finish(int exit_code = 0) {
     const auto start = Clock::now();
     while (bridge_->running() && Clock::now() - start < std::chrono::seconds(40)) {
       pub_lcm_.handleTimeout(1);
@@ -149,7 +151,8 @@ class LivePath {
     }
     listen_for(0.1);
     const auto st = bridge_->wait_for(5.0);
-    EXPECT_TRUE(st && st->ok()) << (st ? st->describe() : "still running") << "\n" << read_text_file(dir_ + "/bridge.err");
+    EXPECT_TRUE(st && st->signal == 0 && st->code == exit_code) << (st ? st->describe() : "still running") << "\n"
+                                                                 << read_text_file(dir_ + "/bridge.err");
     recorder_->signal(SIGINT);
     const auto rec = recorder_->wait_for(10.0);
     EXPECT_TRUE(rec && rec->ok()) << read_text_file(dir_ + "/recorder.err");
@@ -231,6 +234,10 @@ constexpr double kDuration = 5.0;          // s: the fault, 0.3 s of damping, 1.
 
 // What every fault must show: walking on the estimate without a fault until the injection, then
 // this fault on ZIMP_EVENT within `within_s` of it, damping, lying down, down, and no fall.
+// The way down after the supervisor's one fault `kind`: active, damping, lying down, down; no
+// fall, the trunk flat on the ground, every state estimated, the run replayed bit for bit.
+void expect_way_down(LivePath& live, const nlohmann::json& summary, const std::string& kind);
+
 void expect_safe_landing(LivePath& live, int64_t injected_utime, const std::string& kind, double within_s) {
   const nlohmann::json summary = live.finish();
   Seen& seen = live.seen();
@@ -246,9 +253,20 @@ void expect_safe_landing(LivePath& live, int64_t injected_utime, const std::stri
                    << " s before it: " << faults[0];
     }
   }
-  EXPECT_EQ(faults[0].rfind(kind + ":", 0), 0u) << faults[0];
   EXPECT_GE(latency, -0.004) << "the fault came before the injection: " << faults[0];
   EXPECT_LE(latency, within_s) << faults[0];
+  EXPECT_EQ(summary.value("fault", ""), kind);
+  expect_way_down(live, summary, kind);
+  std::cout << "[ bridge   ] " << kind << " in damping " << latency * 1e3 << " ms after the injection; max tilt after "
+            << live.seen().max_tilt_after_fault << " rad; base down at " << live.seen().last_truth.base_position[2]
+            << " m; loop p99 jitter " << summary.value("jitter_p99_us", -1.0) << " us\n";
+}
+
+void expect_way_down(LivePath& live, const nlohmann::json& summary, const std::string& kind) {
+  Seen& seen = live.seen();
+  const auto faults = live.bridge_events("supervisor_fault");
+  ASSERT_EQ(faults.size(), 1u) << live.stderr_text();
+  EXPECT_EQ(faults[0].rfind(kind + ":", 0), 0u) << faults[0];
   const auto modes = live.bridge_events("supervisor_mode");
   const std::vector<std::string> way_down = {"supervisor mode active", "supervisor mode damping",
                                              "supervisor mode lying_down", "supervisor mode down"};
@@ -263,11 +281,27 @@ void expect_safe_landing(LivePath& live, int64_t injected_utime, const std::stri
   EXPECT_GT(seen.published_states, 1000);
   EXPECT_TRUE(seen.all_estimated);
   EXPECT_EQ(summary.value("supervisor_mode", ""), "down");
-  EXPECT_EQ(summary.value("fault", ""), kind);
   expect_bridge_replays(live);
-  std::cout << "[ bridge   ] " << kind << " in damping " << latency * 1e3 << " ms after the injection; max tilt after "
-            << seen.max_tilt_after_fault << " rad; base down at " << seen.last_truth.base_position[2] << " m; loop p99 jitter "
-            << summary.value("jitter_p99_us", -1.0) << " us\n";
+}
+
+// The bridge's own stop (`how`, a signal at `signalled_utime` of sim time or --stop-after): its
+// e-stop is the supervisor's one fault and the way down follows; the summary names the stop and
+// no fault of the run before it.
+void expect_safe_landing_after_stop(LivePath& live, int64_t signalled_utime, const std::string& how) {
+  const nlohmann::json summary = live.finish();
+  const auto faults = live.bridge_events("supervisor_fault");
+  for (const char* timing : {"stale_command:", "stale_state:", "loop_stall:"}) {  // as expect_safe_landing
+    if (!faults.empty() && faults[0].rfind(timing, 0) == 0) GTEST_SKIP() << "the machine did not keep the realtime loop: " << faults[0];
+  }
+  EXPECT_EQ(summary.value("stop", ""), how);
+  EXPECT_EQ(summary.value("end", ""), how + ", robot down");
+  EXPECT_EQ(summary.value("fault", "?"), "");
+  if (signalled_utime > 0) {
+    const double latency = static_cast<double>(live.seen().fault_utime - signalled_utime) * 1e-6;
+    EXPECT_GE(latency, -0.004);
+    EXPECT_LE(latency, 0.05);
+  }
+  expect_way_down(live, summary, "estop");
 }
 
 TEST(BridgeFault, ControllerKilledMidWalk) {
@@ -307,12 +341,31 @@ TEST(BridgeFault, EstopFromTeleop) {
 // A signal to a bridge that lies the robot down on a stop (the Unitree link's way, here on the
 // sim link): the e-stop, damping, lying down, and only then the end, exit 0.
 TEST(BridgeFault, SignalWithLieDownOnStopBringsTheRobotDownFirst) {
-  LivePath live("signal_lie_down", kDuration, true, true);
+  LivePath live("signal_lie_down", kDuration + 1.0, true, {"--lie-down-on-stop"});
   ASSERT_TRUE(live.until_sim(kInjectAt));
   const int64_t at = live.seen().sim_utime;
   live.bridge()->signal(SIGINT);
-  expect_safe_landing(live, at, "estop", 0.05);
-  EXPECT_NE(live.stderr_text().find("stopped by a signal, robot down"), std::string::npos) << live.stderr_text();
+  expect_safe_landing_after_stop(live, at, "stopped by a signal");
+}
+
+// --stop-after on the sim link with the lie-down stop: the end of a session on the robot (zimp
+// live --link unitree), the same way down, exit 0.
+TEST(BridgeFault, StopAfterWithLieDownOnStopBringsTheRobotDownFirst) {
+  LivePath live("stop_after_lie_down", kDuration + 1.0, true, {"--lie-down-on-stop", "--stop-after", "2.5"});
+  expect_safe_landing_after_stop(live, 0, "--stop-after reached");
+}
+
+// A second signal while lying down ends the bridge at once, exit 1, and says so.
+TEST(BridgeFault, ASecondSignalEndsALieDownStopAtOnce) {
+  LivePath live("second_signal", kDuration + 1.0, true, {"--lie-down-on-stop"});
+  ASSERT_TRUE(live.until_sim(kInjectAt));
+  live.bridge()->signal(SIGINT);
+  live.listen_for(0.2);
+  live.bridge()->signal(SIGINT);
+  const nlohmann::json summary = live.finish(1);
+  EXPECT_NE(live.stderr_text().find("stopped by a signal, then a second signal: ended before the robot was down"), std::string::npos)
+      << live.stderr_text();
+  EXPECT_NE(summary.value("supervisor_mode", ""), "down");
 }
 
 // The operator's keyboard: `zimp operator` on the session's bus, its e key (here from a pipe).

@@ -168,12 +168,16 @@ TEST(Promotion, LiveRefusesUnpromotedThenPassesAfterPromoteAndRefusesAChangedByt
   const std::string fake_bridge = dir + "/fake-bridge";
   write_file(fake_bridge, "#!/bin/sh\nfor a in \"$@\"; do [ \"$a\" = --describe-links ] && { echo '{\"links\": [\"sim\", "
                           "\"unitree\"], \"unitree_sdk\": true}'; exit 0; }; done\necho \"$@\" > " + dir +
-                          "/fake-bridge.argv\necho '{\"end\": \"duration reached, robot down\", \"supervisor_mode\": "
-                          "\"down\", \"fault\": \"\"}'\n");
+                          "/fake-bridge.argv\necho '{\"end\": \"--stop-after reached, robot down\", \"stop\": \"--stop-after "
+                          "reached\", \"supervisor_mode\": \"down\", \"fault\": \"\"}'\n");
   fs::permissions(fake_bridge, fs::perms::owner_all);
   r = run_command("ZIMP_BRIDGE_BIN=" + fake_bridge + " " + live(config, records, "--link unitree"));
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("ok    robot_link: --link unitree: " + fake_bridge + " has the Unitree link"), std::string::npos) << r.out;
+  // A controller that needs ARM_STATE (the ARMPC) cannot go on the robot's bus, which has none.
+  r = run_command("ZIMP_BRIDGE_BIN=" + fake_bridge + " " + live(configs + "/controller_armpc.yaml", records, "--link unitree"));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.out.find("controller_armpc.yaml needs ARM_STATE"), std::string::npos) << r.out;
   r = run_command("ZIMP_BRIDGE_BIN=" + fake_bridge + " " + kZimp + " live --controller " + kController + " --config " + config +
                   " --records " + records + " --scenario " + dir + "/live_3s.yaml --link unitree --out " + dir + "/live_unitree --json");
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
@@ -181,7 +185,7 @@ TEST(Promotion, LiveRefusesUnpromotedThenPassesAfterPromoteAndRefusesAChangedByt
   ASSERT_EQ(unitree_run["processes"].size(), 2u) << unitree_run.dump(2);  // no ARM_STATE on the robot: no observer
   EXPECT_EQ(unitree_run["processes"][1]["name"], "bridge");
   const std::string argv = slurp(dir + "/fake-bridge.argv");
-  EXPECT_NE(argv.find("--link unitree --unitree-config " + kSource + "/datasets/configs/unitree_link.yaml --duration 3 --json"), std::string::npos) << argv;
+  EXPECT_NE(argv.find("--link unitree --unitree-config " + kSource + "/datasets/configs/unitree_link.yaml --stop-after 3 --json"), std::string::npos) << argv;
   EXPECT_EQ(argv.find("--scenario"), std::string::npos) << argv;
   const auto manifest = nlohmann::json::parse(slurp(dir + "/live_unitree/live.lcmlog.json"));
   EXPECT_NE(manifest.dump().find("\"source\":\"hardware\""), std::string::npos) << manifest.dump(2);

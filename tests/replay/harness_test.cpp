@@ -6,6 +6,7 @@
 #include <signal.h>
 
 #include <chrono>
+#include <filesystem>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -57,6 +58,25 @@ TEST(HarnessStartup, ANodeThatNeverSaysReadyIsNamedAndKilled) {
   ASSERT_GT(r.nodes[0].pid, 0);
   EXPECT_NE(::kill(r.nodes[0].pid, 0), 0) << "the mute node outlived the run";
   EXPECT_LT(took, 10.0);
+}
+
+// A node that stops in order (a bridge lying the robot down on SIGINT) keeps its own stop grace
+// when the run fails, where the others get the harness's second: it ends by itself, not killed.
+TEST(HarnessStop, ANodeThatStopsInOrderGetsItsGraceWhenTheRunFails) {
+  const std::string dir = scratch_dir("harness_stop_in_order");
+  replay::HarnessOptions o = options(dir);
+  replay::NodeSpec slow = shell_node("bridge", "trap 'sleep 1.5; touch " + dir + "/down; exit 0' INT; while :; do sleep 0.05; done",
+                                     false, false);
+  slow.stop_grace_s = 4.0;
+  slow.stops_in_order = true;
+  o.nodes = {slow, shell_node("failer", "sleep 0.3; exit 3", false, true)};
+  const replay::HarnessResult r = replay::run_harness(o);
+  EXPECT_NE(r.failure, "");
+  ASSERT_EQ(r.nodes.size(), 2u);
+  ASSERT_TRUE(r.nodes[0].status.has_value());
+  EXPECT_EQ(r.nodes[0].status->signal, 0) << r.nodes[0].status->describe();
+  EXPECT_EQ(r.nodes[0].status->code, 0);
+  EXPECT_TRUE(std::filesystem::exists(dir + "/down"));
 }
 
 }  // namespace

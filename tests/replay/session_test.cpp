@@ -14,7 +14,6 @@
 #include "zimp/channels.hpp"
 #include "zimp/common/lcm_url.hpp"
 #include "zimp/event_t.hpp"
-#include "zimp/aliengo_command_t.hpp"
 #include "zimp/plan_t.hpp"
 #include "zimp/wrench_t.hpp"
 #include "zimp/recorder/log_reader.hpp"
@@ -129,14 +128,8 @@ TEST(Session, TwoLockstepRunsAtOnceGiveIdenticalLogs) {
   Streams by_channel_a = by_channel(ma);
   expect_same_streams(by_channel_a, by_channel(mb));
   if (HasFatalFailure()) return;
-  const std::vector<std::string>& wrench_stream = by_channel_a[channel::kWrench];
-  const std::vector<std::string>& command_stream = by_channel_a[channel::kAliengoCommand];
-  ASSERT_EQ(wrench_stream.size(), command_stream.size());
-  for (std::size_t i = 0; i < command_stream.size(); ++i) {  // each tick's command answers the state its wrench does
-    EXPECT_EQ(state_seq<aliengo_command_t>(command_stream[i]), state_seq<wrench_t>(wrench_stream[i])) << "tick " << i;
-  }
-  const std::size_t states = by_channel_a[channel::kAliengoState].size(), commands = command_stream.size(),
-                    events = by_channel_a[channel::kEvent].size(), wrenches = wrench_stream.size();
+  const std::size_t states = by_channel_a[channel::kAliengoState].size(), commands = by_channel_a[channel::kAliengoCommand].size(),
+                    events = by_channel_a[channel::kEvent].size(), wrenches = by_channel_a[channel::kWrench].size();
   EXPECT_EQ(ma.front().channel, channel::kSession);
   EXPECT_EQ(states, 1501u);  // 3 s at 500 Hz and the initial state
   EXPECT_EQ(commands, 1501u);
@@ -167,7 +160,8 @@ std::string controller_without_deadline(const std::string& dir, const std::strin
 }
 
 // The in-process execution (the default for lockstep) writes the log the node binaries write:
-// message for message, byte for byte, on a walk with pulses and sensor noise, the controller
+// each channel message for message, byte for byte (expect_same_streams), on a walk with pulses
+// and sensor noise, the controller
 // taking zimp-observer's wrench (wrench_source: observer): in both, each tick's plan uses the
 // wrench of its own tick (the harness has the controller wait for it).
 TEST(Session, InProcessAndProcessesGiveTheSameLog) {

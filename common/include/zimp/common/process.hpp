@@ -12,6 +12,7 @@
 
 #include <sys/types.h>
 
+#include <csignal>
 #include <optional>
 #include <string>
 #include <vector>
@@ -24,6 +25,12 @@ struct ProcessSpec {
   std::string stdout_path;        // empty: /dev/null
   std::string stderr_path;        // empty: the same file as stdout
   std::vector<int> inherited_fds = {};  // open descriptors the child keeps (a lock it must hold too)
+  // What the child gets when this process dies: SIGKILL, or SIGINT for one that must stop in
+  // order (a bridge lies the robot down first; it still never outlives its parent for long).
+  int parent_death_signal = SIGKILL;
+  // In a process group of its own: a terminal's Ctrl-C reaches only this process, which then
+  // stops its children one signal each (a second SIGINT would end a lying-down bridge at once).
+  bool own_process_group = false;
 };
 
 struct ExitStatus {

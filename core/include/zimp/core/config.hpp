@@ -32,6 +32,10 @@ ArmParams parse_arm_config(const std::string& yaml_text, const std::string& sour
 // The arm as a config in the links-written-out form (17 significant digits: parse_arm_config
 // reads back the same numbers), for `zimp analyze identify --write-arm`.
 std::string arm_config_yaml(const ArmParams& arm);
+
+// A number as text that reads back to the same double (17 significant digits, "3" for 3.0): what
+// a config, a model or a command line written by the program says.
+std::string exact_number_text(double v);
 GaitParams parse_gait_config(const std::string& yaml_text, const std::string& source);
 
 ArmRegime parse_regime(const std::string& name, const std::string& source, const std::string& field);

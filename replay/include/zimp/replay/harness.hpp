@@ -38,6 +38,9 @@ struct NodeSpec {
   // SIGINT to SIGKILL at the end, at least (a bridge lying the robot down on its stop needs the
   // supervisor's damping and lie-down time, even when the run failed); 0: the harness's.
   double stop_grace_s = 0.0;
+  // Signalled by the harness alone and once (its own process group, so a terminal's Ctrl-C is
+  // the harness's to pass on), and SIGINT rather than SIGKILL if the harness itself dies.
+  bool stops_in_order = false;
 };
 
 struct NodeRecord {
