@@ -7,9 +7,11 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
 #include <chrono>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <thread>
@@ -224,6 +226,28 @@ char Process::kernel_state() const {
   std::getline(in, stat);
   const std::size_t paren = stat.rfind(')');  // the command name may hold spaces and parentheses
   return paren != std::string::npos && paren + 2 < stat.size() ? stat[paren + 2] : '?';
+}
+
+CapturedRun run_captured(const std::string& name, const std::vector<std::string>& argv, double timeout_s) {
+  static std::atomic<int> counter{0};
+  const std::string stem = (std::filesystem::temp_directory_path() /
+                            ("zimp-" + name + "-" + std::to_string(::getpid()) + "-" + std::to_string(counter++)))
+                               .string();
+  CapturedRun r;
+  {
+    Process p = Process::start({name, argv, stem + ".out", stem + ".err"});
+    std::optional<ExitStatus> st = timeout_s > 0 ? p.wait_for(timeout_s) : std::optional<ExitStatus>(p.wait());
+    r.status = st ? *st : p.stop(1.0);
+    r.last_error_line = p.last_stderr_lines(1);
+  }
+  std::ifstream in(stem + ".out");
+  std::stringstream text;
+  text << in.rdbuf();
+  r.out = text.str();
+  std::error_code ec;
+  std::filesystem::remove(stem + ".out", ec);
+  std::filesystem::remove(stem + ".err", ec);
+  return r;
 }
 
 }  // namespace zimp

@@ -9,8 +9,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "zimp/common/error.hpp"
 #include "zimp/common/json.hpp"
@@ -33,13 +31,6 @@ std::string fixed(double v, int digits) {
   return buf;
 }
 
-std::string read_all(const std::string& path) {
-  std::ifstream f(path);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
-
 LiveCheck check_controller_config(const std::string& config) {
   try {
     controller::load_controller_params(config);
@@ -58,23 +49,14 @@ LiveCheck check_bridge_config(const std::string& path) {
   }
 }
 
-// What a program prints on stdout for argv, or why it could not (no motor is commanded by it).
+// What a program prints on stdout for argv (none of them commands a motor); `why` when it failed.
 struct Answer {
   bool ok = false;
   std::string out, why;
 };
 Answer ask(const std::string& name, const std::vector<std::string>& argv) {
-  const std::string tmp = (fs::temp_directory_path() / ("zimp-live-" + name + "-" + std::to_string(::getpid()))).string();
-  Process p = Process::start({name, argv, tmp + ".out", tmp + ".err"});
-  std::optional<ExitStatus> st = p.wait_for(20.0);
-  if (!st) st = p.stop(1.0);
-  Answer a;
-  a.out = read_all(tmp + ".out");
-  a.ok = st->ok();
-  if (!a.ok) a.why = st->describe() + ": " + p.last_stderr_lines(1);
-  fs::remove(tmp + ".out");
-  fs::remove(tmp + ".err");
-  return a;
+  const CapturedRun run = run_captured(name, argv, 20.0);
+  return {run.status.ok(), run.out, run.status.ok() ? "" : run.status.describe() + ": " + run.last_error_line};
 }
 
 // The Unitree link: the bridge that would run was built with the SDK, the link's config

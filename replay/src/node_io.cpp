@@ -3,7 +3,6 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cctype>
 #include <cstdlib>
 #include <filesystem>
@@ -76,14 +75,9 @@ NodeIo describe_node(const std::string& node) {
     throw InputError("unknown node '" + node + "': no " + env_name(node) + ", build-tree or PATH binary of that name (known: " +
                      known_list() + ")");
   }
-  static std::atomic<int> counter{0};
-  const std::string stem =
-      (fs::temp_directory_path() / ("zimp-describe-io-" + std::to_string(::getpid()) + "-" + std::to_string(counter++))).string();
-  Process p = Process::start({node, {paths.front(), "--describe-io"}, stem + ".json", stem + ".err"});
-  const ExitStatus status = p.wait();
-  const std::string text = status.ok() ? read_text_file(stem + ".json") : std::string();
-  fs::remove(stem + ".json");
-  fs::remove(stem + ".err");
+  const CapturedRun run = run_captured(node, {paths.front(), "--describe-io"});
+  const ExitStatus& status = run.status;
+  const std::string& text = run.out;
   if (!status.ok()) throw InputError("unknown node '" + node + "': " + paths.front() + " --describe-io " + status.describe());
   const nlohmann::json j = parse_json(text, paths.front() + " --describe-io");
   NodeIo io;

@@ -2,7 +2,6 @@
 
 #include <unistd.h>
 
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -122,16 +121,10 @@ HarnessResult run_in_process(const SessionOptions& o, const ScenarioFacts& sc, r
 }  // namespace
 
 ScenarioFacts describe_scenario(const std::string& sim, const std::string& scenario) {
-  static std::atomic<int> counter{0};
-  const std::string stem = (fs::temp_directory_path() / ("zimp-describe-" + std::to_string(::getpid()) + "-" +
-                                                          std::to_string(counter++)))
-                               .string();
-  Process p = Process::start({"sim", {sim, "--config", scenario, "--describe"}, stem + ".json", stem + ".err"});
-  const ExitStatus status = p.wait();
-  const std::string out = read_text_file(stem + ".json");
-  std::string line = p.last_stderr_lines(1);
-  fs::remove(stem + ".json");
-  fs::remove(stem + ".err");
+  const CapturedRun run = run_captured("sim", {sim, "--config", scenario, "--describe"});
+  const ExitStatus& status = run.status;
+  const std::string& out = run.out;
+  std::string line = run.last_error_line;
   if (!status.ok()) {
     const std::string prefix = std::string(kSimNodeName) + ": ";
     if (line.rfind(prefix, 0) == 0) line = line.substr(prefix.size());

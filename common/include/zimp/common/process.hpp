@@ -84,4 +84,14 @@ class Process {
 // when there is none.
 std::optional<std::string> find_program(const std::string& argv0);
 
+// A short-lived child run to its end for what it prints (`--describe`, `--describe-io`): its
+// stdout, how it ended, its last stderr line. Stopped (SIGINT, then SIGKILL) after `timeout_s` if
+// positive. Throws InputError when it cannot start.
+struct CapturedRun {
+  ExitStatus status;
+  std::string out;
+  std::string last_error_line;
+};
+CapturedRun run_captured(const std::string& name, const std::vector<std::string>& argv, double timeout_s = -1.0);
+
 }  // namespace zimp
