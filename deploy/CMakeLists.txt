@@ -57,7 +57,7 @@ endif()
 # the golden suite and a campaign as `zimp` children; `zimp live`'s checks and its session.
 add_library(zimp_deploy_promotion src/promotion.cpp src/promote.cpp src/live.cpp src/live_session.cpp)
 target_include_directories(zimp_deploy_promotion PUBLIC include)
-target_link_libraries(zimp_deploy_promotion PUBLIC zimp_common nlohmann_json::nlohmann_json
+target_link_libraries(zimp_deploy_promotion PUBLIC zimp_common zimp_controller nlohmann_json::nlohmann_json
   PRIVATE zimp_deploy_bridge zimp_controller_config zimp_replay yaml-cpp::yaml-cpp)
 target_compile_definitions(zimp_deploy_promotion PRIVATE ZIMP_BRIDGE_BINARY="$<TARGET_FILE:zimp-bridge>")
 zimp_defaults(zimp_deploy_promotion)

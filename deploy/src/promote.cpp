@@ -198,25 +198,26 @@ PromotionRecord run_promote(const PromoteOptions& o) {
   PromotionRecord rec;
   rec.subject = hash_subject(o.controller, o.config);
   const std::string binary = rec.subject.binary.path, config = rec.subject.config.path;
-  controller::load_controller_params(config);  // a config the controller refuses is bad input, named here
+  const controller::ControllerParams params = controller::load_controller_params(config);  // refused: bad input, named here
+  const std::string suite_dir = o.suite.empty() ? default_golden_suite(o.datasets_dir, params) : o.suite;
   std::error_code ec;
-  if (!fs::is_directory(o.suite, ec)) throw InputError("--suite '" + o.suite + "': not a folder");
+  if (!fs::is_directory(suite_dir, ec)) throw InputError("--suite '" + suite_dir + "': not a folder");
   if (!fs::is_regular_file(o.campaign, ec)) throw InputError(o.campaign + ": cannot read (no such file)");
   rec.created_utc = utc_now("%Y-%m-%dT%H:%M:%SZ");
 
   const std::string work = fresh_work_dir(o.work_dir);
   const std::string env = "ZIMP_CONTROLLER_BIN=" + binary;
   const auto [campaign, base_scenario] = derive_campaign(o.campaign, config, work);
-  rec.datasets = hash_tree(o.suite);
+  rec.datasets = hash_tree(suite_dir);
   for (const FileHash& f : hash_tree(o.campaign)) rec.datasets.push_back(f);
   for (const FileHash& f : hash_tree(base_scenario)) rec.datasets.push_back(f);
   for (const FileHash& f : files_named_by(base_scenario)) rec.datasets.push_back(f);
 
   std::cerr << "zimp promote: " << binary << " with " << config << "\n"
-            << "zimp promote: [1/2] golden replay suite " << o.suite << " (work folder " << work << ")\n";
-  const std::vector<std::string> suite_argv = {"env", env, o.zimp, "replay", "--suite", o.suite, "--config", config, "--json"};
+            << "zimp promote: [1/2] golden replay suite " << suite_dir << " (work folder " << work << ")\n";
+  const std::vector<std::string> suite_argv = {"env", env, o.zimp, "replay", "--suite", suite_dir, "--config", config, "--json"};
   const ExitStatus suite_st = run_forwarding("replay suite", suite_argv, work + "/suite.json", work + "/suite.err");
-  const Verdict suite = suite_verdict(suite_st, work + "/suite.json", work + "/suite.err", o.suite, rec);
+  const Verdict suite = suite_verdict(suite_st, work + "/suite.json", work + "/suite.err", suite_dir, rec);
   rec.verdicts.push_back(suite);
   std::cerr << "zimp promote: replay suite " << (suite.pass ? "PASS" : "FAIL") << ": " << suite.detail << "\n";
 
@@ -238,6 +239,10 @@ PromotionRecord run_promote(const PromoteOptions& o) {
   std::cerr << "zimp promote: " << (rec.passed ? "PROMOTED" : "NOT PROMOTED") << ": record " << record_path(o.records_dir, rec.subject)
             << "\n";
   return rec;
+}
+
+std::string default_golden_suite(const std::string& datasets_dir, const controller::ControllerParams& config) {
+  return (fs::path(datasets_dir) / (config.mpc.apply_after_ticks > 0 ? "sessions_live" : "sessions")).string();
 }
 
 }  // namespace zimp::deploy

@@ -33,7 +33,7 @@ struct PromoteVerb {
 
 int run_promote_verb(PromoteVerb v) {
   if (v.o.records_dir.empty()) v.o.records_dir = default_records_dir();
-  if (v.o.suite.empty()) v.o.suite = datasets_dir() + "/sessions";
+  v.o.datasets_dir = datasets_dir();  // the default suite's (default_golden_suite), when --suite is not given
   if (v.o.campaign.empty()) v.o.campaign = datasets_dir() + "/campaigns/promotion.yaml";
   v.o.zimp = self_exe();
   const PromotionRecord rec = run_promote(v.o);
@@ -58,7 +58,7 @@ struct LiveVerb {
 int run_live_verb(LiveVerb v) {
   const std::string configs = default_config_dir();
   if (v.o.controller.empty()) v.o.controller = replay::controller_binary();
-  if (v.o.config.empty()) v.o.config = configs + "/controller.yaml";
+  if (v.o.config.empty()) v.o.config = configs + "/controller_live.yaml";
   if (v.o.records_dir.empty()) v.o.records_dir = default_records_dir();
   if (v.o.bridge_config.empty()) v.o.bridge_config = configs + "/bridge.yaml";
   if (v.o.scenario.empty()) v.o.scenario = configs + "/scenarios/walk_realtime_2p5kg_cd.yaml";
@@ -104,7 +104,9 @@ void register_promote(CLI::App& app, int& exit_code) {
   sub->add_option("--config", v->o.config, "its controller config (YAML)")->required();
   sub->add_option("--records", v->o.records_dir, "folder of promotion records (default $XDG_DATA_HOME/zimp/promotions or "
                                                  "~/.local/share/zimp/promotions)");
-  sub->add_option("--suite", v->o.suite, "golden sessions to replay (default datasets/sessions)");
+  sub->add_option("--suite", v->o.suite,
+                  "golden sessions to replay (default datasets/sessions, datasets/sessions_live for a config with "
+                  "mpc.apply_after_ticks > 0)");
   sub->add_option("--campaign", v->o.campaign, "check campaign (default datasets/campaigns/promotion.yaml)");
   sub->add_option("--work", v->o.work_dir, "folder for the run's outputs (a fresh zimp-promote-* inside it; default $TMPDIR)");
   sub->add_option("--jobs", v->o.jobs, "campaign sessions at once")->capture_default_str()->check(CLI::PositiveNumber);
@@ -118,7 +120,8 @@ void register_live(CLI::App& app, int& exit_code) {
       "live", "live control through zimp-bridge, only for a promoted controller build and config; --dry-run makes every check "
               "(promotion record, configs, robot link, clock) without commanding a motor");
   sub->add_option("--controller", v->o.controller, "zimp-controller binary (default: ZIMP_CONTROLLER_BIN, the build tree's, PATH)");
-  sub->add_option("--config", v->o.config, "controller config (default datasets/configs/controller.yaml)");
+  sub->add_option("--config", v->o.config,
+                  "controller config (default datasets/configs/controller_live.yaml: the MPC beside the ticks)");
   sub->add_option("--records", v->o.records_dir, "folder of promotion records (as zimp promote)");
   sub->add_option("--bridge-config", v->o.bridge_config, "zimp-bridge's config (default datasets/configs/bridge.yaml)");
   sub->add_option("--scenario", v->o.scenario,

@@ -1,9 +1,15 @@
 // The controller config: the stock file loads; a bad field is named.
 #include <gtest/gtest.h>
 
+#include <sstream>
+#include <string>
+#include <vector>
+
 #include "../core/test_configs.hpp"
 #include "controller_fixtures.hpp"
 #include "zimp/common/error.hpp"
+#include "zimp/common/files.hpp"
+#include "zimp/controller/node_config.hpp"
 #include "zimp/core/config.hpp"
 
 namespace zimp::controller {
@@ -34,6 +40,26 @@ TEST(ControllerConfig, StockFileLoads) {
   EXPECT_EQ(p.mpc.solver, MpcSolverKind::Structured);
   EXPECT_EQ(p.mpc.apply_after_ticks, 0);  // solved and applied in the tick that asks
   EXPECT_NEAR(p.robot.fall.max_tilt_rad, 40 * M_PI / 180, 1e-12);  // the robot config's fall, the controller's too
+}
+
+// What zimp live runs by default is the stock config with the MPC beside the ticks, nothing else:
+// every line but its header comment and apply_after_ticks is controller.yaml's, so a change to
+// one that is not made to the other fails here (and the live goldens, datasets/sessions_live,
+// follow it: replay/README.md "Golden sessions").
+TEST(ControllerConfig, TheLiveConfigIsTheStockOneBesideTheTicks) {
+  const auto lines = [](const std::string& path) {
+    std::vector<std::string> out;
+    std::istringstream in(read_text_file(path));
+    for (std::string line; std::getline(in, line);) {
+      if (line.rfind("#", 0) == 0) continue;  // the header comment
+      out.push_back(line.find("apply_after_ticks:") != std::string::npos ? "apply_after_ticks" : line);
+    }
+    return out;
+  };
+  EXPECT_EQ(lines(test::stock_config("controller_live.yaml")), lines(test::stock_config("controller.yaml")));
+  const ControllerParams live = load_controller_params(test::stock_config("controller_live.yaml"));
+  EXPECT_EQ(live.mpc.apply_after_ticks, 2);
+  EXPECT_EQ(load_controller_params(test::stock_config("controller.yaml")).mpc.apply_after_ticks, 0);
 }
 
 TEST(ControllerConfig, BadFieldIsNamed) {

@@ -98,6 +98,20 @@ TEST(ReplayGoldens, EverySessionReplaysBitExactlyThreeTimesInARow) {
   }
 }
 
+// The live goldens (the same recorded inputs, the outputs of the live config, the MPC two ticks
+// beside the loop): what `zimp promote` replays a live config against by default. With the stock
+// config instead they differ (each plan comes two ticks later), so a promotion against the wrong
+// suite fails rather than passes.
+TEST(ReplayGoldens, TheLiveSuiteReplaysBitExactlyWithTheLiveConfigOnly) {
+  const std::string live_suite = std::string(ZIMP_SOURCE_DIR) + "/datasets/sessions_live";
+  const std::string configs = std::string(ZIMP_SOURCE_DIR) + "/datasets/configs";
+  CommandResult r = run_command(kZimp + " replay --suite " + live_suite + " --config " + configs + "/controller_live.yaml --json");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  expect_suite_identical(json_of(r));
+  r = run_command(kZimp + " replay --suite " + live_suite + " --config " + configs + "/controller.yaml --json");
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+}
+
 TEST(ReplayGoldens, TwoProcessesAtOnceBothReplayBitExactly) {
   const std::string dir = scratch_dir("replay_parallel");
   std::vector<Process> ps;
