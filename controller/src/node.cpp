@@ -22,6 +22,15 @@ double seconds_on(SolveClock clock) {
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
+// One solve and its time on `clock` (the tick's solve and the one beside the ticks alike).
+SolveResult timed_solve(const MpcSolver& solver, SolveClock clock, const MpcProblem& problem, const WarmStart& warm,
+                        double& elapsed_s) {
+  const double t0 = seconds_on(clock);
+  SolveResult r = solver.solve(problem, warm);
+  elapsed_s = seconds_on(clock) - t0;
+  return r;
+}
+
 }  // namespace
 
 // The solver as step() sees it, timing each solve on the node's clock: the clock is read around
@@ -31,9 +40,9 @@ class ControllerNode::TimedSolver final : public MpcSolver {
  public:
   TimedSolver(const MpcSolver& inner, SolveClock clock) : inner_(inner), clock_(clock) {}
   SolveResult solve(const MpcProblem& problem, const WarmStart& warm) const override {
-    const double t0 = seconds_on(clock_);
-    SolveResult r = inner_.solve(problem, warm);
-    elapsed_s_ = seconds_on(clock_) - t0;
+    double elapsed = 0.0;
+    SolveResult r = timed_solve(inner_, clock_, problem, warm, elapsed);
+    elapsed_s_ = elapsed;
     return r;
   }
   std::string name() const override { return inner_.name(); }
@@ -62,9 +71,7 @@ ControllerNode::~ControllerNode() {
 }
 
 void ControllerNode::solve_job() {
-  const double t0 = seconds_on(clock_);
-  job_.finished.result = solver_->solve(job_.request.problem, job_.request.warm);
-  job_.elapsed_s = seconds_on(clock_) - t0;
+  job_.finished.result = timed_solve(*solver_, clock_, job_.request.problem, job_.request.warm, job_.elapsed_s);
 }
 
 void ControllerNode::solve_thread() {
@@ -77,6 +84,9 @@ void ControllerNode::solve_thread() {
 }
 
 void ControllerNode::start_solve(SolveRequest request, std::optional<double> recorded_solve_time_s) {
+  // A step asks again before the last request's tick only after dropping that plan (damping,
+  // then a new start): that solve is waited for and its solution discarded.
+  if (in_flight_) wait_for_solve();
   job_.finished.plan_seq = request.plan_seq;
   job_.request = std::move(request);
   job_.recorded_solve_time_s = recorded_solve_time_s;
@@ -93,7 +103,8 @@ void ControllerNode::start_solve(SolveRequest request, std::optional<double> rec
 void ControllerNode::wait_for_solve() {
   if (execution_ == SolveExecution::Thread) {
     // A tick has nothing else to do meanwhile, so it polls for the first while: a blocked
-    // thread's wake-up cost 0.1 ms here.
+    // thread's wake-up cost 0.1 ms (measured when lockstep sessions still solved on the thread;
+    // live, the 2 ms loop is as short of it).
     bool done = false;
     for (int i = 0; i < 20000 && !done; ++i) done = done_.try_acquire();
     if (!done) done_.acquire();
@@ -118,13 +129,8 @@ NodeOutputs ControllerNode::on_state(const aliengo_state_t& msg, std::optional<d
     out.plan->solve_time_s = elapsed;  // measured here (or given by the log) so that replay reads it as data
     last_solve_time_s_ = elapsed;
   }
-  if (out.solve_request) {
-    // A step asks again before the last request's tick only after dropping that plan (damping,
-    // then a new start): its solve is waited for and its solution discarded.
-    if (in_flight_) wait_for_solve();
-    start_solve(std::move(*out.solve_request), recorded_solve_time_s);
-  }
-  return {std::move(out.events), std::move(out.gait), std::move(out.plan), out.command};
+  if (out.solve_request) start_solve(std::move(*out.solve_request), recorded_solve_time_s);
+  return {std::move(out.events), std::move(out.gait), std::move(out.plan), std::move(out.command)};
 }
 
 event_t ControllerNode::refused(const std::string& channel, std::size_t size) {

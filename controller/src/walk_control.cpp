@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "zimp/controller/walk_contacts.hpp"
 #include "walk_footholds.hpp"
@@ -149,7 +150,7 @@ void apply_plan(const ControllerParams& p, ControllerState& state, const PlanAsk
       enter_damping(state, out, s, {"solver_failure", std::to_string(w.solver_failures) + " consecutive failed MPC solves"});
     }
   }
-  out.plan = msg;
+  out.plan = std::move(msg);
 }
 
 // One MPC problem over the horizon from the state now: solved and applied here, or (with

@@ -70,12 +70,13 @@ RecordedBridge read_log(const std::string& log) {
 
 BridgeReplayResult replay_bridge(const BridgeParams& params, const std::string& log) {
   const RecordedBridge rec = read_log(log);
+  const auto missing = [&](const bridge_tick_t& t, const char* named_channel, int64_t seq) {
+    return InputError(log + ": " + std::string(channel::kBridgeTick) + " seq " + std::to_string(t.seq) + " names " + named_channel +
+                      " seq " + std::to_string(seq) + ", which the log does not hold");
+  };
   auto robot_state = [&](int64_t seq, const bridge_tick_t& t) -> const aliengo_state_t& {
     const auto it = rec.robot.find(seq);
-    if (it == rec.robot.end()) {
-      throw InputError(log + ": " + std::string(channel::kBridgeTick) + " seq " + std::to_string(t.seq) + " names " +
-                       channel::kRobotState + " seq " + std::to_string(seq) + ", which the log does not hold");
-    }
+    if (it == rec.robot.end()) throw missing(t, channel::kRobotState, seq);
     return it->second;
   };
   BridgeState state;
@@ -91,10 +92,7 @@ BridgeReplayResult replay_bridge(const BridgeParams& params, const std::string& 
     in.robot_received_us = t.robot_received_us;
     if (t.command_seq >= 0) {
       const auto it = rec.commands.find({t.command_seq, t.command_utime});
-      if (it == rec.commands.end()) {
-        throw InputError(log + ": " + std::string(channel::kBridgeTick) + " seq " + std::to_string(t.seq) + " names " +
-                         channel::kAliengoCommand + " seq " + std::to_string(t.command_seq) + ", which the log does not hold");
-      }
+      if (it == rec.commands.end()) throw missing(t, channel::kAliengoCommand, t.command_seq);
       in.command = &it->second;
     }
     in.command_received_us = t.command_received_us;

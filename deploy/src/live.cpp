@@ -65,37 +65,27 @@ Answer ask(const std::string& name, const std::vector<std::string>& argv) {
 // arm encoders: no observer, no ARMPC). Nothing is sent to the robot (the legacy SDK has no query
 // without a command).
 LiveCheck check_unitree_link(const LiveOptions& o) {
+  const auto fail = [](const std::string& why) { return LiveCheck{"robot_link", false, "--link unitree: " + why}; };
+  const std::string bridge = bridge_binary();
   try {
     const controller::ControllerParams p = controller::load_controller_params(o.config);
     if (p.mpc.model != controller::MpcModel::Srbd || p.wrench_source == controller::WrenchSource::Observer) {
-      return {"robot_link", false,
-              "--link unitree: " + o.config + " needs ARM_STATE (the ARMPC or wrench_source observer), which the robot's bus "
-              "does not have (deploy/README.md \"The Unitree link\"): use the nominal on static_arm"};
+      return fail(o.config + " needs ARM_STATE (the ARMPC or wrench_source observer), which the robot's bus does not have "
+                  "(deploy/README.md \"The Unitree link\"): use the nominal on static_arm");
     }
     replay::describe_scenario(replay::sim_binary(), o.scenario);
-  } catch (const std::exception& e) {
-    return {"robot_link", false, std::string("--link unitree: ") + e.what()};
-  }
-  const std::string bridge = bridge_binary();
-  const std::optional<std::string> found = find_program(bridge);
-  if (!found) return {"robot_link", false, "--link unitree: zimp-bridge not found ('" + bridge + "': set ZIMP_BRIDGE_BIN or put it on PATH)"};
-  try {
     load_unitree_link_config(o.unitree_config);
-  } catch (const std::exception& e) {
-    return {"robot_link", false, std::string("--link unitree: ") + e.what()};
-  }
-  try {
+    const std::optional<std::string> found = find_program(bridge);
+    if (!found) return fail("zimp-bridge not found ('" + bridge + "': set ZIMP_BRIDGE_BIN or put it on PATH)");
     const Answer a = ask("zimp-bridge", {*found, "--describe-links"});
-    if (!a.ok) return {"robot_link", false, "--link unitree: " + *found + " --describe-links " + a.why};
-    const nlohmann::json doc = parse_json(a.out, "zimp-bridge --describe-links");
-    if (!doc.value("unitree_sdk", false)) {
-      return {"robot_link", false,
-              "--link unitree: " + *found + " has no Unitree link (a build without the SDK: configure with "
-              "-DZIMP_UNITREE_SDK_DIR=..., deploy/README.md \"The Unitree link\")"};
+    if (!a.ok) return fail(*found + " --describe-links " + a.why);
+    if (!parse_json(a.out, "zimp-bridge --describe-links").value("unitree_sdk", false)) {
+      return fail(*found + " has no Unitree link (a build without the SDK: configure with -DZIMP_UNITREE_SDK_DIR=..., "
+                  "deploy/README.md \"The Unitree link\")");
     }
     return {"robot_link", true, "--link unitree: " + *found + " has the Unitree link; " + o.unitree_config + " validates"};
   } catch (const std::exception& e) {
-    return {"robot_link", false, std::string("--link unitree: ") + e.what()};
+    return fail(e.what());
   }
 }
 

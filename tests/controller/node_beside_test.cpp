@@ -45,7 +45,9 @@ BesideRun walk(const std::map<std::int64_t, std::int8_t>& teleops, double durati
   sim::SimNodeState st = sim::make_node_state(node);
   controller::ControllerParams params = stock_controller("gait_back_diagonal_crawl_df08.yaml");
   params.mpc.apply_after_ticks = after;
-  controller::ControllerNode ctl(params);
+  // On the node's own thread, timed by that thread's CPU clock: a solve the machine delays past
+  // the deadline would hold the plan in one run and not the other (the wall clock is live's).
+  controller::ControllerNode ctl(params, controller::SolveClock::ThreadCpu);
   BesideRun r;
   std::int64_t teleop_seq = 1000;
   for (;;) {

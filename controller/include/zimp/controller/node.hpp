@@ -6,8 +6,9 @@
 // releases the sim). The LCM shell (node/main.cpp) and the in-process session run this.
 //
 // With mpc.apply_after_ticks d > 0 the solve runs beside the ticks: a tick that asks for a plan
-// returns its command at once and the node solves on a thread of its own; d ticks later it waits
-// for that solve (if it is still running) and gives its solution to the step, which applies it.
+// returns its command at once and the node solves it (on a thread of its own live,
+// SolveExecution::Thread; in the asking tick in lockstep and replay, Inline); d ticks later it
+// waits for that solve (if it is still running) and gives its solution to the step, which applies it.
 // When a plan is applied is then a count of ticks, not a clock: live, lockstep and replay give
 // the same bits.
 
@@ -85,7 +86,8 @@ class ControllerNode {
 
   // The solve beside the ticks (mpc.apply_after_ticks > 0), on one thread the node keeps (a thread
   // started for each solve cost more than the solve: 15.7x real time against 19.5x in lockstep).
-  // Between `start` and the release of `done` the thread alone touches the solver and `job`.
+  // Between `start` and the release of `done` the thread alone touches the solver and `job`'s
+  // request, finished solve and elapsed time; the ticks meanwhile count `ticks_left` down.
   struct SolveJob {
     SolveRequest request;
     FinishedSolve finished;
