@@ -4,6 +4,7 @@ add_library(zimp_controller
   src/armpc_model.cpp
   src/body_state.cpp
   src/controller_params.cpp
+  src/foothold_edges.cpp
   src/gait.cpp
   src/ipopt_solver.cpp
   src/leg_command.cpp

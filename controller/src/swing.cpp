@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "zimp/controller/foothold_edges.hpp"
 #include "zimp/core/leg_kinematics.hpp"
 
 namespace zimp::controller {
@@ -19,7 +20,8 @@ Vec3 plan_foothold(const ControllerParams& p, Leg leg, const Vec3& base_at_touch
   const Eigen::Rotation2Dd rz(yaw);
   const Vec2 hip_xy = base_at_touchdown.head<2>() + rz * nominal.head<2>();
   const double stance_time = p.gait.duty_factor / p.gait.step_frequency_hz;
-  const Vec2 xy = hip_xy + 0.5 * stance_time * v_des + p.swing.foothold_velocity_gain * (v_measured - v_des);
+  Vec2 xy = hip_xy + 0.5 * stance_time * v_des + p.swing.foothold_velocity_gain * (v_measured - v_des);
+  if (terrain != nullptr) xy = foothold_off_edges(*terrain, xy, p.swing.edges);
   const double ground = terrain != nullptr ? terrain->height_at(xy.x(), xy.y()).value_or(ground_z) : ground_z;
   return {xy.x(), xy.y(), ground + p.robot.foot_radius};
 }

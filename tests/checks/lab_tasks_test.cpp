@@ -28,13 +28,16 @@ TEST(LabTasks, RoughTerrainWalksOverTheBlocks) {
   const std::string dir = scratch_dir("lab_rough_terrain");
   const nlohmann::json s = run_session("lab_rough_terrain", dir + "/out");
   EXPECT_EQ(s.at("fell"), false);
-  // README: 3.30 m travelled in the 40 s (0.1 m/s commanded for 34 s).
-  EXPECT_NEAR(s.at("mean_forward_speed_mps").get<double>() * s.at("sim_time_s").get<double>(), 3.30, 0.05);
+  // README: 3.29 m travelled in the 40 s (0.1 m/s commanded for 34 s).
+  EXPECT_NEAR(s.at("mean_forward_speed_mps").get<double>() * s.at("sim_time_s").get<double>(), 3.29, 0.05);
+  // Every invariant holds now that footholds keep off the map's edges (before: the minimum
+  // margin at -0.058 m, a foot that slid off a block's edge).
   const CommandResult c = run_command(std::string(ZIMP_BINARY) + " check " + dir + "/out/session.lcmlog --json");
-  ASSERT_TRUE(c.exit_code == 0 || c.exit_code == 1) << c.err;  // 1: an invariant failed (the README says which)
+  ASSERT_EQ(c.exit_code, 0) << c.out << c.err;
   const nlohmann::json v = nlohmann::json::parse(c.out);
   EXPECT_TRUE(v.at("metrics").at("fall_time_s").is_null());
-  EXPECT_NEAR(v.at("metrics").at("violation_percent").get<double>(), 0.60, 0.05);
+  EXPECT_NEAR(v.at("metrics").at("violation_percent").get<double>(), 0.54, 0.05);
+  EXPECT_NEAR(v.at("metrics").at("min_margin_m").get<double>(), -0.011, 0.005);
 }
 
 // Forward, turn in place, backward, stop: no fall, every invariant holds.

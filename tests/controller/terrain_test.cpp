@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "controller_fixtures.hpp"
+#include "zimp/controller/foothold_edges.hpp"
 #include "zimp/controller/ipopt_solver.hpp"
 #include "zimp/controller/step.hpp"
 #include "zimp/controller/swing.hpp"
@@ -83,6 +84,61 @@ TEST(Terrain, UnreadableOctreeIsAnEventAndTheControllerCarriesOn) {
   bool named = false;
   for (const auto& r : next.command.inputs) named = named || (r.channel == "ZIMP_TERRAIN" && r.seq == 4);
   EXPECT_TRUE(named);
+}
+
+// The edge of step_terrain() is the side at x = 0.30 between its 0 m and 0.1 m columns.
+TEST(FootholdEdges, DistanceIsToTheSideBetweenColumnsOfDifferentHeight) {
+  std::string error;
+  const auto map = TerrainMap::from_message(step_terrain(), error);
+  ASSERT_TRUE(map.has_value()) << error;
+  EXPECT_NEAR(distance_to_edge(*map, Vec2(0.29, 0.1), 0.04, 0.1), 0.01, 1e-9);
+  EXPECT_NEAR(distance_to_edge(*map, Vec2(0.35, -0.2), 0.04, 0.1), 0.05, 1e-9);
+  EXPECT_DOUBLE_EQ(distance_to_edge(*map, Vec2(0.0, 0.0), 0.04, 0.1), 0.1);  // none within reach
+  EXPECT_DOUBLE_EQ(distance_to_edge(*map, Vec2(0.29, 0.1), 0.2, 0.1), 0.1);   // the step is below 0.2 m
+}
+
+TEST(FootholdEdges, AFootholdOnAnEdgeMovesToTheNearestClearPoint) {
+  std::string error;
+  const auto map = TerrainMap::from_message(step_terrain(), error);
+  ASSERT_TRUE(map.has_value()) << error;
+  const FootholdEdgeParams edges{0.04, 0.04, 0.1};
+  // 5 mm onto the step: 4.5 cm further onto it is clear (a grid of 1 cm, half the map's cell);
+  // 3.5 cm back is not.
+  const Vec2 moved = foothold_off_edges(*map, Vec2(0.305, 0.1), edges);
+  EXPECT_NEAR(moved.x(), 0.345, 1e-12);
+  EXPECT_DOUBLE_EQ(moved.y(), 0.1);
+  EXPECT_GE(distance_to_edge(*map, moved, 0.04, 0.1), 0.04);
+  // Clear ones stay exactly where they are, and clearance 0 turns it off.
+  EXPECT_EQ(foothold_off_edges(*map, Vec2(0.2, 0.1), edges), Vec2(0.2, 0.1));
+  EXPECT_EQ(foothold_off_edges(*map, Vec2(0.305, 0.1), FootholdEdgeParams{}), Vec2(0.305, 0.1));
+}
+
+TEST(FootholdEdges, WithoutAClearPointTheFarthestCandidateIsTaken) {
+  std::string error;
+  const auto map = TerrainMap::from_message(step_terrain(), error);
+  ASSERT_TRUE(map.has_value()) << error;
+  // A 3 cm search cannot leave the 4 cm band: the candidate farthest from the edge, 3 cm further
+  // onto the step (3 cm back would be 2.9 cm from it).
+  const Vec2 moved = foothold_off_edges(*map, Vec2(0.301, 0.1), FootholdEdgeParams{0.04, 0.04, 0.03});
+  EXPECT_NEAR(moved.x(), 0.331, 1e-12);
+  EXPECT_DOUBLE_EQ(moved.y(), 0.1);
+}
+
+// The stock config keeps footholds 0.04 m off edges: one planned onto the step's edge lands clear
+// of it, at the step's height.
+TEST(FootholdEdges, PlannedFootholdsKeepOffTheEdge) {
+  const ControllerParams p = test::stock_controller();
+  ASSERT_GT(p.swing.edges.clearance, 0.0);
+  std::string error;
+  const auto map = TerrainMap::from_message(step_terrain(), error);
+  ASSERT_TRUE(map.has_value());
+  const Vec2 v(0.1, 0);
+  const Vec3 nominal = plan_foothold(p, Leg::FL, Vec3(0.2, 0, 0), 0.0, v, v, 0.0, nullptr);
+  // The same foothold with the base moved so that it falls 1 cm short of the step.
+  const Vec3 base(0.2 + 0.29 - nominal.x(), 0, 0);
+  const Vec3 fl = plan_foothold(p, Leg::FL, base, 0.0, v, v, 0.0, &*map);
+  EXPECT_GE(distance_to_edge(*map, fl.head<2>(), p.swing.edges.step, 1.0), p.swing.edges.clearance);
+  EXPECT_LE((fl.head<2>() - Vec2(0.29, nominal.y())).norm(), p.swing.edges.search);
 }
 
 // A foothold beyond the leg's reach from the hip is pulled back along the line to the hip, keeping

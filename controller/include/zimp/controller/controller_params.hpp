@@ -60,6 +60,13 @@ struct WalkParams {
   double velocity_trim_limit{};
 };
 
+// Footholds kept off the terrain map's edges (foothold_edges.hpp): swing.foothold_edges.
+struct FootholdEdgeParams {
+  double clearance{};  // m from the foot's centre to any edge (0: footholds go where Raibert puts them)
+  double step{};       // m: neighbouring columns this far apart in height meet at an edge
+  double search{};     // m: how far from the Raibert foothold a clear one is looked for
+};
+
 struct SwingParams {
   JointGains gains;
   double foothold_velocity_gain{};  // Raibert term k (v - v_des), s
@@ -72,6 +79,7 @@ struct SwingParams {
   double early_touchdown_phase{};  // 0..1: a swing foot down past this phase is in stance from then on (1: never)
   double late_touchdown_max_s{};   // s: a foot not down when its swing ends reaches down this long at most (0: never)
   double late_reach_speed{};       // m/s: how fast it reaches down meanwhile
+  FootholdEdgeParams edges;
 };
 
 struct StanceParams {
