@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "zimp/controller/gait.hpp"
 #include "zimp/core/arm_model.hpp"
 #include "zimp/core/arm_modes.hpp"
 #include "zimp/core/config.hpp"
@@ -200,6 +201,8 @@ ControllerParams parse_controller_config(const std::string& yaml_text, const std
   if (!(p.mpc.fz_max > p.mpc.fz_min)) mpc.fail("fz_max", "must be above fz_min");
   p.mpc.zmp_margin = mpc.non_negative("zmp_margin");
   p.mpc.zmp_backoff = mpc.non_negative("zmp_backoff");
+  if (mpc.has("zmp_row_margin_two_leg")) p.mpc.zmp_row_margin_two_leg = mpc.non_negative("zmp_row_margin_two_leg");
+  p.mpc.two_leg_phases = has_two_leg_phases(gait);
   p.mpc.base_height = mpc.positive("base_height");
   const ConfigReader w = mpc.child("weights");
   p.mpc.w_rpy = w.non_negative_vec3("rpy");

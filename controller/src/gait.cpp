@@ -47,6 +47,11 @@ LegTiming leg_timing(const GaitParams& gait, const GaitClock& clock, Leg leg, do
   return out;
 }
 
+bool has_two_leg_phases(const GaitParams& gait) {
+  constexpr double kDutyEps = 1e-9;
+  return gait.type != GaitType::Stand && gait.duty_factor < 0.75 - kDutyEps;
+}
+
 Contacts contacts_at(const GaitParams& gait, const GaitClock& clock, double t) {
   Contacts c{};
   for (int i = 0; i < kNumLegs; ++i) c[static_cast<std::size_t>(i)] = leg_timing(gait, clock, static_cast<Leg>(i), t).contact;

@@ -81,6 +81,11 @@ LinearRows srbd_zmp_rows(const MpcParams& mpc, const Contacts& contact, const Fe
     }
   }
   const int n = static_cast<int>(edges.size());
+  // The ZMP a row's own margin inside the edge (subtracted one term at a time: the goldens' bits).
+  const auto inside = [&mpc](double distance) {
+    if (mpc.two_leg_phases && mpc.zmp_row_margin_two_leg) return distance - *mpc.zmp_row_margin_two_leg;
+    return distance - mpc.zmp_margin - mpc.zmp_backoff;
+  };
   LinearRows rows{Eigen::MatrixXd::Zero(n, kSrbdStates), Eigen::MatrixXd::Zero(n, kSrbdInputs),
                   Eigen::VectorXd::Zero(n), Eigen::VectorXd::Constant(n, kInf)};
   for (int r = 0; r < n; ++r) {
@@ -88,7 +93,7 @@ LinearRows srbd_zmp_rows(const MpcParams& mpc, const Contacts& contact, const Fe
     for (int i = 0; i < kNumLegs; ++i) {
       if (!contact[static_cast<std::size_t>(i)]) continue;
       const Vec2 p = feet[static_cast<std::size_t>(i)].head<2>();
-      rows.cu(r, 3 * i + 2) = (dir.dot(p - a) - mpc.zmp_margin - mpc.zmp_backoff) / normal_force;
+      rows.cu(r, 3 * i + 2) = inside(dir.dot(p - a)) / normal_force;
     }
   }
   return rows;

@@ -64,6 +64,7 @@ controller:
     fz_max: 250.0
     zmp_margin: 0.04             # m (paper): what the checks test and the sway aims past
     zmp_backoff: 0.01            # m the ZMP rows keep beyond zmp_margin (the plan's own back-off from the checked margin)
+    zmp_row_margin_two_leg: 0.0   # m: the rows' margin instead when the gait has two-leg phases (duty 0.7: README "Duty 0.7")
     base_height: 0.35
     max_position_lead: 0.25      # m the position reference may run ahead of the CoM (sway included)
     max_yaw_lead: 0.1            # rad the yaw reference may run ahead of the measured yaw (turns)

@@ -1,7 +1,9 @@
 // The nominal MPC's constraint rows: a known stance gives known force bounds, friction and ZMP rows.
 #include <gtest/gtest.h>
 
+#include "controller_fixtures.hpp"
 #include "mpc_fixtures.hpp"
+#include "zimp/controller/gait.hpp"
 #include "zimp/controller/srbd_mpc.hpp"
 
 namespace zimp::controller {
@@ -102,6 +104,43 @@ TEST(SrbdRows, BackoffMovesEveryZmpRowInward) {
   std::sort(corner.begin(), corner.end());
   EXPECT_NEAR(corner[0], -0.055, 1e-12);
   EXPECT_NEAR(corner[1], -0.055, 1e-12);
+}
+
+// A gait with two-leg phases (duty 0.7) gets the rows at zmp_row_margin_two_leg instead of
+// zmp_margin + zmp_backoff; duty 0.8 and standing keep the sum.
+TEST(SrbdRows, AGaitWithTwoLegPhasesHasItsOwnRowMargin) {
+  GaitParams gait{GaitType::BackDiagonalCrawl, 0.5, 0.7, 0.08};
+  EXPECT_TRUE(has_two_leg_phases(gait));
+  gait.duty_factor = 0.8;
+  EXPECT_FALSE(has_two_leg_phases(gait));
+  gait.duty_factor = 0.75;  // the swings touch, never overlap
+  EXPECT_FALSE(has_two_leg_phases(gait));
+  EXPECT_FALSE(has_two_leg_phases(GaitParams{GaitType::Stand, 0.0, 0.0, 0.0}));
+
+  MpcParams m = params();
+  m.zmp_backoff = 0.01;
+  m.zmp_row_margin_two_leg = 0.0;
+  const Contacts contact{true, false, true, true};
+  const double fz_total = m.mass * kGravity;
+  const Eigen::VectorXd spread = vertical({0.2 * fz_total, 0, 0.5 * fz_total, 0.3 * fz_total});
+  const Eigen::VectorXd four_feet_gait = srbd_zmp_rows(m, contact, rectangle(), fz_total).cu * spread;
+  m.two_leg_phases = true;
+  const Eigen::VectorXd two_leg_gait = srbd_zmp_rows(m, contact, rectangle(), fz_total).cu * spread;
+  ASSERT_EQ(two_leg_gait.size(), 3);
+  for (int r = 0; r < 3; ++r) EXPECT_NEAR(two_leg_gait[r], four_feet_gait[r] + 0.05, 1e-12);
+  const Vec2 zmp = center_of_pressure(spread, contact, rectangle());
+  EXPECT_NEAR(two_leg_gait.minCoeff(), zmp_margin(zmp, contact, rectangle()), 1e-12);
+  // A config without the key (recorded before it) keeps the sum, bit for bit.
+  m.zmp_row_margin_two_leg.reset();
+  const Eigen::VectorXd unset = srbd_zmp_rows(m, contact, rectangle(), fz_total).cu * spread;
+  for (int r = 0; r < 3; ++r) EXPECT_EQ(unset[r], four_feet_gait[r]);
+}
+
+// The stock configs read the gait: duty 0.7 sets two_leg_phases, duty 0.8 does not.
+TEST(SrbdRows, TheStockConfigKnowsWhetherItsGaitHasTwoLegPhases) {
+  EXPECT_TRUE(test::stock_controller("gait_back_diagonal_crawl_df07.yaml").mpc.two_leg_phases);
+  EXPECT_FALSE(test::stock_controller("gait_back_diagonal_crawl_df08.yaml").mpc.two_leg_phases);
+  EXPECT_EQ(test::stock_controller().mpc.zmp_row_margin_two_leg, 0.0);
 }
 
 TEST(SrbdRows, TwoFootSupportKeepsTheZmpAwayFromTheSegmentEnds) {

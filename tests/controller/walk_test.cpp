@@ -29,8 +29,6 @@ TEST(ClosedLoopWalk, BackDiagonalCrawlWithTheArmAndTwoKilogramsWalksForward) {
 
 // The circular crawl at the lab's duty 0.8 with the heaviest payload of the paper's springs (3.5 kg):
 // the static ZMP sits well ahead of the trunk and the nominal knows only the arm's static weight.
-// (At duty 0.7 the front pair swings together for 0.1 s: with the static arm wrench that falls with
-// 3.5 kg: controller/README.md.)
 TEST(ClosedLoopWalk, CircularCrawlWithThreeAndAHalfKilogramsWalksForward) {
   WalkRun run;
   run.gait_file = "gait_circular_crawl_df08.yaml";
@@ -48,6 +46,23 @@ TEST(ClosedLoopWalk, BothCrawlsWalkWithFiveKilograms) {
     run.gait_file = gait;
     run.payload_kg = 5.0;
     run.duration_s = 12.0;
+    const WalkResult r = run_walk(stock_controller(run.gait_file), run);
+    EXPECT_FALSE(r.fell) << gait << ": " << r.safe_mode << " at " << r.fell_at_s << " s";
+    EXPECT_NEAR(r.mean_forward_speed, 0.1, 0.01) << gait;
+  }
+}
+
+// Duty 0.7, the spectra's gait (Fig. 5c-d): the back-diagonal crawl fell at 2.6 s with the ZMP rows
+// 0.05 m inside every support (its first one-side two-leg phase), and the circular one with 5 kg
+// at 3.3 s; with the rows at mpc.zmp_row_margin_two_leg (0) both walk (controller/README.md
+// "Duty 0.7").
+TEST(ClosedLoopWalk, BothCrawlsWalkAtDutyZeroPointSeven) {
+  for (const auto& [gait, payload] : std::vector<std::pair<const char*, double>>{
+           {"gait_back_diagonal_crawl_df07.yaml", 2.0}, {"gait_circular_crawl_df07.yaml", 5.0}}) {
+    WalkRun run;
+    run.gait_file = gait;
+    run.payload_kg = payload;
+    run.duration_s = 8.0;
     const WalkResult r = run_walk(stock_controller(run.gait_file), run);
     EXPECT_FALSE(r.fell) << gait << ": " << r.safe_mode << " at " << r.fell_at_s << " s";
     EXPECT_NEAR(r.mean_forward_speed, 0.1, 0.01) << gait;

@@ -4,6 +4,7 @@
 // No field has a value of its own here (all zero): the values are the YAML's
 // (datasets/configs/controller.yaml), so a number in this header cannot disagree with the file run.
 
+#include <optional>
 #include <string>
 
 #include "zimp/core/params.hpp"
@@ -118,6 +119,14 @@ struct MpcParams {
   // m the ZMP rows keep beyond zmp_margin: the plan's own back-off, so that execution errors of
   // a few mm do not land half the ticks under the checked margin (the rows' margin is the sum).
   double zmp_backoff{};
+  // m: the rows' margin instead, when the gait has two-leg phases (has_two_leg_phases, set from
+  // the gait as the config is read). Between two of them every three-foot support starts with
+  // the CoM on a two-leg segment's line and has to carry it across to the next one: that takes a
+  // CoP outside the CoM, which a CoP held 0.05 m inside the support cannot give (controller/
+  // README.md "Duty 0.7").
+  // Absent (configs from before it, as old logs recorded them): zmp_margin + zmp_backoff.
+  std::optional<double> zmp_row_margin_two_leg;
+  bool two_leg_phases = false;
   double base_height{};  // m above the ground, reference
   // Diagonal weights on (rpy, position, angular velocity, linear velocity) errors and on forces.
   Vec3 w_rpy = Vec3::Zero(), w_pos = Vec3::Zero(), w_omega = Vec3::Zero(), w_vel = Vec3::Zero();

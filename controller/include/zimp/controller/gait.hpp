@@ -33,6 +33,10 @@ enum class StepDirection { Forward, Backward, Left, Right };
 // LH, RF, LF, RH), right the other way (RF, LH, RH, LF).
 std::array<double, kNumLegs> gait_phase_offsets(GaitType type, StepDirection direction = StepDirection::Forward);
 
+// Whether two legs are ever in the air at once: a crawl's four swings, a quarter cycle apart,
+// overlap below duty 0.75 (duty 0.7: four two-leg phases of 0.1 s a cycle).
+bool has_two_leg_phases(const GaitParams& gait);
+
 struct GaitClock {
   double start_time = std::numeric_limits<double>::infinity();  // s; infinity: standing
   double stop_time = std::numeric_limits<double>::infinity();   // s; no lift-off after this
