@@ -170,6 +170,7 @@ ControllerParams parse_controller_config(const std::string& yaml_text, const std
   if (p.swing.early_touchdown_phase > 1.0) swing.fail("early_touchdown_phase", "must be within [0, 1]");
   p.swing.late_touchdown_max_s = swing.non_negative("late_touchdown_max_s");
   p.swing.late_reach_speed = swing.non_negative("late_reach_speed");
+  p.swing.gravity_feedforward = swing.flag_or("gravity_feedforward", false);
   if (swing.has("foothold_edges")) {
     const ConfigReader edges = swing.child("foothold_edges");
     p.swing.edges.clearance = edges.non_negative("clearance");

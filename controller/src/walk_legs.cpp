@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "zimp/core/leg_kinematics.hpp"
+#include "zimp/core/whole_body.hpp"
 
 namespace zimp::controller {
 namespace {
@@ -41,6 +42,9 @@ LegCommand swing_leg_command(const ControllerParams& p, const BodyState& body, L
   if (std::abs(jac.determinant()) > kSingularJacobian) c.dq_des = jac.inverse() * vel_base;
   c.kp = p.swing.gains.kp;
   c.kd = p.swing.gains.kd;
+  if (p.swing.gravity_feedforward) {
+    c.tau_ff = -leg_gravity_torque(p.robot, leg, leg_joints(body.q, leg), body.rotation.transpose() * Vec3(0, 0, -kGravity));
+  }
   return c;
 }
 

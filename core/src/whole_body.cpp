@@ -1,5 +1,6 @@
 #include "zimp/core/whole_body.hpp"
 
+#include <array>
 #include <cmath>
 
 #include "zimp/core/arm_model.hpp"
@@ -69,6 +70,24 @@ Frame leg_link_frame(const RobotParams& robot, Leg leg, LegLink link, const Vec3
   f.origin += f.rotation * Vec3(0, 0, -robot.thigh_length);
   f.rotation = f.rotation * rot_y(q[2]);
   return f;
+}
+
+Vec3 leg_gravity_torque(const RobotParams& robot, Leg leg, const Vec3& q, const Vec3& gravity_base) {
+  constexpr std::array<LegLink, 3> kLinks = {LegLink::Hip, LegLink::Thigh, LegLink::Calf};
+  std::array<Frame, 3> frames;
+  std::array<Vec3, 3> axes;
+  for (std::size_t j = 0; j < 3; ++j) {
+    frames[j] = leg_link_frame(robot, leg, kLinks[j], q);
+    axes[j] = frames[j].rotation * (j == 0 ? Vec3::UnitX() : Vec3::UnitY());  // hip about x, thigh and knee about y
+  }
+  Vec3 tau = Vec3::Zero();
+  for (std::size_t l = 0; l < 3; ++l) {
+    const RigidLink link = mirrored_leg_link(robot, leg, kLinks[l]);
+    const Vec3 com = frames[l].origin + frames[l].rotation * link.com;
+    const Vec3 weight = link.mass * gravity_base;
+    for (std::size_t j = 0; j <= l; ++j) tau[static_cast<int>(j)] += axes[j].cross(com - frames[j].origin).dot(weight);
+  }
+  return tau;
 }
 
 std::array<Vec3, kNumLegs> feet_in_world(const RobotParams& robot, const BasePose& base, const LegJoints& q) {

@@ -69,6 +69,18 @@ TEST(ClosedLoopWalk, BothCrawlsWalkAtDutyZeroPointSeven) {
   }
 }
 
+// swing.gravity_feedforward (off in the stock configs, controller/README.md "Swing legs' weight"):
+// the swing legs' feed-forward cancels their own weight and the crawl still walks.
+TEST(ClosedLoopWalk, SwingGravityFeedforwardWalks) {
+  WalkRun run;
+  run.gait_file = "gait_back_diagonal_crawl_df08.yaml";
+  run.duration_s = 5.0;
+  controller::ControllerParams p = stock_controller(run.gait_file);
+  ASSERT_FALSE(p.swing.gravity_feedforward);
+  p.swing.gravity_feedforward = true;
+  expect_walked_forward(run_walk(p, run));
+}
+
 // The damping campaign's heaviest CD and OD sessions on flat ground (checks/README.md "Fig. 7"):
 // with roll and pitch weights 300 the nominal fell at 6.4 s (CD) and 15.8 s (OD) here, a roll
 // that grew over three swings while the 8 kg load swung on the arm's yaw joint.

@@ -67,5 +67,34 @@ TEST(WholeBody, RollPitchYaw) {
   EXPECT_TRUE(roll_pitch_yaw(q).isApprox(Vec3(0.05, -0.1, 0.3), 1e-12));
 }
 
+// The leg's gravity torque is minus the gradient of its links' potential energy (central
+// differences), on every leg, tilted gravity included; it vanishes without gravity.
+TEST(WholeBody, LegGravityTorqueIsMinusTheGradientOfThePotential) {
+  const RobotParams r = test::stock_robot();
+  const Vec3 gravity = Eigen::AngleAxisd(0.2, Vec3(1, 2, 0).normalized()) * Vec3(0, 0, -kGravity);
+  const auto potential = [&](Leg leg, const Vec3& q) {
+    double v = 0.0;
+    for (LegLink l : {LegLink::Hip, LegLink::Thigh, LegLink::Calf}) {
+      const Frame f = leg_link_frame(r, leg, l, q);
+      const RigidLink link = mirrored_leg_link(r, leg, l);
+      v -= link.mass * gravity.dot(f.origin + f.rotation * link.com);
+    }
+    return v;
+  };
+  const Vec3 q(0.2, 0.9, -1.7);
+  constexpr double h = 1e-6;
+  for (int i = 0; i < 4; ++i) {
+    const Leg leg = static_cast<Leg>(i);
+    const Vec3 tau = leg_gravity_torque(r, leg, q, gravity);
+    for (int j = 0; j < 3; ++j) {
+      const Vec3 dq = h * Vec3::Unit(j);
+      EXPECT_NEAR(tau[j], -(potential(leg, q + dq) - potential(leg, q - dq)) / (2 * h), 1e-7) << i << " " << j;
+    }
+  }
+  EXPECT_EQ(leg_gravity_torque(r, Leg::FR, q, Vec3::Zero()), Vec3::Zero());
+  // Upright, the thigh and calf joints carry the leg's weight.
+  EXPECT_GT(std::abs(leg_gravity_torque(r, Leg::FR, q, Vec3(0, 0, -kGravity))[1]), 0.1);
+}
+
 }  // namespace
 }  // namespace zimp

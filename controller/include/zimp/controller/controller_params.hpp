@@ -81,6 +81,7 @@ struct SwingParams {
   double late_touchdown_max_s{};   // s: a foot not down when its swing ends reaches down this long at most (0: never)
   double late_reach_speed{};       // m/s: how fast it reaches down meanwhile
   FootholdEdgeParams edges;
+  bool gravity_feedforward = false;  // swing legs: tau_ff cancels the leg's own weight (leg_gravity_torque)
 };
 
 struct StanceParams {

@@ -22,6 +22,11 @@ struct Frame {
 // thigh joint, further rotated about y by q_thigh; calf at the knee, rotated about y by q_calf.
 Frame leg_link_frame(const RobotParams& robot, Leg leg, LegLink link, const Vec3& q);
 
+// The generalised gravity force on one leg's joints (hip, thigh, calf; positive where gravity
+// pushes the joint) for gravity `gravity_base` in the base frame (R' (0, 0, -g)): what a swing
+// leg's feed-forward cancels so that its PD does not sag under the leg's own weight.
+Vec3 leg_gravity_torque(const RobotParams& robot, Leg leg, const Vec3& q, const Vec3& gravity_base);
+
 // Base pose in the world: position and unit quaternion (w, x, y, z), base to world.
 struct BasePose {
   Vec3 position = Vec3::Zero();
