@@ -70,12 +70,10 @@ double distance_to_edge(const TerrainMap& map, const Vec2& xy, double step, doub
 
 Vec2 foothold_off_edges(const TerrainMap& map, const Vec2& xy, const FootholdEdgeParams& edges) {
   if (edges.clearance <= 0.0) return xy;
-  // An edge within the clearance of xy is a side of one of the 3 x 3 columns around it (the
-  // clearance is below a cell): the common case, no edge near, costs nine columns.
-  if (Patch(map, xy, std::min(edges.clearance, map.resolution())).distance_to_edge(xy, edges.step, edges.clearance) >=
-      edges.clearance) {
-    return xy;
-  }
+  // An edge nearer than the clearance is a side between two columns that both reach within the
+  // clearance of xy: the common case, no edge near, reads those (nine at most for a clearance
+  // below a cell).
+  if (Patch(map, xy, edges.clearance).distance_to_edge(xy, edges.step, edges.clearance) >= edges.clearance) return xy;
   const Patch patch(map, xy, edges.search + edges.clearance);
   const double h = 0.5 * map.resolution();
   const int n = static_cast<int>(std::floor(edges.search / h));

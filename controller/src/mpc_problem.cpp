@@ -22,31 +22,32 @@ std::string validate_problem(const MpcProblem& prob) {
   const long nu = prob.stages.front().b.cols();
   for (std::size_t k = 0; k < prob.stages.size(); ++k) {
     const MpcStage& s = prob.stages[k];
-    const std::string at = "stage " + std::to_string(k) + ": ";
-    if (s.a.rows() != nx || s.a.cols() != nx || s.b.rows() != nx || s.b.cols() != nu || s.c.size() != nx) return at + "dynamics size";
-    if (s.q_diag.size() != nx || s.x_ref.size() != nx || s.r_diag.size() != nu || s.u_ref.size() != nu) return at + "cost size";
-    if (s.u_lower.size() != nu || s.u_upper.size() != nu) return at + "bound size";
+    // The message is built only for a bad stage: this runs before every solve.
+    const auto at = [k](const char* why) { return "stage " + std::to_string(k) + ": " + why; };
+    if (s.a.rows() != nx || s.a.cols() != nx || s.b.rows() != nx || s.b.cols() != nu || s.c.size() != nx) return at("dynamics size");
+    if (s.q_diag.size() != nx || s.x_ref.size() != nx || s.r_diag.size() != nu || s.u_ref.size() != nu) return at("cost size");
+    if (s.u_lower.size() != nu || s.u_upper.size() != nu) return at("bound size");
     const long ny = s.y_map.rows();
-    if ((ny > 0 && s.y_map.cols() != nx) || s.y_ref.size() != ny || s.y_weight.size() != ny) return at + "output cost size";
-    if (!s.y_map.allFinite() || !s.y_ref.allFinite() || !s.y_weight.allFinite()) return at + "output cost not finite";
-    if ((s.y_weight.array() < 0).any()) return at + "negative output weight (the problem must be convex)";
+    if ((ny > 0 && s.y_map.cols() != nx) || s.y_ref.size() != ny || s.y_weight.size() != ny) return at("output cost size");
+    if (!s.y_map.allFinite() || !s.y_ref.allFinite() || !s.y_weight.allFinite()) return at("output cost not finite");
+    if ((s.y_weight.array() < 0).any()) return at("negative output weight (the problem must be convex)");
     for (const LinearRows* r : {&s.hard, &s.soft}) {
       const long m = r->cu.rows();
-      if (r->cu.cols() != nu || r->cx.rows() != m || r->cx.cols() != nx || r->lower.size() != m) return at + "row size";
+      if (r->cu.cols() != nu || r->cx.rows() != m || r->cx.cols() != nx || r->lower.size() != m) return at("row size");
     }
-    if (s.hard.upper.size() != s.hard.cu.rows()) return at + "row size";
+    if (s.hard.upper.size() != s.hard.cu.rows()) return at("row size");
     if (!s.a.allFinite() || !s.b.allFinite() || !s.c.allFinite() || !s.x_ref.allFinite() || !s.u_ref.allFinite() ||
         !s.q_diag.allFinite() || !s.r_diag.allFinite() || !std::isfinite(s.slack_linear) ||
         !std::isfinite(s.slack_quadratic)) {
-      return at + "not finite";
+      return at("not finite");
     }
     for (const LinearRows* r : {&s.hard, &s.soft}) {
-      if (!r->cx.allFinite() || !r->cu.allFinite()) return at + "row not finite";
-      if (r->lower.hasNaN() || (r == &s.hard && r->upper.hasNaN())) return at + "row bound is NaN";
+      if (!r->cx.allFinite() || !r->cu.allFinite()) return at("row not finite");
+      if (r->lower.hasNaN() || (r == &s.hard && r->upper.hasNaN())) return at("row bound is NaN");
     }
-    if (s.u_lower.hasNaN() || s.u_upper.hasNaN()) return at + "input bound is NaN";
+    if (s.u_lower.hasNaN() || s.u_upper.hasNaN()) return at("input bound is NaN");
     if ((s.q_diag.array() < 0).any() || (s.r_diag.array() < 0).any() || s.slack_quadratic < 0) {
-      return at + "negative cost weight (the problem must be convex)";
+      return at("negative cost weight (the problem must be convex)");
     }
   }
   if (!prob.x0.allFinite()) return "x0 not finite";

@@ -42,7 +42,7 @@ controller:
     late_touchdown_max_s: 0.1    # s: a foot not down when its swing ends reaches down this long at most
     late_reach_speed: 0.2        # m/s: how fast it reaches down meanwhile
     foothold_edges:              # footholds kept off the map's edges (controller/README.md "Footholds off edges")
-      clearance: 0.04            # m from the foot's centre (radius 0.02) to the nearest edge (0: off)
+      clearance: 0.04            # m from the foot's centre (radius 0.0265) to the nearest edge (0: off)
       step: 0.04                 # m: neighbouring columns this far apart in height meet at an edge (voxels: 0.05)
       search: 0.1                # m: how far from the Raibert foothold a clear one is looked for
 

@@ -92,6 +92,16 @@ TEST(ControllerConfig, BadFieldIsNamed) {
   EXPECT_EQ(message("update_every: 25,", "update_every: 25, apply_after_ticks: 1.5,"),
             "c.yaml: controller.mpc.apply_after_ticks: must be an integer from 0 to update_every - 1");
   EXPECT_EQ(message("update_every: 25,", "update_every: 25, apply_after_ticks: 24,"), "no error");
+  // The optional sections: a mapping with known keys, or an error that names the field.
+  EXPECT_EQ(message("late_reach_speed: 0.2}", "late_reach_speed: 0.2, foothold_edges: 0.04}"),
+            "c.yaml: controller.swing.foothold_edges: expected a mapping, got '0.04'");
+  EXPECT_NE(message("late_reach_speed: 0.2}", "late_reach_speed: 0.2, foothold_edges: {clearance: 0.04, step: 0.04, serch: 0.1}}")
+                .find("controller.swing.foothold_edges.serch: unknown key, did you mean search?"),
+            std::string::npos);
+  EXPECT_EQ(message("late_reach_speed: 0.2}", "late_reach_speed: 0.2, foothold_edges: {clearance: 0.04, step: 0.04, search: 0.1}}"),
+            "no error");
+  EXPECT_EQ(message("update_every: 25,", "update_every: 25, zmp_row_margin_two_leg: -0.01,"),
+            "c.yaml: controller.mpc.zmp_row_margin_two_leg: must be >= 0 (got -0.01)");
 }
 
 // The trunk and legs in the standing pose as one body: the values an independent sum of the

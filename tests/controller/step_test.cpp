@@ -7,6 +7,7 @@
 #include "controller_fixtures.hpp"
 #include "zimp/channels.hpp"
 #include "zimp/controller/ipopt_solver.hpp"
+#include "zimp/core/whole_body.hpp"
 #include "zimp/controller/step.hpp"
 #include "zimp/controller/walk_control.hpp"
 
@@ -249,6 +250,31 @@ TEST_F(StepTest, LateSolvesHoldThenGoToDamping) {
   ASSERT_TRUE(has_event(slow[1], "late_solve", "0.040000 s against a deadline of 0.020000 s"));
   EXPECT_EQ(slow[1].command.mode, int8_t{aliengo_command_t::MODE_HOLD});
   expect_ends_damped_by(slow, "late_solve");
+}
+
+// swing.gravity_feedforward: a swinging leg's feed-forward is minus the gravity torque of its own
+// links at the measured joints; off (the stock configs), a swing leg has none.
+TEST_F(StepTest, SwingLegsCarryTheirOwnWeightWithTheGravityFeedforward) {
+  for (const bool on : {false, true}) {
+    p.swing.gravity_feedforward = on;
+    state = ControllerState{};
+    seq = 0;
+    ControllerInputs in;
+    in.teleop = &start;
+    tick(next(), in);
+    // The first lift-off (front left, phase 0 of the back-diagonal crawl) comes start_delay_s
+    // later; 0.1 s into its swing.
+    ControllerOutputs out;
+    const int ticks = static_cast<int>((p.walk.start_delay_s + 0.1) * 500);
+    for (int k = 0; k < ticks; ++k) out = tick(next());
+    ASSERT_EQ(out.command.mode, int8_t{aliengo_command_t::MODE_WALK}) << on;
+    const aliengo_state_t s = test::standing_state(p.robot, seq - 1, 0);
+    Vec3 q;
+    for (int j = 0; j < 3; ++j) q[j] = s.q[3 * 1 + j];
+    const Vec3 weight = leg_gravity_torque(p.robot, Leg::FL, q, Vec3(0, 0, -kGravity));
+    for (int j = 0; j < 3; ++j) EXPECT_NEAR(out.command.tau_ff[3 * 1 + j], on ? -weight[j] : 0.0, 1e-9) << on << " joint " << j;
+    EXPECT_GT(weight.norm(), 0.5);
+  }
 }
 
 TEST_F(StepTest, WalkingStartsTheMpcAndNamesPlan) {

@@ -108,6 +108,9 @@ TEST(FootholdEdges, AFootholdOnAnEdgeMovesToTheNearestClearPoint) {
   EXPECT_NEAR(moved.x(), 0.345, 1e-12);
   EXPECT_DOUBLE_EQ(moved.y(), 0.1);
   EXPECT_GE(distance_to_edge(*map, moved, 0.04, 0.1), 0.04);
+  // A clearance of several cells (the map's are 2 cm): 7 cm from the edge is still too near.
+  const Vec2 far = foothold_off_edges(*map, Vec2(0.37, 0.1), FootholdEdgeParams{0.08, 0.04, 0.1});
+  EXPECT_NEAR(far.x(), 0.38, 1e-12);
   // Clear ones stay exactly where they are, and clearance 0 turns it off.
   EXPECT_EQ(foothold_off_edges(*map, Vec2(0.2, 0.1), edges), Vec2(0.2, 0.1));
   EXPECT_EQ(foothold_off_edges(*map, Vec2(0.305, 0.1), FootholdEdgeParams{}), Vec2(0.305, 0.1));

@@ -69,8 +69,9 @@ TEST(ClosedLoopWalk, BothCrawlsWalkAtDutyZeroPointSeven) {
   }
 }
 
-// swing.gravity_feedforward (off in the stock configs, controller/README.md "Swing legs' weight"):
-// the swing legs' feed-forward cancels their own weight and the crawl still walks.
+// swing.gravity_feedforward (off in the stock configs, controller/README.md "Swing legs' weight";
+// the command it gives: StepTest.SwingLegsCarryTheirOwnWeightWithTheGravityFeedforward): with it
+// the crawl still walks.
 TEST(ClosedLoopWalk, SwingGravityFeedforwardWalks) {
   WalkRun run;
   run.gait_file = "gait_back_diagonal_crawl_df08.yaml";

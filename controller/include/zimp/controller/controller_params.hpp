@@ -121,7 +121,8 @@ struct MpcParams {
   // a few mm do not land half the ticks under the checked margin (the rows' margin is the sum).
   double zmp_backoff{};
   // m: the rows' margin instead, when the gait has two-leg phases (has_two_leg_phases, set from
-  // the gait as the config is read). Between two of them every three-foot support starts with
+  // the gait as the config is read): in every support of such a gait, the four-foot start and
+  // stop included. Between two of them every three-foot support starts with
   // the CoM on a two-leg segment's line and has to carry it across to the next one: that takes a
   // CoP outside the CoM, which a CoP held 0.05 m inside the support cannot give (controller/
   // README.md "Duty 0.7").
