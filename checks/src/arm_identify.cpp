@@ -83,7 +83,7 @@ ArmIdentifyResult identify_arm_from_log(const ArmIdentifyOptions& o) {
     samples.push_back(x);
   }
   r.samples = static_cast<long>(samples.size());
-  r.identified = identify_arm(r.arm, samples, o.window_s);
+  r.identified = identify_arm(r.arm, samples, o.window_s, BaseMotionSampling::StepEnd);
   return r;
 }
 

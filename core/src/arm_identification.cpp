@@ -54,7 +54,7 @@ SampleTerms terms_at(const ArmParams& arm, const ArmSample& s) {
 }  // namespace
 
 std::optional<ArmIdentification> identify_arm(const ArmParams& geometry, const std::vector<ArmSample>& samples,
-                                              double window_s) {
+                                              double window_s, BaseMotionSampling sampling) {
   if (samples.size() < 2 || !(window_s > 0)) return std::nullopt;
   double period = samples[1].t - samples[0].t;
   for (std::size_t i = 1; i < samples.size(); ++i) period = std::min(period, samples[i].t - samples[i - 1].t);
@@ -76,6 +76,13 @@ std::optional<ArmIdentification> identify_arm(const ArmParams& geometry, const s
     const ArmSample& s0 = samples[i - 1];
     const ArmSample& s1 = samples[i];
     const SampleTerms t1 = terms_at(geometry, s1);
+    // The step's opening state under the IMU reading that stands for the step.
+    ArmSample opening = s0;
+    if (sampling == BaseMotionSampling::StepEnd) {
+      opening.specific_force = s1.specific_force;
+      opening.gyro = s1.gyro;
+    }
+    const SampleTerms t0 = sampling == BaseMotionSampling::StepEnd ? terms_at(geometry, opening) : last;
     const double dt = s1.t - s0.t;
     if (dt > 4 * period) {  // a gap: what happened in it is unknown
       a.setZero();
@@ -87,7 +94,8 @@ std::optional<ArmIdentification> identify_arm(const ArmParams& geometry, const s
     }
     // Trapezoids of the integrand's columns: -q (stiffness), 1 (stiffness x rest), -dq (damping),
     // the payload's torque per kg (less its momentum change, at the window's end); the torque
-    // without the payload goes to the right-hand side with the momentum change.
+    // without the payload goes to the right-hand side with the momentum change. The base's terms
+    // at each end under the IMU reading `sampling` picks (StepEnd: the closing sample's at both).
     for (int j = 0; j < 3; ++j) {
       a(j, j) -= 0.5 * dt * (s0.q[j] + s1.q[j]);
       a(j, 3 + j) += dt;
@@ -96,8 +104,8 @@ std::optional<ArmIdentification> identify_arm(const ArmParams& geometry, const s
     // The angular acceleration's share: int L w' dt over the step as the mean lever times the
     // change of rate (no rate is differentiated).
     const Vec3 rate_change = s1.gyro - s0.gyro;
-    a.col(9) += 0.5 * dt * (last.torque_per_kg + t1.torque_per_kg) + 0.5 * (last.lever_per_kg + t1.lever_per_kg) * rate_change;
-    torque_integral += 0.5 * dt * (last.torque0 + t1.torque0) + 0.5 * (last.lever0 + t1.lever0) * rate_change;
+    a.col(9) += 0.5 * dt * (t0.torque_per_kg + t1.torque_per_kg) + 0.5 * (t0.lever_per_kg + t1.lever_per_kg) * rate_change;
+    torque_integral += 0.5 * dt * (t0.torque0 + t1.torque0) + 0.5 * (t0.lever0 + t1.lever0) * rate_change;
     last = t1;
     if (s1.t - start >= window_s - 0.5 * period) {
       close_window(t1);

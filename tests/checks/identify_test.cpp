@@ -1,7 +1,6 @@
 // `zimp analyze identify` on simulated walking sessions of each regime (core/README.md "Arm
-// identification"): springs, dampers and payload within 10 % of what the session configured (UD
-// dampers 12 %, OD springs 11 %),
-// and a log without the arm's encoders refused with the channel named.
+// identification"): springs, dampers and payload within 10 % of what the session configured, and
+// a log without the arm's encoders refused with the channel named.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -29,13 +28,12 @@ std::string walk_scenario(const std::string& dir, const std::string& regime) {
   return path;
 }
 
-// Measured (core/README.md): UD's dampers 10.9 % low (its arm swings widest, and what the fit
-// leaves out weighs most on its small dampers), OD's yaw and elbow springs 10.3 % high: asserted
-// within 12 % and 11 % there, 10 % everywhere else.
+// Every figure within 10 %; the largest two as measured (core/README.md): UD's elbow damper 7.8 %
+// low, OD's yaw spring 8.3 % high.
 TEST(AnalyzeIdentify, SpringsDampersAndPayloadOfEachRegimeWithinTenPercent) {
   for (const std::string regime : {"ud", "cd", "od"}) {
-    const double damping_percent = regime == "ud" ? 12.0 : 10.0;
-    const double stiffness_percent = regime == "od" ? 11.0 : 10.0;
+    const double damping_percent = 10.0;
+    const double stiffness_percent = 10.0;
     const std::string dir = scratch_dir("identify_" + regime);
     const CommandResult s =
         run_command(std::string(ZIMP_BINARY) + " session --scenario " + walk_scenario(dir, regime) + " --out " + dir + "/out");
@@ -50,6 +48,12 @@ TEST(AnalyzeIdentify, SpringsDampersAndPayloadOfEachRegimeWithinTenPercent) {
       EXPECT_LT(std::abs(e.at("damping")[j].get<double>()), damping_percent) << regime << " joint " << j;
     }
     EXPECT_LT(std::abs(e.at("payload_kg").get<double>()), 10.0) << regime;
+    if (regime == "ud") {
+      EXPECT_NEAR(e.at("damping")[2].get<double>(), -7.8, 0.1);
+    }
+    if (regime == "od") {
+      EXPECT_NEAR(e.at("stiffness")[0].get<double>(), 8.3, 0.1);
+    }
     EXPECT_NEAR(d.at("configured").at("payload_kg").get<double>(), 2.5, 1e-12);
   }
 }

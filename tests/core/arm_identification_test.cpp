@@ -24,11 +24,23 @@ Vec3 field_at(double t) {
               -kGravity + 0.6 * std::sin(2 * w * t + 0.2));
 }
 
+// How the base's motion reaches the arm and the IMU in `simulate`.
+enum class BaseMotion {
+  Smooth,  // field_at(t) throughout, each sample reading it at its own time
+  // Held over each 2 ms tick at its value at the tick's start, as the legs' commands are, and each
+  // sample reading the field of the tick that led to it (the simulator's plant: a state observed
+  // after its step, under that step's command)
+  HeldOverTicks,
+};
+
 // RK4 in (q, p) at the robot's 2 ms tick for `seconds`, from the nominal pose at rest.
-std::vector<ArmSample> simulate(const ArmParams& arm, const Truth& truth, const Vec3& q_start, double seconds) {
+std::vector<ArmSample> simulate(const ArmParams& arm, const Truth& truth, const Vec3& q_start, double seconds,
+                                BaseMotion motion = BaseMotion::Smooth) {
+  double held_from = 0.0;  // the current tick's start, for HeldOverTicks
+  const auto field = [&](double t) { return field_at(motion == BaseMotion::Smooth ? t : held_from); };
   const auto rates = [&](double t, const Vec3& q, const Vec3& p, Vec3& dq, Vec3& dp) {
     dq = arm_mass_matrix(arm, truth.payload_kg, q).ldlt().solve(p);
-    dp = arm_spring_damper_torque(truth.springs, q, dq) + arm_gravity_torque(arm, truth.payload_kg, q, field_at(t)) +
+    dp = arm_spring_damper_torque(truth.springs, q, dq) + arm_gravity_torque(arm, truth.payload_kg, q, field(t)) +
          arm_momentum_velocity_term(arm, truth.payload_kg, q, dq);
   };
   const double dt = 0.002;
@@ -36,9 +48,11 @@ std::vector<ArmSample> simulate(const ArmParams& arm, const Truth& truth, const 
   std::vector<ArmSample> out;
   for (int k = 0; k * dt <= seconds; ++k) {
     const double t = k * dt;
+    const Vec3 read = field(t);  // Held: the tick before's (the first: its own)
+    held_from = t;
     Vec3 dq, dp;
     rates(t, q, p, dq, dp);
-    out.push_back({t, q, dq, -field_at(t), Vec3::Zero()});  // a base that does not turn: f = -field
+    out.push_back({t, q, dq, -read, Vec3::Zero()});  // a base that does not turn: f = -field
     Vec3 q1, p1, q2, p2, q3, p3, dq2, dp2, dq3, dp3, dq4, dp4;
     rates(t + dt / 2, q + dt / 2 * dq, p + dt / 2 * dp, dq2, dp2);
     rates(t + dt / 2, q + dt / 2 * dq2, p + dt / 2 * dp2, dq3, dp3);
@@ -49,10 +63,11 @@ std::vector<ArmSample> simulate(const ArmParams& arm, const Truth& truth, const 
   return out;
 }
 
-void expect_identified(const ArmParams& arm, ArmRegime regime, double payload) {
+void expect_identified(const ArmParams& arm, ArmRegime regime, double payload, BaseMotion motion = BaseMotion::Smooth) {
   const ArmSetup setup = make_arm_setup(arm, payload, regime);
   const Truth truth{setup.springs, payload};
-  const auto id = identify_arm(arm, simulate(arm, truth, setup.q_nominal, 20.0), 0.2);
+  const BaseMotionSampling sampling = motion == BaseMotion::Smooth ? BaseMotionSampling::Trapezoid : BaseMotionSampling::StepEnd;
+  const auto id = identify_arm(arm, simulate(arm, truth, setup.q_nominal, 20.0, motion), 0.2, sampling);
   ASSERT_TRUE(id);
   for (int j = 0; j < 3; ++j) {
     EXPECT_NEAR(id->stiffness[j], truth.springs.stiffness[j], 1e-3 * truth.springs.stiffness[j]) << "joint " << j;
@@ -72,11 +87,23 @@ TEST(ArmIdentification, RecoversTheLabArmAndAHeavierPayload) {
   expect_identified(test::rod_arm(), ArmRegime::UD, 5.0);
 }
 
+// A base motion held over each tick (how the legs are commanded) is read from the sample that
+// closes the tick: exact to the same 0.1 %; the mean of both samples' readings is not.
+TEST(ArmIdentification, AMotionHeldOverEachTickIsReadFromTheTicksClosingSample) {
+  for (const ArmRegime r : {ArmRegime::UD, ArmRegime::OD}) expect_identified(test::stock_arm(), r, 2.5, BaseMotion::HeldOverTicks);
+  const ArmSetup setup = make_arm_setup(test::stock_arm(), 2.5, ArmRegime::UD);
+  const std::vector<ArmSample> held = simulate(test::stock_arm(), Truth{setup.springs, 2.5}, setup.q_nominal, 20.0, BaseMotion::HeldOverTicks);
+  const auto end = identify_arm(test::stock_arm(), held, 0.2, BaseMotionSampling::StepEnd);
+  const auto mean = identify_arm(test::stock_arm(), held, 0.2, BaseMotionSampling::Trapezoid);
+  ASSERT_TRUE(end && mean);
+  EXPECT_GT(std::abs(mean->payload_kg - 2.5), 5 * std::abs(end->payload_kg - 2.5));
+}
+
 TEST(ArmIdentification, AnArmAtRestIsNotIdentifiable) {
   std::vector<ArmSample> still;
   for (int k = 0; k < 5000; ++k) still.push_back({0.002 * k, Vec3(0.0, -0.7, 1.8), Vec3::Zero(), Vec3(0, 0, kGravity), Vec3::Zero()});
-  EXPECT_FALSE(identify_arm(test::rod_arm(), still, 0.2));
-  EXPECT_FALSE(identify_arm(test::rod_arm(), {}, 0.2));
+  EXPECT_FALSE(identify_arm(test::rod_arm(), still, 0.2, BaseMotionSampling::StepEnd));
+  EXPECT_FALSE(identify_arm(test::rod_arm(), {}, 0.2, BaseMotionSampling::StepEnd));
 }
 
 }  // namespace

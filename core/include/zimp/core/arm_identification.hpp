@@ -35,11 +35,23 @@ struct ArmIdentification {
   double momentum_rms = 0.0;  // N m s: the momentum changes it explains, per row (for scale)
 };
 
+// Which IMU reading stands for the base's motion over a step between two samples (the joints'
+// own terms are trapezoids either way).
+enum class BaseMotionSampling {
+  // The one of the sample that closes the step, with the joint states of both ends: the base
+  // moves under the step's command, which is held over the tick (the legs' torques, on the robot
+  // and in the simulator's plant), and a sample's IMU reading was taken under the command before
+  // it. The stock rule of `zimp analyze identify`.
+  StepEnd,
+  // The mean of both samples' readings: a smooth base motion known at each sample.
+  Trapezoid,
+};
+
 // Windows of `window_s` one after the other over `samples` (in time order; a gap longer than
 // four sample periods starts a new window). nullopt when the windows give fewer than twice as
 // many equations (three each) as unknowns, or the samples do not excite every unknown (the
 // least-squares matrix is rank deficient).
 std::optional<ArmIdentification> identify_arm(const ArmParams& geometry, const std::vector<ArmSample>& samples,
-                                              double window_s);
+                                              double window_s, BaseMotionSampling sampling);
 
 }  // namespace zimp
