@@ -173,7 +173,6 @@ ControllerParams parse_controller_config(const std::string& yaml_text, const std
   p.swing.gravity_feedforward = swing.flag_or("gravity_feedforward", false);
   if (swing.has("foothold_edges")) {
     const ConfigReader edges = swing.child("foothold_edges");
-    edges.keys();  // fails unless a mapping: `foothold_edges: 0.04` would otherwise read as "clearance missing"
     p.swing.edges.clearance = edges.non_negative("clearance");
     p.swing.edges.step = edges.positive("step");
     p.swing.edges.search = edges.non_negative("search");

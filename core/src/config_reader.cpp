@@ -128,6 +128,8 @@ bool ConfigReader::has(const std::string& key) const {
 
 ConfigReader ConfigReader::child(const std::string& key) const {
   if (!has(key)) fail_missing(key);
+  // A section written as a number would otherwise read as one whose every key is missing.
+  if ((*node_)[key].IsScalar()) fail(key, "expected a mapping, got " + describe((*node_)[key]));
   auto n = std::make_shared<YAML::Node>((*node_)[key]);
   return ConfigReader(n, source_, path(key), known_);
 }
