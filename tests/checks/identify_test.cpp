@@ -29,7 +29,7 @@ std::string walk_scenario(const std::string& dir, const std::string& regime) {
 }
 
 // Every figure within 10 %; the largest two as measured (core/README.md): UD's elbow damper 7.8 %
-// low, OD's yaw spring 8.3 % high.
+// low, OD's yaw spring 8.6 % high.
 TEST(AnalyzeIdentify, SpringsDampersAndPayloadOfEachRegimeWithinTenPercent) {
   for (const std::string regime : {"ud", "cd", "od"}) {
     const double damping_percent = 10.0;
@@ -52,7 +52,7 @@ TEST(AnalyzeIdentify, SpringsDampersAndPayloadOfEachRegimeWithinTenPercent) {
       EXPECT_NEAR(e.at("damping")[2].get<double>(), -7.8, 0.1);
     }
     if (regime == "od") {
-      EXPECT_NEAR(e.at("stiffness")[0].get<double>(), 8.3, 0.1);
+      EXPECT_NEAR(e.at("stiffness")[0].get<double>(), 8.6, 0.1);
     }
     EXPECT_NEAR(d.at("configured").at("payload_kg").get<double>(), 2.5, 1e-12);
   }

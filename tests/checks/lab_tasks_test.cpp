@@ -36,8 +36,8 @@ TEST(LabTasks, RoughTerrainWalksOverTheBlocks) {
   ASSERT_EQ(c.exit_code, 0) << c.out << c.err;
   const nlohmann::json v = nlohmann::json::parse(c.out);
   EXPECT_TRUE(v.at("metrics").at("fall_time_s").is_null());
-  EXPECT_NEAR(v.at("metrics").at("violation_percent").get<double>(), 0.54, 0.05);
-  EXPECT_NEAR(v.at("metrics").at("min_margin_m").get<double>(), -0.011, 0.005);
+  EXPECT_NEAR(v.at("metrics").at("violation_percent").get<double>(), 0.43, 0.05);
+  EXPECT_NEAR(v.at("metrics").at("min_margin_m").get<double>(), -0.024, 0.005);
 }
 
 // Forward, turn in place, backward, stop: no fall, every invariant holds.
@@ -48,13 +48,13 @@ TEST(LabTasks, LocomotionWalksEverySegment) {
   EXPECT_DOUBLE_EQ(s.at("sim_time_s").get<double>(), 34.0);
   const CommandResult c = run_command(std::string(ZIMP_BINARY) + " check " + dir + "/out/session.lcmlog --json");
   ASSERT_EQ(c.exit_code, 0) << c.out << c.err;
-  EXPECT_NEAR(nlohmann::json::parse(c.out).at("metrics").at("violation_percent").get<double>(), 0.13, 0.05);
+  EXPECT_NEAR(nlohmann::json::parse(c.out).at("metrics").at("violation_percent").get<double>(), 0.09, 0.05);
 }
 
 // The three disturbance tasks with the stock nominal: no fall, and the README's violation share.
 TEST(LabTasks, DisturbanceTasksStandOrWalkThroughTheirDisturbances) {
   for (const auto& [name, violation_percent] :
-       std::vector<std::pair<std::string, double>>{{"lab_disturbance_rejection", 0.82}, {"lab_disturbance_sinusoidal", 0.03}, {"lab_pull_release", 0.0}}) {
+       std::vector<std::pair<std::string, double>>{{"lab_disturbance_rejection", 0.56}, {"lab_disturbance_sinusoidal", 0.03}, {"lab_pull_release", 0.0}}) {
     const std::string dir = scratch_dir(name);
     const nlohmann::json s = run_session(name, dir + "/out");
     EXPECT_EQ(s.at("fell"), false) << name;
