@@ -171,6 +171,7 @@ ControllerParams parse_controller_config(const std::string& yaml_text, const std
   p.swing.late_touchdown_max_s = swing.non_negative("late_touchdown_max_s");
   p.swing.late_reach_speed = swing.non_negative("late_reach_speed");
   p.swing.gravity_feedforward = swing.flag_or("gravity_feedforward", false);
+  p.swing.inertia_feedforward = swing.flag_or("inertia_feedforward", false);
   if (swing.has("foothold_edges")) {
     const ConfigReader edges = swing.child("foothold_edges");
     p.swing.edges.clearance = edges.non_negative("clearance");

@@ -39,14 +39,29 @@ SwingPoint swing_point(const Vec3& liftoff, const Vec3& foothold, double apex, d
   // Quintic smoothstep: zero velocity and acceleration at both ends.
   const double h = s * s * s * (10 - 15 * s + 6 * s * s);
   const double dh = 30 * s * s * (1 - s) * (1 - s);
+  const double ddh = 60 * s * (1 - s) * (1 - 2 * s);
   // Bump 64 s^3 (1 - s)^3: 1 at mid-swing, flat at both ends.
-  const double bump = 64 * std::pow(s * (1 - s), 3);
-  const double dbump = 192 * std::pow(s * (1 - s), 2) * (1 - 2 * s);
+  const double u = s * (1 - s);
+  const double bump = 64 * std::pow(u, 3);
+  const double dbump = 192 * std::pow(u, 2) * (1 - 2 * s);
+  const double ddbump = 384 * u * (1 - 2 * s) * (1 - 2 * s) - 384 * u * u;
   const Vec3 target = foothold - Vec3(0, 0, touchdown_depth);
   SwingPoint out;
   out.position = liftoff + h * (target - liftoff) + Vec3(0, 0, apex * bump);
   out.velocity = (dh * (target - liftoff) + Vec3(0, 0, apex * dbump)) / duration;
+  if (phase >= 0.0 && phase <= 1.0) {  // held at an end: no acceleration
+    out.acceleration = (ddh * (target - liftoff) + Vec3(0, 0, apex * ddbump)) / (duration * duration);
+  }
   return out;
+}
+
+Vec3 joint_acceleration_for_foot(const RobotParams& robot, Leg leg, const Vec3& q, const Vec3& qd, const Vec3& foot_acceleration) {
+  constexpr double kStep = 1e-6;       // s along qd
+  constexpr double kSingular = 1e-6;   // |det J| below: no acceleration
+  const Mat3 jac = leg_foot_jacobian(robot, leg, q);
+  if (std::abs(jac.determinant()) <= kSingular) return Vec3::Zero();
+  const Vec3 jdot_qd = (leg_foot_jacobian(robot, leg, q + kStep * qd) - leg_foot_jacobian(robot, leg, q - kStep * qd)) * qd / (2 * kStep);
+  return jac.inverse() * (foot_acceleration - jdot_qd);
 }
 
 }  // namespace zimp::controller

@@ -39,11 +39,20 @@ LegCommand swing_leg_command(const ControllerParams& p, const BodyState& body, L
   LegCommand c;
   c.q_des = q ? *q : leg_joints(body.q, leg);
   const Mat3 jac = leg_foot_jacobian(p.robot, leg, c.q_des);
-  if (std::abs(jac.determinant()) > kSingularJacobian) c.dq_des = jac.inverse() * vel_base;
+  const bool regular = std::abs(jac.determinant()) > kSingularJacobian;
+  if (regular) c.dq_des = jac.inverse() * vel_base;
   c.kp = p.swing.gains.kp;
   c.kd = p.swing.gains.kd;
+  const Vec3 q_measured = leg_joints(body.q, leg);
   if (p.swing.gravity_feedforward) {
-    c.tau_ff = -leg_gravity_torque(p.robot, leg, leg_joints(body.q, leg), body.rotation.transpose() * Vec3(0, 0, -kGravity));
+    c.tau_ff = -leg_gravity_torque(p.robot, leg, q_measured, body.rotation.transpose() * Vec3(0, 0, -kGravity));
+  }
+  if (p.swing.inertia_feedforward && regular) {
+    // Along the path's acceleration in the base frame; the base's own acceleration and turning
+    // are left out (small beside a swing's 5-15 m/s^2).
+    const Vec3 acc_base = body.rotation.transpose() * target.acceleration;
+    const Vec3 qdd = joint_acceleration_for_foot(p.robot, leg, c.q_des, c.dq_des, acc_base);
+    c.tau_ff += leg_inertial_torque(p.robot, leg, q_measured, c.dq_des, qdd);
   }
   return c;
 }

@@ -90,6 +90,45 @@ Vec3 leg_gravity_torque(const RobotParams& robot, Leg leg, const Vec3& q, const 
   return tau;
 }
 
+Mat3 leg_mass_matrix(const RobotParams& robot, Leg leg, const Vec3& q) {
+  constexpr std::array<LegLink, 3> kLinks = {LegLink::Hip, LegLink::Thigh, LegLink::Calf};
+  std::array<Frame, 3> frames;
+  std::array<Vec3, 3> axes;
+  for (std::size_t j = 0; j < 3; ++j) {
+    frames[j] = leg_link_frame(robot, leg, kLinks[j], q);
+    axes[j] = frames[j].rotation * (j == 0 ? Vec3::UnitX() : Vec3::UnitY());
+  }
+  Mat3 m = robot.armature.asDiagonal();
+  for (std::size_t l = 0; l < 3; ++l) {
+    const RigidLink link = mirrored_leg_link(robot, leg, kLinks[l]);
+    const Vec3 com = frames[l].origin + frames[l].rotation * link.com;
+    Mat3 jv = Mat3::Zero(), jw = Mat3::Zero();  // the link CoM's velocity and the link's angular velocity per joint rate
+    for (std::size_t j = 0; j <= l; ++j) {
+      jv.col(static_cast<int>(j)) = axes[j].cross(com - frames[j].origin);
+      jw.col(static_cast<int>(j)) = axes[j];
+    }
+    const Mat3 inertia = frames[l].rotation * link.inertia.asDiagonal() * frames[l].rotation.transpose();
+    m += link.mass * jv.transpose() * jv + jw.transpose() * inertia * jw;
+  }
+  return m;
+}
+
+Vec3 leg_inertial_torque(const RobotParams& robot, Leg leg, const Vec3& q, const Vec3& qd, const Vec3& qdd) {
+  constexpr double kStep = 1e-6;  // rad: central differences of M, accurate to ~1e-10 of its size here
+  std::array<Mat3, 3> dm;         // dM / dq_k
+  for (int k = 0; k < 3; ++k) {
+    const Vec3 h = kStep * Vec3::Unit(k);
+    dm[static_cast<std::size_t>(k)] = (leg_mass_matrix(robot, leg, q + h) - leg_mass_matrix(robot, leg, q - h)) / (2 * kStep);
+  }
+  // (C qd)_i = sum_jk (dM_ij/dq_k - 1/2 dM_jk/dq_i) qd_j qd_k
+  Vec3 velocity_term = Vec3::Zero();
+  for (int i = 0; i < 3; ++i) {
+    for (int k = 0; k < 3; ++k) velocity_term[i] += dm[static_cast<std::size_t>(k)].row(i).dot(qd) * qd[k];
+    velocity_term[i] -= 0.5 * qd.dot(dm[static_cast<std::size_t>(i)] * qd);
+  }
+  return leg_mass_matrix(robot, leg, q) * qdd + velocity_term;
+}
+
 std::array<Vec3, kNumLegs> feet_in_world(const RobotParams& robot, const BasePose& base, const LegJoints& q) {
   std::array<Vec3, kNumLegs> feet;
   const Quat r = base.orientation.normalized();

@@ -35,13 +35,14 @@ controller:
     kd: [2, 2, 2]
     foothold_velocity_gain: 0.05 # Raibert k in p = hip + v_des T_stance/2 + k (v - v_des)
     foothold_lateral_offset: 0.0 # m outward from the hip
-    touchdown_depth: 0.01        # m below the ground at the end of the swing (0.005 without the weight feed-forward: README "Swing legs' weight")
+    touchdown_depth: 0.0125      # m below the ground at the end of the swing (0.005 without the feed-forwards: README "Swing legs' weight")
     foothold_zmp_shift: 0.0      # 0..1: footholds move by this share of the arm's static ZMP offset
     max_reach: 0.2               # m: footholds stay this close (xy) to the hip where the plan puts it at touchdown (0.17: the circular 5 kg crawl fell)
     early_touchdown_phase: 0.5   # a swing foot down past this phase is in stance from then on (1: never)
     late_touchdown_max_s: 0.1    # s: a foot not down when its swing ends reaches down this long at most
     late_reach_speed: 0.2        # m/s: how fast it reaches down meanwhile
     gravity_feedforward: true    # tau_ff holds the swing leg's own weight (controller/README.md "Swing legs' weight")
+    inertia_feedforward: true    # tau_ff adds M qdd + C qd along the swing's path (the same section)
     foothold_edges:              # footholds kept off the map's edges (controller/README.md "Footholds off edges")
       clearance: 0.04            # m from the foot's centre (radius 0.0265) to the nearest edge (0: off)
       step: 0.04                 # m: neighbouring columns this far apart in height meet at an edge (voxels: 0.05)

@@ -28,8 +28,8 @@ std::string walk_scenario(const std::string& dir, const std::string& regime) {
   return path;
 }
 
-// Every figure within 10 %; the largest two as measured (core/README.md): UD's elbow damper 7.8 %
-// low, OD's yaw spring 8.6 % high.
+// Every figure within 10 %; the largest two as measured (core/README.md): UD's elbow damper 7.5 %
+// low, OD's yaw spring 8.5 % high.
 TEST(AnalyzeIdentify, SpringsDampersAndPayloadOfEachRegimeWithinTenPercent) {
   for (const std::string regime : {"ud", "cd", "od"}) {
     const double damping_percent = 10.0;
@@ -49,10 +49,10 @@ TEST(AnalyzeIdentify, SpringsDampersAndPayloadOfEachRegimeWithinTenPercent) {
     }
     EXPECT_LT(std::abs(e.at("payload_kg").get<double>()), 10.0) << regime;
     if (regime == "ud") {
-      EXPECT_NEAR(e.at("damping")[2].get<double>(), -7.8, 0.1);
+      EXPECT_NEAR(e.at("damping")[2].get<double>(), -7.5, 0.1);
     }
     if (regime == "od") {
-      EXPECT_NEAR(e.at("stiffness")[0].get<double>(), 8.6, 0.1);
+      EXPECT_NEAR(e.at("stiffness")[0].get<double>(), 8.5, 0.1);
     }
     EXPECT_NEAR(d.at("configured").at("payload_kg").get<double>(), 2.5, 1e-12);
   }

@@ -1,7 +1,7 @@
 # Controller unit tests: gait schedule, MPC rows, Ipopt solver, step (stand, safe mode, inputs).
 zimp_add_test(controller_test
   SOURCES gait_test.cpp srbd_rows_test.cpp ipopt_solver_test.cpp structured_solver_test.cpp step_test.cpp config_test.cpp terrain_test.cpp
-    static_arm_test.cpp observer_test.cpp armpc_test.cpp touchdown_test.cpp output_cost_test.cpp
+    static_arm_test.cpp observer_test.cpp armpc_test.cpp touchdown_test.cpp output_cost_test.cpp swing_test.cpp
   LIBS zimp_controller_config ${OCTOMAP_LIBRARIES} LABELS controller)
 target_include_directories(controller_test SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 

@@ -253,8 +253,9 @@ TEST_F(StepTest, LateSolvesHoldThenGoToDamping) {
 }
 
 // swing.gravity_feedforward: a swinging leg's feed-forward is minus the gravity torque of its own
-// links at the measured joints; off (the stock configs), a swing leg has none.
+// links at the measured joints; off, a swing leg has none (the inertia's part off for this test).
 TEST_F(StepTest, SwingLegsCarryTheirOwnWeightWithTheGravityFeedforward) {
+  p.swing.inertia_feedforward = false;
   for (const bool on : {false, true}) {
     p.swing.gravity_feedforward = on;
     state = ControllerState{};
@@ -275,6 +276,34 @@ TEST_F(StepTest, SwingLegsCarryTheirOwnWeightWithTheGravityFeedforward) {
     for (int j = 0; j < 3; ++j) EXPECT_NEAR(out.command.tau_ff[3 * 1 + j], on ? -weight[j] : 0.0, 1e-9) << on << " joint " << j;
     EXPECT_GT(weight.norm(), 0.5);
   }
+}
+
+// swing.inertia_feedforward: 0.1 s into the first swing (front left, accelerating up and
+// forward) its feed-forward gains M qdd + C qd on top of the weight's part; the stance legs' and
+// the standing robot's commands do not change.
+TEST_F(StepTest, SwingLegsGetTheirInertiaWithTheInertiaFeedforward) {
+  std::array<aliengo_command_t, 2> at{};
+  for (const bool on : {false, true}) {
+    p.swing.inertia_feedforward = on;
+    state = ControllerState{};
+    seq = 0;
+    ControllerInputs in;
+    in.teleop = &start;
+    tick(next(), in);
+    ControllerOutputs out;
+    const int ticks = static_cast<int>((p.walk.start_delay_s + 0.1) * 500);
+    for (int k = 0; k < ticks; ++k) out = tick(next());
+    ASSERT_EQ(out.command.mode, int8_t{aliengo_command_t::MODE_WALK}) << on;
+    at[on ? 1 : 0] = out.command;
+  }
+  double swing_change = 0.0, stance_change = 0.0;
+  for (int j = 0; j < 12; ++j) {
+    const double d = std::abs(at[1].tau_ff[j] - at[0].tau_ff[j]);
+    (j / 3 == static_cast<int>(Leg::FL) ? swing_change : stance_change) += d;
+  }
+  EXPECT_GT(swing_change, 0.05);  // N m: a crawl's swing accelerates the leg by metres per second squared
+  EXPECT_LT(swing_change, 5.0);
+  EXPECT_EQ(stance_change, 0.0);
 }
 
 TEST_F(StepTest, WalkingStartsTheMpcAndNamesPlan) {

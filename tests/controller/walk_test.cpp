@@ -69,25 +69,28 @@ TEST(ClosedLoopWalk, BothCrawlsWalkAtDutyZeroPointSeven) {
   }
 }
 
-// The swing legs' weight feed-forward with a 0.01 m touchdown depth, stock since 2026-12-22
-// (controller/README.md "Swing legs' weight"): the nominal MPC walks the underdamped arm with
-// 8.5 kg, where the old pair (no feed-forward, 0.005 m) falls in its first steps, a lightly loaded
-// rear foot sliding. Over 8-9.5 kg at three speeds the old pair's cliff is at 8.25 kg, this one's at 9.
-TEST(ClosedLoopWalk, SwingLegsWeightFeedforwardWalksTheUnderdampedArmFurther) {
+// The swing legs' weight and inertia feed-forward with a 0.0125 m touchdown depth, stock since
+// 2026-12-22 (controller/README.md "Swing legs' weight and inertia"): the nominal MPC walks the
+// underdamped arm with 8.75 kg, where the old pair (no feed-forward, 0.005 m) falls in its first
+// steps, a lightly loaded rear foot sliding. Over 7.5-9.5 kg at three speeds the old pair's cliff
+// is at 8.25 kg, this one's at 9.25.
+TEST(ClosedLoopWalk, SwingLegsFeedforwardWalksTheUnderdampedArmFurther) {
   WalkRun run;
   run.gait_file = "gait_back_diagonal_crawl_df08.yaml";
-  run.payload_kg = 8.5;
+  run.payload_kg = 8.75;
   run.regime = ArmRegime::UD;
   run.duration_s = 20.0;
   const controller::ControllerParams stock = stock_controller(run.gait_file);
   ASSERT_TRUE(stock.swing.gravity_feedforward);
-  ASSERT_DOUBLE_EQ(stock.swing.touchdown_depth, 0.01);
+  ASSERT_TRUE(stock.swing.inertia_feedforward);
+  ASSERT_DOUBLE_EQ(stock.swing.touchdown_depth, 0.0125);
   const WalkResult r = run_walk(stock, run);
   EXPECT_FALSE(r.fell) << r.safe_mode << " at " << r.fell_at_s << " s";
   EXPECT_GT(r.mean_forward_speed, 0.08);
 
   controller::ControllerParams old = stock;
   old.swing.gravity_feedforward = false;
+  old.swing.inertia_feedforward = false;
   old.swing.touchdown_depth = 0.005;
   const WalkResult o = run_walk(old, run);
   EXPECT_TRUE(o.fell);

@@ -96,5 +96,53 @@ TEST(WholeBody, LegGravityTorqueIsMinusTheGradientOfThePotential) {
   EXPECT_GT(std::abs(leg_gravity_torque(r, Leg::FR, q, Vec3(0, 0, -kGravity))[1]), 0.1);
 }
 
+// The mass matrix's kinetic energy is the links' own, from their frames moved along qd (central
+// differences of the CoMs and rotations), plus the rotors' reflected inertia.
+TEST(WholeBody, LegMassMatrixGivesTheLinksKineticEnergy) {
+  const RobotParams r = test::stock_robot();
+  const Vec3 q(0.2, 0.9, -1.7), qd(1.3, -2.1, 3.4);
+  constexpr double h = 1e-6;
+  for (int i = 0; i < 4; ++i) {
+    const Leg leg = static_cast<Leg>(i);
+    double energy = 0.5 * qd.dot(r.armature.cwiseProduct(qd));
+    for (LegLink l : {LegLink::Hip, LegLink::Thigh, LegLink::Calf}) {
+      const RigidLink link = mirrored_leg_link(r, leg, l);
+      const Frame a = leg_link_frame(r, leg, l, q - h * qd), b = leg_link_frame(r, leg, l, q + h * qd), f = leg_link_frame(r, leg, l, q);
+      const Vec3 v = ((b.origin + b.rotation * link.com) - (a.origin + a.rotation * link.com)) / (2 * h);
+      const Mat3 w = (b.rotation - a.rotation) / (2 * h) * f.rotation.transpose();  // skew(omega)
+      const Vec3 omega(w(2, 1), w(0, 2), w(1, 0));
+      energy += 0.5 * link.mass * v.squaredNorm() + 0.5 * omega.dot(f.rotation * link.inertia.asDiagonal() * f.rotation.transpose() * omega);
+    }
+    const Mat3 m = leg_mass_matrix(r, leg, q);
+    EXPECT_NEAR(0.5 * qd.dot(m * qd), energy, 1e-8 * energy) << i;
+    EXPECT_LT((m - m.transpose()).cwiseAbs().maxCoeff(), 1e-15) << i;
+    EXPECT_GT(m.ldlt().vectorD().minCoeff(), 0.0) << i;
+  }
+}
+
+// leg_inertial_torque is Lagrange's equation of the kinetic energy: d/dt (M qd) - 1/2 qd' dM/dq qd
+// along q(t) = q + qd t + qdd t^2 / 2, each derivative by its own central difference.
+TEST(WholeBody, LegInertialTorqueIsLagrangesEquation) {
+  const RobotParams r = test::stock_robot();
+  const Vec3 q(-0.1, 0.7, -1.4), qd(0.8, 2.5, -3.0), qdd(4.0, -12.0, 20.0);
+  constexpr double h = 1e-5;
+  for (int i = 0; i < 4; ++i) {
+    const Leg leg = static_cast<Leg>(i);
+    const auto momentum = [&](double t) { return Vec3(leg_mass_matrix(r, leg, q + qd * t + 0.5 * qdd * t * t) * (qd + qdd * t)); };
+    const Vec3 dmomentum = (momentum(h) - momentum(-h)) / (2 * h);
+    Vec3 expected = dmomentum;
+    for (int j = 0; j < 3; ++j) {
+      const Vec3 dq = h * Vec3::Unit(j);
+      const double up = qd.dot(leg_mass_matrix(r, leg, q + dq) * qd), down = qd.dot(leg_mass_matrix(r, leg, q - dq) * qd);
+      expected[j] -= 0.25 * (up - down) / h;
+    }
+    const Vec3 tau = leg_inertial_torque(r, leg, q, qd, qdd);
+    EXPECT_LT((tau - expected).cwiseAbs().maxCoeff(), 1e-6 * expected.cwiseAbs().maxCoeff()) << i << ": " << tau.transpose() << " vs " << expected.transpose();
+  }
+  // At rest it is M qdd alone, and nothing without an acceleration.
+  EXPECT_LT((leg_inertial_torque(r, Leg::FL, q, Vec3::Zero(), qdd) - leg_mass_matrix(r, Leg::FL, q) * qdd).norm(), 1e-12);
+  EXPECT_EQ(leg_inertial_torque(r, Leg::FL, q, Vec3::Zero(), Vec3::Zero()), Vec3::Zero());
+}
+
 }  // namespace
 }  // namespace zimp

@@ -82,6 +82,7 @@ struct SwingParams {
   double late_reach_speed{};       // m/s: how fast it reaches down meanwhile
   FootholdEdgeParams edges;
   bool gravity_feedforward = false;  // swing legs: tau_ff cancels the leg's own weight (leg_gravity_torque)
+  bool inertia_feedforward = false;  // swing legs: tau_ff adds M qdd + C qd along the swing's path (leg_inertial_torque)
 };
 
 struct StanceParams {

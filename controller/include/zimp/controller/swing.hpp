@@ -24,6 +24,7 @@ Vec3 clamp_to_reach(const Vec3& foothold, const Vec2& hip_xy, double reach);
 struct SwingPoint {
   Vec3 position = Vec3::Zero();
   Vec3 velocity = Vec3::Zero();
+  Vec3 acceleration = Vec3::Zero();
 };
 
 // From lift-off to foothold over `duration` s: smooth (zero end-velocity) horizontal motion and a
@@ -31,5 +32,10 @@ struct SwingPoint {
 // foothold make a firm contact. phase in [0, 1].
 SwingPoint swing_point(const Vec3& liftoff, const Vec3& foothold, double apex, double touchdown_depth, double phase,
                        double duration);
+
+// The joint acceleration that gives one leg's foot the acceleration `foot_acceleration` (base
+// frame) at joints q moving at qd: J^-1 (a - Jdot qd), Jdot qd by a central difference of J along
+// qd. Zero where J is singular.
+Vec3 joint_acceleration_for_foot(const RobotParams& robot, Leg leg, const Vec3& q, const Vec3& qd, const Vec3& foot_acceleration);
 
 }  // namespace zimp::controller

@@ -27,6 +27,17 @@ Frame leg_link_frame(const RobotParams& robot, Leg leg, LegLink link, const Vec3
 // leg's feed-forward cancels so that its PD does not sag under the leg's own weight.
 Vec3 leg_gravity_torque(const RobotParams& robot, Leg leg, const Vec3& q, const Vec3& gravity_base);
 
+// One leg's joint-space mass matrix on a fixed base (hip, thigh, calf): its three links' masses
+// and principal inertias (in the link frames) and the motors' reflected rotor inertia
+// (`robot.armature`) on the diagonal. What a swing leg's inertial feed-forward multiplies the
+// desired joint acceleration by.
+Mat3 leg_mass_matrix(const RobotParams& robot, Leg leg, const Vec3& q);
+
+// The joint torque that moves one leg along q, qd, qdd on a fixed base without gravity:
+// M(q) qdd + C(q, qd) qd (the velocity-product term from M's derivatives, the Christoffel
+// symbols; M's derivatives by central differences of leg_mass_matrix, which is smooth in q).
+Vec3 leg_inertial_torque(const RobotParams& robot, Leg leg, const Vec3& q, const Vec3& qd, const Vec3& qdd);
+
 // Base pose in the world: position and unit quaternion (w, x, y, z), base to world.
 struct BasePose {
   Vec3 position = Vec3::Zero();
