@@ -75,6 +75,19 @@ class StepTest : public ::testing::Test {
     t.base_velocity[0] = 0.1;
     return t;
   }();
+  // From a fresh state: START, then 0.1 s into the first swing (front left, phase 0 of the
+  // back-diagonal crawl, start_delay_s after the start): that tick's outputs.
+  ControllerOutputs walk_into_first_swing() {
+    state = ControllerState{};
+    seq = 0;
+    ControllerInputs in;
+    in.teleop = &start;
+    tick(next(), in);
+    ControllerOutputs out;
+    const int ticks = static_cast<int>((p.walk.start_delay_s + 0.1) * 500);
+    for (int k = 0; k < ticks; ++k) out = tick(next());
+    return out;
+  }
   void expect_damping(const ControllerOutputs& out) {
     EXPECT_EQ(out.command.mode, int8_t{aliengo_command_t::MODE_DAMPING});
     EXPECT_TRUE(command_is_finite(out.command));
@@ -258,16 +271,7 @@ TEST_F(StepTest, SwingLegsCarryTheirOwnWeightWithTheGravityFeedforward) {
   p.swing.inertia_feedforward = false;
   for (const bool on : {false, true}) {
     p.swing.gravity_feedforward = on;
-    state = ControllerState{};
-    seq = 0;
-    ControllerInputs in;
-    in.teleop = &start;
-    tick(next(), in);
-    // The first lift-off (front left, phase 0 of the back-diagonal crawl) comes start_delay_s
-    // later; 0.1 s into its swing.
-    ControllerOutputs out;
-    const int ticks = static_cast<int>((p.walk.start_delay_s + 0.1) * 500);
-    for (int k = 0; k < ticks; ++k) out = tick(next());
+    const ControllerOutputs out = walk_into_first_swing();
     ASSERT_EQ(out.command.mode, int8_t{aliengo_command_t::MODE_WALK}) << on;
     const aliengo_state_t s = test::standing_state(p.robot, seq - 1, 0);
     Vec3 q;
@@ -285,14 +289,7 @@ TEST_F(StepTest, SwingLegsGetTheirInertiaWithTheInertiaFeedforward) {
   std::array<aliengo_command_t, 2> at{};
   for (const bool on : {false, true}) {
     p.swing.inertia_feedforward = on;
-    state = ControllerState{};
-    seq = 0;
-    ControllerInputs in;
-    in.teleop = &start;
-    tick(next(), in);
-    ControllerOutputs out;
-    const int ticks = static_cast<int>((p.walk.start_delay_s + 0.1) * 500);
-    for (int k = 0; k < ticks; ++k) out = tick(next());
+    const ControllerOutputs out = walk_into_first_swing();
     ASSERT_EQ(out.command.mode, int8_t{aliengo_command_t::MODE_WALK}) << on;
     at[on ? 1 : 0] = out.command;
   }
