@@ -49,17 +49,14 @@ SwingPoint swing_point(const Vec3& liftoff, const Vec3& foothold, double apex, d
   SwingPoint out;
   out.position = liftoff + h * (target - liftoff) + Vec3(0, 0, apex * bump);
   out.velocity = (dh * (target - liftoff) + Vec3(0, 0, apex * dbump)) / duration;
-  if (phase >= 0.0 && phase <= 1.0) {  // held at an end: no acceleration
-    out.acceleration = (ddh * (target - liftoff) + Vec3(0, 0, apex * ddbump)) / (duration * duration);
-  }
+  out.acceleration = (ddh * (target - liftoff) + Vec3(0, 0, apex * ddbump)) / (duration * duration);
   return out;
 }
 
 Vec3 joint_acceleration_for_foot(const RobotParams& robot, Leg leg, const Vec3& q, const Vec3& qd, const Vec3& foot_acceleration) {
-  constexpr double kStep = 1e-6;       // s along qd
-  constexpr double kSingular = 1e-6;   // |det J| below: no acceleration
+  constexpr double kStep = 1e-6;  // s along qd
   const Mat3 jac = leg_foot_jacobian(robot, leg, q);
-  if (std::abs(jac.determinant()) <= kSingular) return Vec3::Zero();
+  if (std::abs(jac.determinant()) <= kSingularFootJacobian) return Vec3::Zero();
   const Vec3 jdot_qd = (leg_foot_jacobian(robot, leg, q + kStep * qd) - leg_foot_jacobian(robot, leg, q - kStep * qd)) * qd / (2 * kStep);
   return jac.inverse() * (foot_acceleration - jdot_qd);
 }

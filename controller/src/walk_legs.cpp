@@ -14,7 +14,6 @@ namespace {
 constexpr double kReachStart = 0.95;
 constexpr double kReachEnd = 0.3;
 constexpr double kReachStep = 0.05;
-constexpr double kSingularJacobian = 1e-6;  // |det J| below: no joint velocity from the foot's
 
 }  // namespace
 
@@ -39,7 +38,7 @@ LegCommand swing_leg_command(const ControllerParams& p, const BodyState& body, L
   LegCommand c;
   c.q_des = q ? *q : leg_joints(body.q, leg);
   const Mat3 jac = leg_foot_jacobian(p.robot, leg, c.q_des);
-  const bool regular = std::abs(jac.determinant()) > kSingularJacobian;
+  const bool regular = std::abs(jac.determinant()) > kSingularFootJacobian;
   if (regular) c.dq_des = jac.inverse() * vel_base;
   c.kp = p.swing.gains.kp;
   c.kd = p.swing.gains.kd;
@@ -48,8 +47,10 @@ LegCommand swing_leg_command(const ControllerParams& p, const BodyState& body, L
     c.tau_ff = -leg_gravity_torque(p.robot, leg, q_measured, body.rotation.transpose() * Vec3(0, 0, -kGravity));
   }
   if (p.swing.inertia_feedforward && regular) {
-    // Along the path's acceleration in the base frame; the base's own acceleration and turning
-    // are left out (small beside a swing's 5-15 m/s^2).
+    // Along the path's acceleration in the base frame. The base's own acceleration and turning
+    // are left out: 0.5-1 m/s^2 RMS in a crawl (checks/README.md "Fig. 5c-d") beside the path's
+    // 5-15 m/s^2. M and C at the measured joints, like the weight's part: the torque the leg as it
+    // is needs to move along the planned velocity and acceleration.
     const Vec3 acc_base = body.rotation.transpose() * target.acceleration;
     const Vec3 qdd = joint_acceleration_for_foot(p.robot, leg, c.q_des, c.dq_des, acc_base);
     c.tau_ff += leg_inertial_torque(p.robot, leg, q_measured, c.dq_des, qdd);

@@ -72,17 +72,32 @@ Frame leg_link_frame(const RobotParams& robot, Leg leg, LegLink link, const Vec3
   return f;
 }
 
-Vec3 leg_gravity_torque(const RobotParams& robot, Leg leg, const Vec3& q, const Vec3& gravity_base) {
-  constexpr std::array<LegLink, 3> kLinks = {LegLink::Hip, LegLink::Thigh, LegLink::Calf};
+namespace {
+
+constexpr std::array<LegLink, 3> kLegLinks = {LegLink::Hip, LegLink::Thigh, LegLink::Calf};
+
+// Each link's frame and its joint's axis (base frame): hip about x, thigh and knee about y.
+struct LegJointFrames {
   std::array<Frame, 3> frames;
   std::array<Vec3, 3> axes;
+};
+
+LegJointFrames leg_joint_frames(const RobotParams& robot, Leg leg, const Vec3& q) {
+  LegJointFrames f;
   for (std::size_t j = 0; j < 3; ++j) {
-    frames[j] = leg_link_frame(robot, leg, kLinks[j], q);
-    axes[j] = frames[j].rotation * (j == 0 ? Vec3::UnitX() : Vec3::UnitY());  // hip about x, thigh and knee about y
+    f.frames[j] = leg_link_frame(robot, leg, kLegLinks[j], q);
+    f.axes[j] = f.frames[j].rotation * (j == 0 ? Vec3::UnitX() : Vec3::UnitY());
   }
+  return f;
+}
+
+}  // namespace
+
+Vec3 leg_gravity_torque(const RobotParams& robot, Leg leg, const Vec3& q, const Vec3& gravity_base) {
+  const auto [frames, axes] = leg_joint_frames(robot, leg, q);
   Vec3 tau = Vec3::Zero();
   for (std::size_t l = 0; l < 3; ++l) {
-    const RigidLink link = mirrored_leg_link(robot, leg, kLinks[l]);
+    const RigidLink link = mirrored_leg_link(robot, leg, kLegLinks[l]);
     const Vec3 com = frames[l].origin + frames[l].rotation * link.com;
     const Vec3 weight = link.mass * gravity_base;
     for (std::size_t j = 0; j <= l; ++j) tau[static_cast<int>(j)] += axes[j].cross(com - frames[j].origin).dot(weight);
@@ -91,16 +106,10 @@ Vec3 leg_gravity_torque(const RobotParams& robot, Leg leg, const Vec3& q, const 
 }
 
 Mat3 leg_mass_matrix(const RobotParams& robot, Leg leg, const Vec3& q) {
-  constexpr std::array<LegLink, 3> kLinks = {LegLink::Hip, LegLink::Thigh, LegLink::Calf};
-  std::array<Frame, 3> frames;
-  std::array<Vec3, 3> axes;
-  for (std::size_t j = 0; j < 3; ++j) {
-    frames[j] = leg_link_frame(robot, leg, kLinks[j], q);
-    axes[j] = frames[j].rotation * (j == 0 ? Vec3::UnitX() : Vec3::UnitY());
-  }
+  const auto [frames, axes] = leg_joint_frames(robot, leg, q);
   Mat3 m = robot.armature.asDiagonal();
   for (std::size_t l = 0; l < 3; ++l) {
-    const RigidLink link = mirrored_leg_link(robot, leg, kLinks[l]);
+    const RigidLink link = mirrored_leg_link(robot, leg, kLegLinks[l]);
     const Vec3 com = frames[l].origin + frames[l].rotation * link.com;
     Mat3 jv = Mat3::Zero(), jw = Mat3::Zero();  // the link CoM's velocity and the link's angular velocity per joint rate
     for (std::size_t j = 0; j <= l; ++j) {

@@ -92,8 +92,9 @@ TEST(ObserverOnThePlant, FindsThePulsesWhileStanding) {
 TEST(ObserverOnThePlant, FindsThePulsesWhileWalking) {
   const ObserverErrors e = run("gait_back_diagonal_crawl_df08.yaml", 0.1);
   EXPECT_GT(e.samples_in, 100);
-  // Measured 1.44 and 0.83 N: the base's angular acceleration and the arm's coupling to the base's
-  // rotation are not in the model, and every touchdown shakes the trunk.
+  // Measured 1.39 and 0.74 N (controller/README.md "The observer"): the base's angular
+  // acceleration and the arm's coupling to the base's rotation are not in the model, and every
+  // touchdown shakes the trunk.
   EXPECT_LT(e.rms_in_pulses, 3.5);
   EXPECT_LT(e.rms_between, 4.0);
 }

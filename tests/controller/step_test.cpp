@@ -283,19 +283,19 @@ TEST_F(StepTest, SwingLegsCarryTheirOwnWeightWithTheGravityFeedforward) {
 }
 
 // swing.inertia_feedforward: 0.1 s into the first swing (front left, accelerating up and
-// forward) its feed-forward gains M qdd + C qd on top of the weight's part; the stance legs' and
-// the standing robot's commands do not change.
+// forward) its feed-forward gains M qdd + C qd on top of the weight's part; the stance legs'
+// commands do not change.
 TEST_F(StepTest, SwingLegsGetTheirInertiaWithTheInertiaFeedforward) {
-  std::array<aliengo_command_t, 2> at{};
+  std::array<aliengo_command_t, 2> command_by_setting{};  // inertia's part off, on
   for (const bool on : {false, true}) {
     p.swing.inertia_feedforward = on;
     const ControllerOutputs out = walk_into_first_swing();
     ASSERT_EQ(out.command.mode, int8_t{aliengo_command_t::MODE_WALK}) << on;
-    at[on ? 1 : 0] = out.command;
+    command_by_setting[on ? 1 : 0] = out.command;
   }
   double swing_change = 0.0, stance_change = 0.0;
   for (int j = 0; j < 12; ++j) {
-    const double d = std::abs(at[1].tau_ff[j] - at[0].tau_ff[j]);
+    const double d = std::abs(command_by_setting[1].tau_ff[j] - command_by_setting[0].tau_ff[j]);
     (j / 3 == static_cast<int>(Leg::FL) ? swing_change : stance_change) += d;
   }
   EXPECT_GT(swing_change, 0.05);  // N m: a crawl's swing accelerates the leg by metres per second squared

@@ -94,8 +94,8 @@ TEST(StateEstimator, StandingStaysPut) {
 TEST(StateEstimator, TracksAWalk) {
   const Errors e = run(0.1, kNoiseFree);
   EXPECT_GT(e.travelled, 0.4);
-  EXPECT_LT(e.rms_position, 0.04);   // measured 0.015 m (leg odometry drifts: 3 cm in x, y over 0.54 m)
-  EXPECT_LT(e.rms_velocity, 0.035);  // measured 0.016 m/s
+  EXPECT_LT(e.rms_position, 0.04);   // measured 0.016 m (leg odometry drifts: 3 cm in x, y over 0.53 m)
+  EXPECT_LT(e.rms_velocity, 0.035);  // measured 0.017 m/s
 }
 
 TEST(StateEstimator, TracksAWalkWithSensorNoise) {

@@ -80,6 +80,41 @@ TEST(PlantModel, ArmMassMatrixAndGravityAreMuJoCosForBothArms) {
   }
 }
 
+// core's leg dynamics (the swing legs' feed-forward, controller/README.md "Swing legs' weight and
+// inertia") against MuJoCo's: each leg's block of the mass matrix, rotors included, and its bias
+// force (C qd and gravity) with the joints moving. Base welded, legs away from the standing pose.
+TEST(PlantModel, LegMassMatrixAndBiasForceAreMuJoCos) {
+  PlantConfig c = make_plant_config(test::stock_robot(), test::stock_arm(), 2.5, ArmRegime::CD);
+  c.fixed_base = true;
+  const Plant plant(c);
+  PlantState st = make_state(plant);
+  const Vec3 q(0.15, 0.75, -1.45), qd(1.1, -2.3, 3.7);
+  for (std::size_t k = 0; k < kNumLegJoints; ++k) {
+    st.data->qpos[plant.leg_qpos[k]] = q[static_cast<int>(k % 3)];
+    st.data->qvel[plant.leg_dof[k]] = qd[static_cast<int>(k % 3)];
+  }
+  mj_forward(&plant.model(), st.data.get());
+  const int nv = plant.model().nv;
+  std::vector<mjtNum> full(static_cast<std::size_t>(nv * nv));
+  mj_fullM(&plant.model(), full.data(), st.data->qM);
+  const Vec3 gravity_base = base_orientation(plant, st).toRotationMatrix().transpose() * Vec3(0, 0, -kGravity);
+  for (int i = 0; i < kNumLegs; ++i) {
+    const Leg leg = static_cast<Leg>(i);
+    Mat3 mujoco_mass;
+    Vec3 mujoco_bias;
+    for (int a = 0; a < 3; ++a) {
+      const int da = plant.leg_dof[static_cast<std::size_t>(3 * i + a)];
+      for (int b = 0; b < 3; ++b) mujoco_mass(a, b) = full[static_cast<std::size_t>(da * nv + plant.leg_dof[static_cast<std::size_t>(3 * i + b)])];
+      mujoco_bias[a] = st.data->qfrc_bias[da];
+    }
+    const Mat3 core_mass = leg_mass_matrix(c.robot, leg, q);
+    EXPECT_LT((core_mass - mujoco_mass).norm(), 1e-9 * mujoco_mass.norm()) << i;
+    // MuJoCo's bias is C qd minus the generalised gravity force.
+    const Vec3 core_bias = leg_inertial_torque(c.robot, leg, q, qd, Vec3::Zero()) - leg_gravity_torque(c.robot, leg, q, gravity_base);
+    EXPECT_LT((core_bias - mujoco_bias).norm(), 1e-6 * mujoco_bias.norm()) << i << ": " << core_bias.transpose() << " vs " << mujoco_bias.transpose();
+  }
+}
+
 TEST(PlantModel, SpringsComeFromTheArmSetup) {
   const Plant plant(stock_plant_config(5.0, ArmRegime::UD));
   const ArmSetup& setup = plant.config().arm_setup;

@@ -33,6 +33,10 @@ struct SwingPoint {
 SwingPoint swing_point(const Vec3& liftoff, const Vec3& foothold, double apex, double touchdown_depth, double phase,
                        double duration);
 
+// |det J| of a leg's foot Jacobian below which the leg is taken as stretched: no joint velocity
+// or acceleration is derived from the foot's.
+inline constexpr double kSingularFootJacobian = 1e-6;
+
 // The joint acceleration that gives one leg's foot the acceleration `foot_acceleration` (base
 // frame) at joints q moving at qd: J^-1 (a - Jdot qd), Jdot qd by a central difference of J along
 // qd. Zero where J is singular.
