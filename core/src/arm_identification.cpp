@@ -51,6 +51,13 @@ SampleTerms terms_at(const ArmParams& arm, const ArmSample& s) {
   return t;
 }
 
+// A sample's arm state under another sample's IMU reading.
+ArmSample with_imu_of(ArmSample s, const ArmSample& reading) {
+  s.specific_force = reading.specific_force;
+  s.gyro = reading.gyro;
+  return s;
+}
+
 }  // namespace
 
 std::optional<ArmIdentification> identify_arm(const ArmParams& geometry, const std::vector<ArmSample>& samples,
@@ -77,12 +84,7 @@ std::optional<ArmIdentification> identify_arm(const ArmParams& geometry, const s
     const ArmSample& s1 = samples[i];
     const SampleTerms t1 = terms_at(geometry, s1);
     // The step's opening state under the IMU reading that stands for the step.
-    ArmSample opening = s0;
-    if (sampling == BaseMotionSampling::StepEnd) {
-      opening.specific_force = s1.specific_force;
-      opening.gyro = s1.gyro;
-    }
-    const SampleTerms t0 = sampling == BaseMotionSampling::StepEnd ? terms_at(geometry, opening) : last;
+    const SampleTerms t0 = sampling == BaseMotionSampling::StepEnd ? terms_at(geometry, with_imu_of(s0, s1)) : last;
     const double dt = s1.t - s0.t;
     if (dt > 4 * period) {  // a gap: what happened in it is unknown
       a.setZero();
