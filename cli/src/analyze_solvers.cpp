@@ -4,7 +4,11 @@
 // log's recorded inputs (each ALIENGO_COMMAND names the messages it was computed from; they are
 // fed again, in order, in process), then solves each problem with the structured solver and with
 // Ipopt at the reference tolerance and compares the answers (controller/README.md "The
-// structured solver"). Exit 1 when they disagree beyond the tolerances of issue 10.
+// structured solver"). Each solver is timed in a pass of its own over the problems (as the
+// controller calls it: one solve after another), not interleaved with the other: an Ipopt solve
+// between two structured ones leaves them its branch predictors and caches. The log's own
+// ZIMP_PLAN solve times (what the controller measured in the session) are reported beside them.
+// Exit 1 when they disagree beyond the tolerances of issue 10.
 
 #include <CLI/CLI.hpp>
 #include <yaml-cpp/yaml.h>
@@ -149,6 +153,8 @@ struct Replayed {
   std::vector<std::pair<controller::MpcProblem, controller::WarmStart>> problems;
   std::size_t commands = 0;
   double log_duration_s = 0.0;
+  std::vector<double> recorded_solve_ms;  // ZIMP_PLAN.solve_time_s, as the session's node measured them
+  std::string recorded_solver;            // ZIMP_PLAN.solver of the last plan
 };
 
 // Feeds step() the inputs each recorded ALIENGO_COMMAND names, in the log's order.
@@ -192,6 +198,8 @@ Replayed replay_controller(const std::string& path, const std::optional<controll
       if (decode(m)) {
         pending_solve_time = m.solve_time_s;
         last_plan_utime = m.utime;
+        out.recorded_solve_ms.push_back(1e3 * m.solve_time_s);
+        out.recorded_solver = m.solver;
       }
     } else if (channel == channel::kAliengoCommand) {
       aliengo_command_t cmd;
@@ -252,31 +260,42 @@ int run_solvers(const SolversOptions& opt) {
   const controller::IpoptMpcSolver ipopt(io);
   SolverFigures fs, fi;
   double cost_diff = 0, input_diff = 0, violation = 0;
-  controller::SolveResult s;
   const std::size_t n = r.problems.size();
+  const auto progress = [&](const char* what, std::size_t k) {
+    if (!opt.json && (k + 1) % std::max<std::size_t>(1, n / 10) == 0) {
+      std::cerr << "analyze solvers: " << what << " " << (k + 1) << " of " << n << " problems\n";
+    }
+  };
+  // The structured pass first, its answers kept for the comparison after Ipopt's pass.
+  std::vector<controller::SolveResult> answers(n);
+  controller::SolveResult s;  // solved into one result (sized once, as the controller does), copied after the clock
   for (std::size_t k = 0; k < n; ++k) {
     const auto& [problem, warm] = r.problems[k];
-    double t0 = thread_cpu_ms();
+    const double t0 = thread_cpu_ms();
     structured.solve_into(problem, warm, s);
     fs.ms.push_back(thread_cpu_ms() - t0);
-    t0 = thread_cpu_ms();
+    answers[k] = s;
+    fs.iterations += answers[k].iterations;
+    fs.failures += answers[k].status == controller::SolveStatus::Ok ? 0 : 1;
+    progress("structured", k);
+  }
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto& [problem, warm] = r.problems[k];
+    const double t0 = thread_cpu_ms();
     const controller::SolveResult i = ipopt.solve(problem, warm);
     fi.ms.push_back(thread_cpu_ms() - t0);
-    fs.iterations += s.iterations;
+    const controller::SolveResult& mine = answers[k];
     fi.iterations += i.iterations;
-    fs.failures += s.status == controller::SolveStatus::Ok ? 0 : 1;
     fi.failures += i.status == controller::SolveStatus::Ok ? 0 : 1;
-    if (s.status == controller::SolveStatus::Ok && i.status == controller::SolveStatus::Ok) {
-      const double a = controller::mpc_objective(problem, s.solution), b = controller::mpc_objective(problem, i.solution);
+    if (mine.status == controller::SolveStatus::Ok && i.status == controller::SolveStatus::Ok) {
+      const double a = controller::mpc_objective(problem, mine.solution), b = controller::mpc_objective(problem, i.solution);
       cost_diff = std::max(cost_diff, std::abs(a - b) / std::max(1.0, std::abs(b)));
-      for (std::size_t j = 0; j < s.solution.u.size(); ++j) {
-        input_diff = std::max(input_diff, (s.solution.u[j] - i.solution.u[j]).cwiseAbs().maxCoeff());
+      for (std::size_t j = 0; j < mine.solution.u.size(); ++j) {
+        input_diff = std::max(input_diff, (mine.solution.u[j] - i.solution.u[j]).cwiseAbs().maxCoeff());
       }
-      violation = std::max(violation, controller::mpc_violation(problem, s.solution).max());
+      violation = std::max(violation, controller::mpc_violation(problem, mine.solution).max());
     }
-    if (!opt.json && (k + 1) % std::max<std::size_t>(1, n / 10) == 0) {
-      std::cerr << "analyze solvers: " << (k + 1) << " of " << n << " problems\n";
-    }
+    progress("ipopt", k);
   }
   const bool agree = fs.failures == 0 && fi.failures == 0 && cost_diff <= kCostTolerance && input_diff <= kInputTolerance &&
                      violation <= kViolationTolerance;
@@ -290,6 +309,10 @@ int run_solvers(const SolversOptions& opt) {
   out["structured"] = fs.json(n);
   out["ipopt"] = fi.json(n);
   out["ipopt"]["tolerance"] = opt.ipopt_tolerance;
+  out["recorded"] = {{"solver", r.recorded_solver},
+                     {"plans", r.recorded_solve_ms.size()},
+                     {"median_ms", percentile(r.recorded_solve_ms, 0.5)},
+                     {"p99_ms", percentile(r.recorded_solve_ms, 0.99)}};
   out["speedup_median"] = percentile(fi.ms, 0.5) / std::max(percentile(fs.ms, 0.5), 1e-9);
   out["max_rel_cost_diff"] = cost_diff;
   out["max_input_diff_n"] = input_diff;
@@ -306,6 +329,8 @@ int run_solvers(const SolversOptions& opt) {
               << "ipopt (tol " << opt.ipopt_tolerance << "): median " << percentile(fi.ms, 0.5) << " ms, p99 "
               << percentile(fi.ms, 0.99) << " ms, " << out["ipopt"]["mean_iterations"] << " iterations, " << fi.failures
               << " failures\n"
+              << "recorded in the session (" << r.recorded_solver << "): median " << out["recorded"]["median_ms"]
+              << " ms, p99 " << out["recorded"]["p99_ms"] << " ms over " << r.recorded_solve_ms.size() << " plans\n"
               << "speed-up (medians) " << out["speedup_median"] << "; largest cost difference " << cost_diff
               << " (relative), input difference " << input_diff << " N, violation " << violation << ": "
               << (agree ? "agree" : "DISAGREE") << "\n";

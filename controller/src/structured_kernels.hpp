@@ -3,6 +3,8 @@
 // load time when there is any (structured_workspace.hpp): SparseColumns for A, RowPattern for Du and Dx.
 // Dense Eigen products otherwise.
 
+#include <array>
+
 #include "structured_workspace.hpp"
 
 namespace zimp::controller::structured {
@@ -47,14 +49,55 @@ inline double dot(const double* a, const double* b, int n) {
   return even + odd;
 }
 
-// y += alpha A x, A rows x cols
-inline void gemv(const double* a, Eigen::Index ld, int rows, int cols, const double* x, double alpha, double* y) {
+// Four dot products against one vector b at once, each summed as dot() sums it (even and odd
+// entries apart, then together): the same bits, b loaded once for the four and four independent
+// chains of additions in flight instead of one.
+template <int N>
+inline void dot4_fixed(const double* const* a, const double* b, double* out) {
+  double even[4] = {0.0, 0.0, 0.0, 0.0}, odd[4] = {0.0, 0.0, 0.0, 0.0};
+  for (int i = 0; i + 1 < N; i += 2) {
+    for (int q = 0; q < 4; ++q) {
+      even[q] += a[q][i] * b[i];
+      odd[q] += a[q][i + 1] * b[i + 1];
+    }
+  }
+  if constexpr (N % 2 == 1) {
+    for (int q = 0; q < 4; ++q) even[q] += a[q][N - 1] * b[N - 1];
+  }
+  for (int q = 0; q < 4; ++q) out[q] = even[q] + odd[q];
+}
+
+// y += alpha A x, A rows x cols: column by column, as axpys; for the SRBD's and the ARMPC's
+// state sizes y stays in registers across the columns (the same additions in the same order)
+template <int N>
+inline void gemv_fixed(const double* a, Eigen::Index ld, int cols, const double* x, double alpha, double* __restrict y) {
+  double sum[N];
+  for (int i = 0; i < N; ++i) sum[i] = y[i];
+  for (int c = 0; c < cols; ++c) {
+    const double s = alpha * x[c];
+    const double* ac = a + c * ld;
+    for (int i = 0; i < N; ++i) sum[i] += s * ac[i];
+  }
+  for (int i = 0; i < N; ++i) y[i] = sum[i];
+}
+inline void gemv(const double* a, Eigen::Index ld, int rows, int cols, const double* x, double alpha, double* __restrict y) {
+  if (rows == 12) return gemv_fixed<12>(a, ld, cols, x, alpha, y);
+  if (rows == 18) return gemv_fixed<18>(a, ld, cols, x, alpha, y);
   for (int c = 0; c < cols; ++c) axpy(y, a + c * ld, alpha * x[c], rows);
 }
 
-// y += alpha A' x, A rows x cols
-inline void gemv_transposed(const double* a, Eigen::Index ld, int rows, int cols, const double* x, double alpha, double* y) {
-  for (int c = 0; c < cols; ++c) y[c] += alpha * dot(a + c * ld, x, rows);
+// y += alpha A' x, A rows x cols: a dot product a column, four at a time for 12 rows
+inline void gemv_transposed(const double* a, Eigen::Index ld, int rows, int cols, const double* x, double alpha, double* __restrict y) {
+  int c = 0;
+  if (rows == 12) {
+    for (; c + 4 <= cols; c += 4) {
+      const double* columns[4] = {a + c * ld, a + (c + 1) * ld, a + (c + 2) * ld, a + (c + 3) * ld};
+      double d[4];
+      dot4_fixed<12>(columns, x, d);
+      for (int q = 0; q < 4; ++q) y[c + q] += alpha * d[q];
+    }
+  }
+  for (; c < cols; ++c) y[c] += alpha * dot(a + c * ld, x, rows);
 }
 
 // y = L^-1 y and y = L^-T y for the lower triangle L of the leading n x n block, given the
@@ -73,37 +116,77 @@ inline void solve_lower_transposed(const double* l, Eigen::Index ld, const doubl
 // ---- B through its column pattern ----
 
 // y += B(:, 0..cols) u (dense columns of fixed length beat gathering B's non-zeros here)
-inline void b_times_add(const Stage& g, int cols, const double* u, double* y) {
-  const int nx = static_cast<int>(g.b.rows());
-  for (int j = 0; j < cols; ++j) axpy(y, g.b.col(j).data(), u[j], nx);
+inline void b_times_add(const Stage& g, int cols, const double* u, double* __restrict y) {
+  gemv(g.b.data(), g.b.outerStride(), static_cast<int>(g.b.rows()), cols, u, 1.0, y);
 }
 
 // y(0..cols) += B(:, 0..cols)' x
-inline void b_transpose_times_add(const Stage& g, int cols, const double* x, double* y) {
-  const int nx = static_cast<int>(g.b.rows());
-  for (int j = 0; j < cols; ++j) y[j] += dot(g.b.col(j).data(), x, nx);
+inline void b_transpose_times_add(const Stage& g, int cols, const double* x, double* __restrict y) {
+  gemv_transposed(g.b.data(), g.b.outerStride(), static_cast<int>(g.b.rows()), cols, x, 1.0, y);
 }
 
-// out = P B(:, 0..cols) (nx x cols, `out` of that size) for a symmetric P
+// y = sum over e of s[e] x[e] (n entries each), added from zero in e's order: the bits of zeroing
+// y and adding the terms one axpy at a time, with y kept in registers across the terms (the
+// SRBD's 12 states: six of them) instead of loaded and stored once a term.
+template <int N>
+inline void combine_fixed(double* __restrict y, const double* const* x, const double* s, int terms) {
+  double sum[N];
+  for (int i = 0; i < N; ++i) sum[i] = 0.0;
+  for (int e = 0; e < terms; ++e) {
+    const double* xe = x[e];
+    const double se = s[e];
+    for (int i = 0; i < N; ++i) sum[i] += se * xe[i];
+  }
+  for (int i = 0; i < N; ++i) y[i] = sum[i];
+}
+inline void combine(double* __restrict y, const double* const* x, const double* s, int terms, int n) {
+  if (n == 12) return combine_fixed<12>(y, x, s, terms);
+  if (n == 18) return combine_fixed<18>(y, x, s, terms);
+  for (int i = 0; i < n; ++i) y[i] = 0.0;
+  for (int e = 0; e < terms; ++e) axpy(y, x[e], s[e], n);
+}
+
+// out = P B(:, 0..cols) (nx x cols, `out` of that size) for a symmetric P: each column the
+// combination of P's columns that B's non-zeros pick
 template <typename Out>
 void p_times_b(const Stage& g, const MatXX& p, int cols, Out&& out) {
   const int nx = static_cast<int>(p.rows());
-  out.setZero();
+  std::array<const double*, kMaxX> columns{};
+  std::array<double, kMaxX> scales{};
   for (int j = 0; j < cols; ++j) {
     const auto& rows = g.b_pattern.row[static_cast<std::size_t>(j)];
-    for (int e = 0; e < g.b_pattern.count[static_cast<std::size_t>(j)]; ++e) {
-      axpy(out.col(j).data(), p.col(rows[e]).data(), g.b(rows[e], j), nx);
+    const int terms = g.b_pattern.count[static_cast<std::size_t>(j)];
+    for (int e = 0; e < terms; ++e) {
+      columns[static_cast<std::size_t>(e)] = p.col(rows[static_cast<std::size_t>(e)]).data();
+      scales[static_cast<std::size_t>(e)] = g.b(rows[static_cast<std::size_t>(e)], j);
     }
+    combine(out.col(j).data(), columns.data(), scales.data(), terms, nx);
   }
 }
 
 // lower triangle of G(0..cols, 0..cols) += B' (P B), by dot products of contiguous columns
-// (cheaper than gathering B's non-zeros at these lengths)
+// (cheaper than gathering B's non-zeros at these lengths), four rows of a column at a time for
+// the SRBD's 12 states
 template <typename In, typename Out>
 void add_b_transpose_times_lower(const Stage& g, const In& pb, int cols, Out& out) {
   const int nx = static_cast<int>(pb.rows());
+  const Eigen::Index ldb = g.b.outerStride(), ldp = pb.outerStride(), ldo = out.outerStride();
+  const double* b = g.b.data();
+  const double* p = pb.data();
+  double* o = out.data();
   for (int j = 0; j < cols; ++j) {
-    for (int i = j; i < cols; ++i) out(i, j) += dot(g.b.col(i).data(), pb.col(j).data(), nx);
+    const double* pj = p + j * ldp;
+    double* oj = o + j * ldo;
+    int i = j;
+    if (nx == 12) {
+      for (; i + 4 <= cols; i += 4) {
+        const double* rows[4] = {b + i * ldb, b + (i + 1) * ldb, b + (i + 2) * ldb, b + (i + 3) * ldb};
+        double d[4];
+        dot4_fixed<12>(rows, pj, d);
+        for (int q = 0; q < 4; ++q) oj[i + q] += d[q];
+      }
+    }
+    for (; i < cols; ++i) oj[i] += dot(b + i * ldb, pj, nx);
   }
 }
 
@@ -120,9 +203,14 @@ void add_e_transpose_times_in_place(const Stage& g, M&& m) {
   const int cols = static_cast<int>(m.cols());
   const Eigen::Index ld = m.outerStride();
   double* d = m.data();
-  for (int c = 0; c < cols; ++c) {
-    double* col = d + c * ld;
-    for (int e = 0; e < s.count; ++e) col[s.col[e]] += s.value[e] * col[s.row[e]];
+  // Row by row (an entry's row of M across the columns): the index and value loaded once an
+  // entry rather than once an entry and column; each element gets its terms in E's order, as
+  // column by column would add them. `to` and `from` never meet (in_place).
+  for (int e = 0; e < s.count; ++e) {
+    double* __restrict to = d + s.col[e];
+    const double* from = d + s.row[e];
+    const double v = s.value[e];
+    for (int c = 0; c < cols; ++c) to[c * ld] += v * from[c * ld];
   }
 }
 

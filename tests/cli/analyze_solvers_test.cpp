@@ -50,6 +50,11 @@ TEST(CliAnalyzeSolvers, EveryProblemOfASessionAgreesWithIpopt) {
   EXPECT_EQ(j["structured"]["failures"].get<int>(), 0);
   EXPECT_GT(j["structured"]["mean_iterations"].get<double>(), 0.0);
   EXPECT_GT(j["ipopt"]["median_ms"].get<double>(), j["structured"]["median_ms"].get<double>());
+  // The solve times the session's controller recorded in its plans, one per plan, beside the passes'.
+  EXPECT_EQ(j["recorded"]["plans"].get<int>(), plans);
+  EXPECT_EQ(j["recorded"]["solver"].get<std::string>(), "structured");
+  EXPECT_GT(j["recorded"]["median_ms"].get<double>(), 0.0);
+  EXPECT_GE(j["recorded"]["p99_ms"].get<double>(), j["recorded"]["median_ms"].get<double>());
 }
 
 TEST(CliAnalyzeSolvers, BadInputExitsTwoWithOneLine) {

@@ -4,8 +4,8 @@
 // Table I impulse train and 5 kg under the 20 N sinusoid, at horizons 10, 20 and 30; and the
 // same problems grown to the ARMPC's 18 states with the core arm model.
 //
-// Each benchmark solves every problem once with each solver, the structured one first, each
-// with the warm start the controller gave it; the counters are thread CPU time in ms (the figure
+// Each benchmark solves every problem once with each solver, each solver in a pass of its own
+// over the set, the structured one first, each with the warm start the controller gave it; the counters are thread CPU time in ms (the figure
 // to trust on a shared machine), the median speed-up, mean iterations, failures, and how far the
 // two answers are apart (cost relative, largest input difference in N, structured violation).
 //
@@ -15,7 +15,10 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <cstdint>
+#include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <ctime>
 #include <map>
 
@@ -65,39 +68,70 @@ const std::vector<CapturedProblem>& armpc_problems() {
   return set;
 }
 
+// A digest of the answers' bits (FNV-1a over every input and state), printed as the benchmark's
+// label: a change to the solver meant to keep its arithmetic shows the same digest.
+struct Digest {
+  std::uint64_t h = 1469598103934665603ULL;
+  void add(const controller::MpcTrajectory& t) {
+    for (const auto* part : {&t.u, &t.x}) {
+      for (const Eigen::VectorXd& v : *part) {
+        for (Eigen::Index i = 0; i < v.size(); ++i) {
+          std::uint64_t bits = 0;
+          std::memcpy(&bits, &v[i], sizeof bits);
+          h = (h ^ bits) * 1099511628211ULL;
+        }
+      }
+    }
+  }
+  std::string label() const {
+    char text[32];
+    std::snprintf(text, sizeof text, "digest %016llx", static_cast<unsigned long long>(h));
+    return text;
+  }
+};
+
+// Each solver in a pass of its own over the problems (as the controller calls it: one solve
+// after another), the structured one first; the agreement from the answers of both passes.
+// Interleaved, each structured solve came right after an Ipopt solve and paid for the branch
+// predictors and caches Ipopt left (controller/README.md).
 void compare(benchmark::State& st, const std::vector<CapturedProblem>& set) {
   const controller::StructuredMpcSolver structured;
   const controller::IpoptMpcSolver ipopt;  // the controller's options (tol 1e-6)
   structured.reserve(set.front().problem.horizon());
-  std::vector<double> s_ms, i_ms, ratio;
+  std::vector<double> s_ms, i_ms;
   double s_iter = 0, i_iter = 0, cost_rel = 0, input_diff = 0, violation = 0;
   int s_fail = 0, i_fail = 0;
-  std::size_t next = 0;
-  controller::SolveResult s;
+  Digest digest;
   for (auto _ : st) {
-    const CapturedProblem& c = set[next++ % set.size()];
-    double t0 = thread_cpu_ms();
-    structured.solve_into(c.problem, c.warm, s);
-    const double ts = thread_cpu_ms() - t0;
-    t0 = thread_cpu_ms();
-    const controller::SolveResult i = ipopt.solve(c.problem, c.warm);
-    const double ti = thread_cpu_ms() - t0;
-    s_ms.push_back(ts);
-    i_ms.push_back(ti);
-    ratio.push_back(ti / std::max(ts, 1e-6));
-    s_iter += s.iterations;
-    i_iter += i.iterations;
-    s_fail += s.status == controller::SolveStatus::Ok ? 0 : 1;
-    i_fail += i.status == controller::SolveStatus::Ok ? 0 : 1;
-    if (s.status == controller::SolveStatus::Ok && i.status == controller::SolveStatus::Ok) {
-      const double fs = controller::mpc_objective(c.problem, s.solution), fi = controller::mpc_objective(c.problem, i.solution);
-      cost_rel = std::max(cost_rel, std::abs(fs - fi) / std::max(1.0, std::abs(fi)));
-      for (std::size_t k = 0; k < s.solution.u.size(); ++k) {
-        input_diff = std::max(input_diff, (s.solution.u[k] - i.solution.u[k]).cwiseAbs().maxCoeff());
-      }
-      violation = std::max(violation, controller::mpc_violation(c.problem, s.solution).max());
+    std::vector<controller::SolveResult> answers(set.size());
+    controller::SolveResult s;  // one result, sized once, as the controller solves
+    for (std::size_t k = 0; k < set.size(); ++k) {
+      const double t0 = thread_cpu_ms();
+      structured.solve_into(set[k].problem, set[k].warm, s);
+      s_ms.push_back(thread_cpu_ms() - t0);
+      answers[k] = s;
+      digest.add(s.solution);
+      s_iter += s.iterations;
+      s_fail += s.status == controller::SolveStatus::Ok ? 0 : 1;
     }
-    benchmark::DoNotOptimize(s);
+    for (std::size_t k = 0; k < set.size(); ++k) {
+      const CapturedProblem& c = set[k];
+      const double t0 = thread_cpu_ms();
+      const controller::SolveResult i = ipopt.solve(c.problem, c.warm);
+      i_ms.push_back(thread_cpu_ms() - t0);
+      i_iter += i.iterations;
+      i_fail += i.status == controller::SolveStatus::Ok ? 0 : 1;
+      const controller::SolveResult& mine = answers[k];
+      if (mine.status == controller::SolveStatus::Ok && i.status == controller::SolveStatus::Ok) {
+        const double fs = controller::mpc_objective(c.problem, mine.solution), fi = controller::mpc_objective(c.problem, i.solution);
+        cost_rel = std::max(cost_rel, std::abs(fs - fi) / std::max(1.0, std::abs(fi)));
+        for (std::size_t j = 0; j < mine.solution.u.size(); ++j) {
+          input_diff = std::max(input_diff, (mine.solution.u[j] - i.solution.u[j]).cwiseAbs().maxCoeff());
+        }
+        violation = std::max(violation, controller::mpc_violation(c.problem, mine.solution).max());
+      }
+    }
+    benchmark::DoNotOptimize(answers);
   }
   const auto n = static_cast<double>(s_ms.size());
   st.counters["problems"] = static_cast<double>(set.size());
@@ -106,20 +140,20 @@ void compare(benchmark::State& st, const std::vector<CapturedProblem>& set) {
   st.counters["structured_p99_ms"] = percentile(s_ms, 0.99);
   st.counters["structured_iterations"] = s_iter / n;
   st.counters["structured_failures"] = s_fail;
+  st.SetLabel(digest.label());
   st.counters["ipopt_median_ms"] = percentile(i_ms, 0.5);
   st.counters["ipopt_p99_ms"] = percentile(i_ms, 0.99);
   st.counters["ipopt_iterations"] = i_iter / n;
   st.counters["ipopt_failures"] = i_fail;
   st.counters["speedup_median"] = percentile(i_ms, 0.5) / std::max(percentile(s_ms, 0.5), 1e-9);
-  st.counters["speedup_of_medians_per_problem"] = percentile(ratio, 0.5);
   st.counters["max_rel_cost_diff"] = cost_rel;
   st.counters["max_input_diff_n"] = input_diff;
   st.counters["max_violation"] = violation;
 }
 
 // The structured solver alone, ten passes over the problems: for profiling it (perf record ...
-// --benchmark_filter=StructuredH20), where Ipopt's 45x more samples would bury it. Not the
-// figures to report: the Solvers* ones time both solvers in one pass, each after the other.
+// --benchmark_filter=StructuredH20), where Ipopt's 45x more samples would bury it, and for a
+// speed change meant to keep the bits (its digest). The figures to report are the Solvers* ones.
 void structured_only(benchmark::State& st, const std::vector<CapturedProblem>& set) {
   const controller::StructuredMpcSolver structured;
   structured.reserve(set.front().problem.horizon());
@@ -127,14 +161,17 @@ void structured_only(benchmark::State& st, const std::vector<CapturedProblem>& s
   double iterations = 0;
   std::size_t next = 0;
   controller::SolveResult s;
+  Digest digest;
   for (auto _ : st) {
     const CapturedProblem& c = set[next++ % set.size()];
     const double t0 = thread_cpu_ms();
     structured.solve_into(c.problem, c.warm, s);
     ms.push_back(thread_cpu_ms() - t0);
     iterations += s.iterations;
+    if (next <= set.size()) digest.add(s.solution);  // the first pass's answers
     benchmark::DoNotOptimize(s);
   }
+  st.SetLabel(digest.label());
   st.counters["structured_median_ms"] = percentile(ms, 0.5);
   st.counters["structured_p99_ms"] = percentile(ms, 0.99);
   st.counters["structured_iterations"] = iterations / static_cast<double>(ms.size());
@@ -148,8 +185,6 @@ void BM_SolversH20(benchmark::State& st) { compare(st, problems(20)); }
 void BM_SolversH30(benchmark::State& st) { compare(st, problems(30)); }
 void BM_SolversArmpc18(benchmark::State& st) { compare(st, armpc_problems()); }
 
-// One pass over each problem set (the iteration counts are set at registration time).
-int count(int horizon) { return static_cast<int>(problems(horizon).size()); }
 
 }  // namespace
 }  // namespace zimp::test
@@ -158,14 +193,14 @@ int main(int argc, char** argv) {
   using namespace zimp::test;
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::RegisterBenchmark("SolversH10", BM_SolversH10)->Iterations(count(10))->Unit(benchmark::kMillisecond);
-  benchmark::RegisterBenchmark("SolversH20", BM_SolversH20)->Iterations(count(20))->Unit(benchmark::kMillisecond);
-  benchmark::RegisterBenchmark("SolversH30", BM_SolversH30)->Iterations(count(30))->Unit(benchmark::kMillisecond);
-  benchmark::RegisterBenchmark("SolversArmpc18", BM_SolversArmpc18)
-      ->Iterations(static_cast<int>(armpc_problems().size()))
-      ->Unit(benchmark::kMillisecond);
+  // One iteration: both passes over the whole set.
+  benchmark::RegisterBenchmark("SolversH10", BM_SolversH10)->Iterations(1)->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("SolversH20", BM_SolversH20)->Iterations(1)->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("SolversH30", BM_SolversH30)->Iterations(1)->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("SolversArmpc18", BM_SolversArmpc18)->Iterations(1)->Unit(benchmark::kMillisecond);
   constexpr int kStructuredPasses = 10;
-  benchmark::RegisterBenchmark("StructuredH20", BM_StructuredH20)->Iterations(kStructuredPasses * count(20))->Unit(benchmark::kMillisecond);
+  const int h20 = static_cast<int>(problems(20).size());
+  benchmark::RegisterBenchmark("StructuredH20", BM_StructuredH20)->Iterations(kStructuredPasses * h20)->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("StructuredArmpc18", BM_StructuredArmpc18)
       ->Iterations(kStructuredPasses * static_cast<int>(armpc_problems().size()))
       ->Unit(benchmark::kMillisecond);
