@@ -67,8 +67,9 @@ inline void dot4_fixed(const double* const* a, const double* b, double* out) {
   for (int q = 0; q < 4; ++q) out[q] = even[q] + odd[q];
 }
 
-// y += alpha A x, A rows x cols: column by column, as axpys; for the SRBD's and the ARMPC's
-// state sizes y stays in registers across the columns (the same additions in the same order)
+// y += alpha A x, A rows x cols: column by column, as axpys; for the SRBD's 12 states y stays in
+// six registers across the columns (the same additions in the same order). Not for the ARMPC's
+// 18: nine accumulators and the loads spill, and its solves took 7 % longer.
 template <int N>
 inline void gemv_fixed(const double* a, Eigen::Index ld, int cols, const double* x, double alpha, double* __restrict y) {
   double sum[N];
@@ -82,7 +83,6 @@ inline void gemv_fixed(const double* a, Eigen::Index ld, int cols, const double*
 }
 inline void gemv(const double* a, Eigen::Index ld, int rows, int cols, const double* x, double alpha, double* __restrict y) {
   if (rows == 12) return gemv_fixed<12>(a, ld, cols, x, alpha, y);
-  if (rows == 18) return gemv_fixed<18>(a, ld, cols, x, alpha, y);
   for (int c = 0; c < cols; ++c) axpy(y, a + c * ld, alpha * x[c], rows);
 }
 
@@ -127,7 +127,7 @@ inline void b_transpose_times_add(const Stage& g, int cols, const double* x, dou
 
 // y = sum over e of s[e] x[e] (n entries each), added from zero in e's order: the bits of zeroing
 // y and adding the terms one axpy at a time, with y kept in registers across the terms (the
-// SRBD's 12 states: six of them) instead of loaded and stored once a term.
+// SRBD's 12 states: six of them) instead of loaded and stored once a term (18: as gemv).
 template <int N>
 inline void combine_fixed(double* __restrict y, const double* const* x, const double* s, int terms) {
   double sum[N];
@@ -141,7 +141,6 @@ inline void combine_fixed(double* __restrict y, const double* const* x, const do
 }
 inline void combine(double* __restrict y, const double* const* x, const double* s, int terms, int n) {
   if (n == 12) return combine_fixed<12>(y, x, s, terms);
-  if (n == 18) return combine_fixed<18>(y, x, s, terms);
   for (int i = 0; i < n; ++i) y[i] = 0.0;
   for (int e = 0; e < terms; ++e) axpy(y, x[e], s[e], n);
 }
