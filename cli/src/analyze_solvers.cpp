@@ -254,6 +254,7 @@ int run_solvers(const SolversOptions& opt) {
   if (r.problems.empty()) throw InputError(opt.log + ": the controller built no MPC problem over this log (it never walked)");
 
   const controller::StructuredMpcSolver structured;
+  structured.reserve(r.problems.front().first.horizon());  // its stages sized before the first timed solve
   controller::IpoptOptions io;
   io.tolerance = opt.ipopt_tolerance;
   io.max_iterations = 300;
@@ -268,7 +269,7 @@ int run_solvers(const SolversOptions& opt) {
   };
   // The structured pass first, its answers kept for the comparison after Ipopt's pass.
   std::vector<controller::SolveResult> answers(n);
-  controller::SolveResult s;  // solved into one result (sized once, as the controller does), copied after the clock
+  controller::SolveResult s;  // solved into one result (sized by the first solve), copied after the clock
   for (std::size_t k = 0; k < n; ++k) {
     const auto& [problem, warm] = r.problems[k];
     const double t0 = thread_cpu_ms();
@@ -309,10 +310,15 @@ int run_solvers(const SolversOptions& opt) {
   out["structured"] = fs.json(n);
   out["ipopt"] = fi.json(n);
   out["ipopt"]["tolerance"] = opt.ipopt_tolerance;
-  out["recorded"] = {{"solver", r.recorded_solver},
-                     {"plans", r.recorded_solve_ms.size()},
-                     {"median_ms", percentile(r.recorded_solve_ms, 0.5)},
-                     {"p99_ms", percentile(r.recorded_solve_ms, 0.99)}};
+  // What the session's node measured (its clock: thread CPU time in lockstep sessions, wall time
+  // live; the call to solve(), the result's allocation in it), null without plans.
+  out["recorded"] = nullptr;
+  if (!r.recorded_solve_ms.empty()) {
+    out["recorded"] = {{"solver", r.recorded_solver},
+                       {"plans", r.recorded_solve_ms.size()},
+                       {"median_ms", percentile(r.recorded_solve_ms, 0.5)},
+                       {"p99_ms", percentile(r.recorded_solve_ms, 0.99)}};
+  }
   out["speedup_median"] = percentile(fi.ms, 0.5) / std::max(percentile(fs.ms, 0.5), 1e-9);
   out["max_rel_cost_diff"] = cost_diff;
   out["max_input_diff_n"] = input_diff;
@@ -329,8 +335,12 @@ int run_solvers(const SolversOptions& opt) {
               << "ipopt (tol " << opt.ipopt_tolerance << "): median " << percentile(fi.ms, 0.5) << " ms, p99 "
               << percentile(fi.ms, 0.99) << " ms, " << out["ipopt"]["mean_iterations"] << " iterations, " << fi.failures
               << " failures\n"
-              << "recorded in the session (" << r.recorded_solver << "): median " << out["recorded"]["median_ms"]
-              << " ms, p99 " << out["recorded"]["p99_ms"] << " ms over " << r.recorded_solve_ms.size() << " plans\n"
+              << (r.recorded_solve_ms.empty()
+                      ? std::string("no plans recorded in the session\n")
+                      : "recorded in the session (" + r.recorded_solver + "): median " +
+                            std::to_string(percentile(r.recorded_solve_ms, 0.5)) + " ms, p99 " +
+                            std::to_string(percentile(r.recorded_solve_ms, 0.99)) + " ms over " +
+                            std::to_string(r.recorded_solve_ms.size()) + " plans\n")
               << "speed-up (medians) " << out["speedup_median"] << "; largest cost difference " << cost_diff
               << " (relative), input difference " << input_diff << " N, violation " << violation << ": "
               << (agree ? "agree" : "DISAGREE") << "\n";

@@ -179,9 +179,9 @@ void add_b_transpose_times_lower(const Stage& g, const In& pb, int cols, Out& ou
     int i = j;
     if (nx == 12) {
       for (; i + 4 <= cols; i += 4) {
-        const double* rows[4] = {b + i * ldb, b + (i + 1) * ldb, b + (i + 2) * ldb, b + (i + 3) * ldb};
+        const double* b_columns[4] = {b + i * ldb, b + (i + 1) * ldb, b + (i + 2) * ldb, b + (i + 3) * ldb};
         double d[4];
-        dot4_fixed<12>(rows, pj, d);
+        dot4_fixed<12>(b_columns, pj, d);
         for (int q = 0; q < 4; ++q) oj[i + q] += d[q];
       }
     }

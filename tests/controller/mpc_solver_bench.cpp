@@ -5,9 +5,10 @@
 // same problems grown to the ARMPC's 18 states with the core arm model.
 //
 // Each benchmark solves every problem once with each solver, each solver in a pass of its own
-// over the set, the structured one first, each with the warm start the controller gave it; the counters are thread CPU time in ms (the figure
-// to trust on a shared machine), the median speed-up, mean iterations, failures, and how far the
-// two answers are apart (cost relative, largest input difference in N, structured violation).
+// over the set, the structured one first, each with the warm start the controller gave it; the
+// counters are thread CPU time in ms (the figure to trust on a shared machine), the median
+// speed-up, mean iterations, failures, and how far the two answers are apart (cost relative,
+// largest input difference in N, structured violation).
 //
 //   build/release/tests/controller/zimp_mpc_solver_bench [--benchmark_filter=SolversH20]
 //   ZIMP_BENCH_WALK_S=6 (seconds of walking per session, default 6)
@@ -68,20 +69,21 @@ const std::vector<CapturedProblem>& armpc_problems() {
   return set;
 }
 
-// A digest of the answers' bits (FNV-1a over every input and state), printed as the benchmark's
-// label: a change to the solver meant to keep its arithmetic shows the same digest.
+// A digest of the answers' bits (FNV-1a, byte by byte, over every input, state and slack and the
+// iteration count), printed as the benchmark's label: a change to the solver meant to keep its
+// arithmetic shows the same digest.
 struct Digest {
   std::uint64_t h = 1469598103934665603ULL;
-  void add(const controller::MpcTrajectory& t) {
-    for (const auto* part : {&t.u, &t.x}) {
-      for (const Eigen::VectorXd& v : *part) {
-        for (Eigen::Index i = 0; i < v.size(); ++i) {
-          std::uint64_t bits = 0;
-          std::memcpy(&bits, &v[i], sizeof bits);
-          h = (h ^ bits) * 1099511628211ULL;
-        }
-      }
+  void add_bytes(const void* data, std::size_t size) {
+    const auto* bytes = static_cast<const unsigned char*>(data);
+    for (std::size_t i = 0; i < size; ++i) h = (h ^ bytes[i]) * 1099511628211ULL;
+  }
+  void add(const controller::SolveResult& r) {
+    for (const auto* part : {&r.solution.u, &r.solution.x}) {
+      for (const Eigen::VectorXd& v : *part) add_bytes(v.data(), sizeof(double) * static_cast<std::size_t>(v.size()));
     }
+    add_bytes(r.solution.slack.data(), sizeof(double) * r.solution.slack.size());
+    add_bytes(&r.iterations, sizeof r.iterations);
   }
   std::string label() const {
     char text[32];
@@ -104,13 +106,13 @@ void compare(benchmark::State& st, const std::vector<CapturedProblem>& set) {
   Digest digest;
   for (auto _ : st) {
     std::vector<controller::SolveResult> answers(set.size());
-    controller::SolveResult s;  // one result, sized once, as the controller solves
+    controller::SolveResult s;  // one result, sized by the first solve
     for (std::size_t k = 0; k < set.size(); ++k) {
       const double t0 = thread_cpu_ms();
       structured.solve_into(set[k].problem, set[k].warm, s);
       s_ms.push_back(thread_cpu_ms() - t0);
       answers[k] = s;
-      digest.add(s.solution);
+      digest.add(s);
       s_iter += s.iterations;
       s_fail += s.status == controller::SolveStatus::Ok ? 0 : 1;
     }
@@ -152,7 +154,7 @@ void compare(benchmark::State& st, const std::vector<CapturedProblem>& set) {
 }
 
 // The structured solver alone, ten passes over the problems: for profiling it (perf record ...
-// --benchmark_filter=StructuredH20), where Ipopt's 45x more samples would bury it, and for a
+// --benchmark_filter=StructuredH20), where Ipopt's ~60x more samples would bury it, and for a
 // speed change meant to keep the bits (its digest). The figures to report are the Solvers* ones.
 void structured_only(benchmark::State& st, const std::vector<CapturedProblem>& set) {
   const controller::StructuredMpcSolver structured;
@@ -168,7 +170,7 @@ void structured_only(benchmark::State& st, const std::vector<CapturedProblem>& s
     structured.solve_into(c.problem, c.warm, s);
     ms.push_back(thread_cpu_ms() - t0);
     iterations += s.iterations;
-    if (next <= set.size()) digest.add(s.solution);  // the first pass's answers
+    if (next <= set.size()) digest.add(s);  // the first pass's answers
     benchmark::DoNotOptimize(s);
   }
   st.SetLabel(digest.label());
@@ -184,7 +186,6 @@ void BM_SolversH10(benchmark::State& st) { compare(st, problems(10)); }
 void BM_SolversH20(benchmark::State& st) { compare(st, problems(20)); }
 void BM_SolversH30(benchmark::State& st) { compare(st, problems(30)); }
 void BM_SolversArmpc18(benchmark::State& st) { compare(st, armpc_problems()); }
-
 
 }  // namespace
 }  // namespace zimp::test
