@@ -16,15 +16,14 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
-#include <cstdint>
-#include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <ctime>
 #include <map>
+#include <string>
 
 #include "controller_fixtures.hpp"
 #include "mpc_capture.hpp"
+#include "zimp/common/sha256.hpp"
 #include "zimp/controller/ipopt_solver.hpp"
 #include "zimp/controller/structured_solver.hpp"
 
@@ -69,15 +68,12 @@ const std::vector<CapturedProblem>& armpc_problems() {
   return set;
 }
 
-// A digest of the answers' bits (FNV-1a, byte by byte, over every input, state and slack and the
+// A digest of the answers' bits (common's SHA-256 over every input, state and slack and the
 // iteration count), printed as the benchmark's label: a change to the solver meant to keep its
 // arithmetic shows the same digest.
 struct Digest {
-  std::uint64_t h = 1469598103934665603ULL;
-  void add_bytes(const void* data, std::size_t size) {
-    const auto* bytes = static_cast<const unsigned char*>(data);
-    for (std::size_t i = 0; i < size; ++i) h = (h ^ bytes[i]) * 1099511628211ULL;
-  }
+  std::string bytes;
+  void add_bytes(const void* data, std::size_t size) { bytes.append(static_cast<const char*>(data), size); }
   void add(const controller::SolveResult& r) {
     for (const auto* part : {&r.solution.u, &r.solution.x}) {
       for (const Eigen::VectorXd& v : *part) add_bytes(v.data(), sizeof(double) * static_cast<std::size_t>(v.size()));
@@ -85,11 +81,7 @@ struct Digest {
     add_bytes(r.solution.slack.data(), sizeof(double) * r.solution.slack.size());
     add_bytes(&r.iterations, sizeof r.iterations);
   }
-  std::string label() const {
-    char text[32];
-    std::snprintf(text, sizeof text, "digest %016llx", static_cast<unsigned long long>(h));
-    return text;
-  }
+  std::string label() const { return "digest " + sha256_hex(bytes).substr(0, 16); }
 };
 
 // Each solver in a pass of its own over the problems (as the controller calls it: one solve
