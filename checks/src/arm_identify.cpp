@@ -33,7 +33,7 @@ ArmIdentifyResult identify_arm_from_log(const ArmIdentifyOptions& o) {
   std::string scenario;
   std::map<int64_t, arm_state_t> arms;  // by utime: paired with the ALIENGO_STATE of the same tick
   std::vector<aliengo_state_t> states;
-  bool any_arm = false;
+  bool any_arm = false, any_truth = false;
   for_each_log_event(o.log_path, [&](const RawEvent& e) {
     if (e.channel == channel::kSession) {
       session_t s;
@@ -47,6 +47,8 @@ ArmIdentifyResult identify_arm_from_log(const ArmIdentifyOptions& o) {
         arms[a.utime] = a;
         any_arm = true;
       }
+    } else if (e.channel == channel::kSimTruth) {
+      any_truth = true;
     } else if (e.channel == channel::kAliengoState) {
       aliengo_state_t s;
       if (safe_decode(e.data, static_cast<std::size_t>(e.size), s)) states.push_back(s);
@@ -83,7 +85,8 @@ ArmIdentifyResult identify_arm_from_log(const ArmIdentifyOptions& o) {
     samples.push_back(x);
   }
   r.samples = static_cast<long>(samples.size());
-  r.identified = identify_arm(r.arm, samples, o.window_s, BaseMotionSampling::StepEnd);
+  r.rule = o.rule.value_or(any_truth ? StepRule::EulerStep : StepRule::HeldBase);
+  r.identified = identify_arm(r.arm, samples, o.window_s, r.rule);
   return r;
 }
 

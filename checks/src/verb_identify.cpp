@@ -1,8 +1,9 @@
-// zimp analyze identify LOG [--window S] [--start S] [--json]
+// zimp analyze identify LOG [--window S] [--start S] [--step-rule euler|held] [--write-arm FILE] [--json]
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <iomanip>
 #include <iostream>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "verbs_internal.hpp"
@@ -54,6 +55,7 @@ nlohmann::json percent_json(const Vec3& identified, const Vec3& configured) {
 int run_identify(const IdentifyOptions& o) {
   const ArmIdentifyResult r = identify_arm_from_log(o.log);
   nlohmann::json doc = {{"log", o.log.log_path}, {"samples", r.samples}, {"window_s", o.log.window_s},
+                        {"step_rule", r.rule == StepRule::EulerStep ? "euler" : "held"},
                         {"start_s", o.log.start_s}, {"regime", r.regime.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.regime)}};
   if (r.identified) {
     const ArmIdentification& id = *r.identified;
@@ -95,7 +97,8 @@ int run_identify(const IdentifyOptions& o) {
   } else {
     const ArmIdentification& id = *r.identified;
     std::cout << std::setprecision(4) << o.log.log_path << ": " << r.samples << " samples, " << id.windows << " windows of "
-              << o.log.window_s << " s; residual " << id.residual_rms << " of " << id.momentum_rms << " N m s\n";
+              << o.log.window_s << " s (" << (r.rule == StepRule::EulerStep ? "the simulator's Euler step" : "held base")
+              << "); residual " << id.residual_rms << " of " << id.momentum_rms << " N m s\n";
     const auto line = [&](const char* name, const Vec3& v, const char* unit, const Vec3* configured) {
       std::cout << "  " << name << " " << v.x() << ", " << v.y() << ", " << v.z() << " " << unit;
       if (configured) std::cout << "  (configured " << configured->x() << ", " << configured->y() << ", " << configured->z() << ")";
@@ -122,8 +125,13 @@ void register_analyze_identify(CLI::App& analyze, int& exit_code) {
       "identify", "the arm's joint stiffness, damping and spring rest and the payload mass from a session's encoders and IMU "
                   "(least squares on the arm's momentum balance); exit 1 when the log does not excite the arm enough");
   sub->add_option("log", o->log.log_path, "session log (.lcmlog)")->required();
-  sub->add_option("--window", o->log.window_s, "s per momentum-balance window")->check(CLI::PositiveNumber);
+  sub->add_option("--window", o->log.window_s, "s per momentum-balance window (Hann-weighted, one every half window)")->check(CLI::PositiveNumber);
   sub->add_option("--start", o->log.start_s, "ignore the first S seconds")->check(CLI::NonNegativeNumber);
+  sub->add_option("--step-rule", o->log.rule,
+                  "how the samples were made: euler (the simulator's plant, one semi-implicit Euler step a sample) or held "
+                  "(the robot: a continuous arm, the base under a command held over each tick); default: euler when the "
+                  "log holds SIM_TRUTH")
+      ->transform(CLI::CheckedTransformer(std::map<std::string, StepRule>{{"euler", StepRule::EulerStep}, {"held", StepRule::HeldBase}}));
   sub->add_option("--write-arm", o->write_arm,
                   "write the session's arm with the identified springs and dampers as an arm config "
                   "(a controller's static_arm.arm_config: the ARMPC predicts with them)");

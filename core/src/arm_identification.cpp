@@ -14,6 +14,8 @@ constexpr int kUnknowns = 10;  // stiffness (3), stiffness x rest (3), damping (
 // share per kilogram (M, the torques and the angular-acceleration lever are affine in it).
 struct SampleTerms {
   Vec3 momentum0, momentum_per_kg;  // M dq
+  Mat3 mass0, mass_per_kg;          // M
+  Vec3 mass_rate0, mass_rate_per_kg;  // (dM/dt) dq: what the velocity form has beside the momentum form's term
   Vec3 torque0, torque_per_kg;      // the base frame's forces on the points, and h(q, dq)
   Mat3 lever0, lever_per_kg;        // sum m_i J_i' [r_i]x: times w' gives -sum J_i' m_i (w' x r_i)
 };
@@ -35,8 +37,16 @@ void base_frame_terms(const ArmParams& arm, double payload_kg, const ArmSample& 
 
 SampleTerms terms_at(const ArmParams& arm, const ArmSample& s) {
   SampleTerms t;
-  t.momentum0 = arm_mass_matrix(arm, 0.0, s.q) * s.dq;
-  t.momentum_per_kg = arm_mass_matrix(arm, 1.0, s.q) * s.dq - t.momentum0;
+  t.mass0 = arm_mass_matrix(arm, 0.0, s.q);
+  t.mass_per_kg = arm_mass_matrix(arm, 1.0, s.q) - t.mass0;
+  t.momentum0 = t.mass0 * s.dq;
+  t.momentum_per_kg = t.mass_per_kg * s.dq;
+  constexpr double e = 1e-6;  // central differences along dq, as arm_model's for the momentum term
+  const auto mass_rate = [&](double kg) {
+    return Vec3((arm_mass_matrix(arm, kg, s.q + e * s.dq) - arm_mass_matrix(arm, kg, s.q - e * s.dq)) / (2 * e) * s.dq);
+  };
+  t.mass_rate0 = mass_rate(0.0);
+  t.mass_rate_per_kg = mass_rate(1.0) - t.mass_rate0;
   Vec3 torque1;
   Mat3 lever1;
   base_frame_terms(arm, 0.0, s, t.torque0, t.lever0);
@@ -51,6 +61,14 @@ SampleTerms terms_at(const ArmParams& arm, const ArmSample& s) {
   return t;
 }
 
+// One step's momentum balance: rows theta = rhs.
+struct StepBalance {
+  double t = 0.0;          // the step's middle
+  bool after_gap = false;  // the step spans a gap in the samples
+  Eigen::Matrix<double, 3, kUnknowns> rows = Eigen::Matrix<double, 3, kUnknowns>::Zero();
+  Vec3 rhs = Vec3::Zero();
+};
+
 // A sample's arm state under another sample's IMU reading.
 ArmSample with_imu_of(ArmSample s, const ArmSample& reading) {
   s.specific_force = reading.specific_force;
@@ -58,64 +76,101 @@ ArmSample with_imu_of(ArmSample s, const ArmSample& reading) {
   return s;
 }
 
+// A sample's arm state and rate under another sample's accelerometer reading.
+ArmSample with_specific_force_of(ArmSample s, const ArmSample& reading) {
+  s.specific_force = reading.specific_force;
+  return s;
+}
+
 }  // namespace
 
 std::optional<ArmIdentification> identify_arm(const ArmParams& geometry, const std::vector<ArmSample>& samples,
-                                              double window_s, BaseMotionSampling sampling) {
+                                              double window_s, StepRule rule) {
   if (samples.size() < 2 || !(window_s > 0)) return std::nullopt;
   double period = samples[1].t - samples[0].t;
   for (std::size_t i = 1; i < samples.size(); ++i) period = std::min(period, samples[i].t - samples[i - 1].t);
   if (!(period > 0)) return std::nullopt;
 
-  // One window's rows: 3 equations (one per joint) over the unknowns.
-  std::vector<Eigen::Matrix<double, 3, kUnknowns>> rows;
-  std::vector<Vec3> rhs;
-  Eigen::Matrix<double, 3, kUnknowns> a = Eigen::Matrix<double, 3, kUnknowns>::Zero();
-  Vec3 torque_integral = Vec3::Zero();
-  SampleTerms first = terms_at(geometry, samples[0]), last = first;
-  double start = samples[0].t;
-  auto close_window = [&](const SampleTerms& end) {
-    a.col(9) -= end.momentum_per_kg - first.momentum_per_kg;
-    rows.push_back(a);
-    rhs.push_back(end.momentum0 - first.momentum0 - torque_integral);
-  };
+  // Each step between two samples is one momentum balance, three rows over the unknowns. The
+  // integrand's columns: -q (stiffness), 1 (stiffness x rest), -dq (damping), the payload's
+  // torque per kg less its momentum change; the torque and momentum change without the payload
+  // go to the right-hand side. The angular acceleration's share is the lever times the change of
+  // rate (no rate is differentiated).
+  const bool euler = rule == StepRule::EulerStep;
+  // The joints' velocity over each step from their positions (the encoders' own velocity is the
+  // noisier signal): the damper's integral over a step is the change of position whatever the
+  // rule, and the plant's Euler step advances the positions by the new velocity, so its new
+  // velocity is the change of position over the step. The first sample and one after a gap have
+  // only their own velocity.
+  std::vector<Vec3> step_velocity(samples.size());
+  step_velocity[0] = samples[0].dq;
+  for (std::size_t i = 1; i < samples.size(); ++i) {
+    const double dt = samples[i].t - samples[i - 1].t;
+    step_velocity[i] = dt > 4 * period ? samples[i].dq : Vec3((samples[i].q - samples[i - 1].q) / dt);
+  }
+  std::vector<StepBalance> steps;
+  steps.reserve(samples.size());
+  SampleTerms last = terms_at(geometry, samples[0]);
   for (std::size_t i = 1; i < samples.size(); ++i) {
     const ArmSample& s0 = samples[i - 1];
     const ArmSample& s1 = samples[i];
     const SampleTerms t1 = terms_at(geometry, s1);
     // The step's opening state under the IMU reading that stands for the step.
-    const SampleTerms t0 = sampling == BaseMotionSampling::StepEnd ? terms_at(geometry, with_imu_of(s0, s1)) : last;
+    SampleTerms t0 = last;
+    if (rule == StepRule::HeldBase) t0 = terms_at(geometry, with_imu_of(s0, s1));
+    if (rule == StepRule::EulerStep) t0 = terms_at(geometry, with_specific_force_of(s0, s1));
     const double dt = s1.t - s0.t;
-    if (dt > 4 * period) {  // a gap: what happened in it is unknown
-      a.setZero();
-      torque_integral.setZero();
-      first = t1;
-      start = s1.t;
-      last = t1;
-      continue;
-    }
-    // Trapezoids of the integrand's columns: -q (stiffness), 1 (stiffness x rest), -dq (damping),
-    // the payload's torque per kg (less its momentum change, at the window's end); the torque
-    // without the payload goes to the right-hand side with the momentum change. The base's terms
-    // at each end under the IMU reading `sampling` picks (StepEnd: the closing sample's at both).
-    for (int j = 0; j < 3; ++j) {
-      a(j, j) -= 0.5 * dt * (s0.q[j] + s1.q[j]);
-      a(j, 3 + j) += dt;
-      a(j, 6 + j) -= 0.5 * dt * (s0.dq[j] + s1.dq[j]);
-    }
-    // The angular acceleration's share: int L w' dt over the step as the mean lever times the
-    // change of rate (no rate is differentiated).
+    StepBalance b;
+    b.t = 0.5 * (s0.t + s1.t);
+    b.after_gap = dt > 4 * period;  // what happened in it is unknown
     const Vec3 rate_change = s1.gyro - s0.gyro;
-    a.col(9) += 0.5 * dt * (t0.torque_per_kg + t1.torque_per_kg) + 0.5 * (t0.lever_per_kg + t1.lever_per_kg) * rate_change;
-    torque_integral += 0.5 * dt * (t0.torque0 + t1.torque0) + 0.5 * (t0.lever0 + t1.lever0) * rate_change;
-    last = t1;
-    if (s1.t - start >= window_s - 0.5 * period) {
-      close_window(t1);
-      a.setZero();
-      torque_integral.setZero();
-      first = t1;
-      start = s1.t;
+    const Vec3 spring_q = euler ? s0.q : Vec3(0.5 * (s0.q + s1.q));
+    for (int j = 0; j < 3; ++j) {
+      b.rows(j, j) = -dt * spring_q[j];
+      b.rows(j, 3 + j) = dt;
+      b.rows(j, 6 + j) = -dt * step_velocity[i][j];
     }
+    if (euler) {  // M(q) (dq1 - dq0) = dt (forces at the opening state, the dampers' at the closing velocity)
+      const Vec3 velocity_change = step_velocity[i] - step_velocity[i - 1];
+      b.rows.col(9) = dt * (t0.torque_per_kg - t0.mass_rate_per_kg) + t0.lever_per_kg * rate_change - t0.mass_per_kg * velocity_change;
+      b.rhs = t0.mass0 * velocity_change - dt * (t0.torque0 - t0.mass_rate0) - t0.lever0 * rate_change;
+    } else {  // the change of M dq, the torques as trapezoids between the two ends
+      b.rows.col(9) = 0.5 * dt * (t0.torque_per_kg + t1.torque_per_kg) + 0.5 * (t0.lever_per_kg + t1.lever_per_kg) * rate_change -
+                      (t1.momentum_per_kg - last.momentum_per_kg);
+      b.rhs = t1.momentum0 - last.momentum0 - 0.5 * dt * (t0.torque0 + t1.torque0) - 0.5 * (t0.lever0 + t1.lever0) * rate_change;
+    }
+    steps.push_back(b);
+    last = t1;
+  }
+
+  // Windows of window_s, one every half window, each the sum of its steps' balances under a Hann
+  // weight (a modulating function): the weight is zero at the window's ends, so the noise of a
+  // single sample's velocity does not enter a window's momentum change whole, as it would between
+  // two end samples; each sample's share is the weight's change across it. With the half-window
+  // offsets the weights of every step add to one.
+  std::vector<Eigen::Matrix<double, 3, kUnknowns>> rows;
+  std::vector<Vec3> rhs;
+  std::size_t segment_begin = 0;
+  while (segment_begin < steps.size()) {
+    std::size_t segment_end = segment_begin + 1;
+    while (segment_end < steps.size() && !steps[segment_end].after_gap) ++segment_end;
+    if (steps[segment_begin].after_gap) ++segment_begin;  // the step across the gap itself
+    const double t_first = segment_begin < segment_end ? steps[segment_begin].t - 0.5 * period : 0.0;
+    const double t_last = segment_begin < segment_end ? steps[segment_end - 1].t + 0.5 * period : 0.0;
+    for (double start = t_first; start + window_s <= t_last + 0.5 * period; start += 0.5 * window_s) {
+      Eigen::Matrix<double, 3, kUnknowns> a = Eigen::Matrix<double, 3, kUnknowns>::Zero();
+      Vec3 b = Vec3::Zero();
+      for (std::size_t k = segment_begin; k < segment_end; ++k) {
+        const double x = (steps[k].t - start) / window_s;
+        if (x <= 0.0 || x >= 1.0) continue;
+        const double w = std::pow(std::sin(M_PI * x), 2);
+        a += w * steps[k].rows;
+        b += w * steps[k].rhs;
+      }
+      rows.push_back(a);
+      rhs.push_back(b);
+    }
+    segment_begin = segment_end;
   }
   if (static_cast<int>(rows.size()) * 3 < 2 * kUnknowns) return std::nullopt;
 

@@ -39,6 +39,12 @@ int id_of(const mjModel& m, mjtObj type, const std::string& name) {
 
 Vec3 to_vec3(const mjtNum* p) { return Vec3(p[0], p[1], p[2]); }
 
+// The trunk's orientation in the world at the positions of the last forward pass (MuJoCo's xmat
+// is row-major).
+Mat3 trunk_rotation(const Plant& plant, const mjData& d) {
+  return Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d.xmat + 9 * plant.trunk_body);
+}
+
 // Which side of a contact the foot is on: MuJoCo's contact normal points from geom1 to geom2
 // and mj_contactForce gives the force geom1 exerts on geom2 in the contact frame.
 int foot_of(const Plant& plant, int geom) {
@@ -121,6 +127,8 @@ PlantState make_state(const Plant& plant) {
   for (std::size_t i = 0; i < kNumLegJoints; ++i) d->qpos[plant.leg_qpos[i]] = r.standing_joints[static_cast<int>(i % 3)];
   for (std::size_t j = 0; j < 3; ++j) d->qpos[plant.arm_qpos[j]] = plant.config().arm_setup.q_nominal[static_cast<int>(j)];
   observe(plant, s, plant.tick_seconds(), true);
+  // No step has been integrated yet: the accelerometer at the starting state.
+  s.imu_specific_force = to_vec3(d->sensordata + plant.accel_sensor_adr);
   return s;
 }
 
@@ -139,6 +147,7 @@ void step_tick(const Plant& plant, PlantState& s, const JointCommand& command, c
   const mjModel& m = plant.model();
   mjData* d = s.data.get();
   s.ee_force = ee_force;
+  Vec3 specific_force_sum = Vec3::Zero();
   for (int k = 0; k < plant.config().substeps; ++k) {
     s.applied_torque = low_level_torque(plant, command, leg_positions(plant, s), leg_velocities(plant, s));
     for (std::size_t i = 0; i < kNumLegJoints; ++i) d->ctrl[plant.leg_actuator[i]] = s.applied_torque[i];
@@ -156,12 +165,17 @@ void step_tick(const Plant& plant, PlantState& s, const JointCommand& command, c
     // changed since the last forward pass (the readout of the previous tick or the previous
     // substep's), so only the actuation, acceleration and constraint stages are recomputed.
     mj_forwardSkip(&m, d, mjSTAGE_VEL, 1);
+    const Vec3 velocity_before = base_linear_velocity(plant, s);
+    const Mat3 rotation_before = trunk_rotation(plant, *d);
     mj_Euler(&m, d);
+    const Vec3 acceleration = (base_linear_velocity(plant, s) - velocity_before) / m.opt.timestep;
+    specific_force_sum += rotation_before.transpose() * (acceleration - to_vec3(m.opt.gravity));
     if (k + 1 < plant.config().substeps) {
       mj_fwdPosition(&m, d);
       mj_fwdVelocity(&m, d);
     }
   }
+  s.imu_specific_force = specific_force_sum / plant.config().substeps;
   observe(plant, s, plant.tick_seconds(), false);
 }
 
@@ -239,7 +253,7 @@ Vec3 base_angular_velocity(const Plant& plant, const PlantState& s) {
   if (plant.root_qpos < 0) return Vec3::Zero();
   return to_vec3(s.data->qvel + 3);
 }
-Vec3 imu_accelerometer(const Plant& plant, const PlantState& s) { return to_vec3(s.data->sensordata + plant.accel_sensor_adr); }
+Vec3 imu_accelerometer(const Plant&, const PlantState& s) { return s.imu_specific_force; }
 Vec3 imu_gyro(const Plant& plant, const PlantState& s) { return to_vec3(s.data->sensordata + plant.gyro_sensor_adr); }
 Vec3 ee_position(const Plant& plant, const PlantState& s) { return to_vec3(s.data->site_xpos + 3 * plant.ee_site); }
 Vec3 system_com(const PlantState& s) { return to_vec3(s.data->subtree_com); }

@@ -1,6 +1,7 @@
 // `zimp analyze identify` on simulated walking sessions of each regime (core/README.md "Arm
-// identification"): springs, dampers and payload within 10 % of what the session configured, and
-// a log without the arm's encoders refused with the channel named.
+// identification"): springs, dampers and payload within 0.1 % of what the session configured
+// (the simulator's Euler step, its own rule), the encoders' velocity noise left out of the fit,
+// and a log without the arm's encoders refused with the channel named.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -17,45 +18,57 @@ namespace {
 
 const std::string kConfigs = std::string(ZIMP_SOURCE_DIR) + "/datasets/configs/";
 
-// The stock walk (2.5 kg, 20 s) with the regime given, its relative paths made absolute.
-std::string walk_scenario(const std::string& dir, const std::string& regime) {
+// The stock walk (2.5 kg, 20 s) with the regime given, its relative paths made absolute; `noise`
+// in place of its noise section.
+std::string walk_scenario(const std::string& dir, const std::string& regime, const std::string& noise = "") {
   std::string text = read_file(kConfigs + "scenarios/walk_2kg_cd.yaml");
   text = std::regex_replace(text, std::regex(R"(\.\./)"), kConfigs);
   text = std::regex_replace(text, std::regex("regime: cd"), "regime: " + regime);
   text = std::regex_replace(text, std::regex("payload: 2.0"), "payload: 2.5");
+  if (!noise.empty()) text = std::regex_replace(text, std::regex("noise: \\{seed: 1\\}"), "noise: " + noise);
   const std::string path = dir + "/walk_" + regime + ".yaml";
   write_file(path, text);
   return path;
 }
 
-// Every figure within 10 %; the largest two as measured (core/README.md): UD's elbow damper 7.5 %
-// low, OD's yaw spring 8.5 % high.
-TEST(AnalyzeIdentify, SpringsDampersAndPayloadOfEachRegimeWithinTenPercent) {
+// identify's JSON for a session of `scenario`.
+nlohmann::json identify_session(const std::string& dir, const std::string& scenario) {
+  const CommandResult s = run_command(std::string(ZIMP_BINARY) + " session --scenario " + scenario + " --out " + dir + "/out");
+  EXPECT_EQ(s.exit_code, 0) << s.err;
+  const CommandResult r = run_command(std::string(ZIMP_BINARY) + " analyze identify " + dir + "/out/session.lcmlog --json");
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  return nlohmann::json::parse(r.out);
+}
+
+void expect_within(const nlohmann::json& d, double percent, const std::string& what) {
+  const nlohmann::json& e = d.at("error_percent");
+  for (int j = 0; j < 3; ++j) {
+    EXPECT_LT(std::abs(e.at("stiffness")[j].get<double>()), percent) << what << " joint " << j;
+    EXPECT_LT(std::abs(e.at("damping")[j].get<double>()), percent) << what << " joint " << j;
+  }
+  EXPECT_LT(std::abs(e.at("payload_kg").get<double>()), percent) << what;
+}
+
+// Every figure within 0.1 % (measured: 0.052 % at most, UD's pitch damper; core/README.md).
+TEST(AnalyzeIdentify, SpringsDampersAndPayloadOfEachRegimeWithinATenthOfAPercent) {
   for (const std::string regime : {"ud", "cd", "od"}) {
-    const double damping_percent = 10.0;
-    const double stiffness_percent = 10.0;
     const std::string dir = scratch_dir("identify_" + regime);
-    const CommandResult s =
-        run_command(std::string(ZIMP_BINARY) + " session --scenario " + walk_scenario(dir, regime) + " --out " + dir + "/out");
-    ASSERT_EQ(s.exit_code, 0) << s.err;
-    const CommandResult r = run_command(std::string(ZIMP_BINARY) + " analyze identify " + dir + "/out/session.lcmlog --json");
-    ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
-    const nlohmann::json d = nlohmann::json::parse(r.out);
+    const nlohmann::json d = identify_session(dir, walk_scenario(dir, regime));
     EXPECT_EQ(d.at("regime"), regime);
-    const nlohmann::json& e = d.at("error_percent");
-    for (int j = 0; j < 3; ++j) {
-      EXPECT_LT(std::abs(e.at("stiffness")[j].get<double>()), stiffness_percent) << regime << " joint " << j;
-      EXPECT_LT(std::abs(e.at("damping")[j].get<double>()), damping_percent) << regime << " joint " << j;
-    }
-    EXPECT_LT(std::abs(e.at("payload_kg").get<double>()), 10.0) << regime;
-    if (regime == "ud") {
-      EXPECT_NEAR(e.at("damping")[2].get<double>(), -7.5, 0.1);
-    }
-    if (regime == "od") {
-      EXPECT_NEAR(e.at("stiffness")[0].get<double>(), 8.5, 0.1);
-    }
+    EXPECT_EQ(d.at("step_rule"), "euler");  // the log holds SIM_TRUTH
+    expect_within(d, 0.1, regime);
     EXPECT_NEAR(d.at("configured").at("payload_kg").get<double>(), 2.5, 1e-12);
   }
+}
+
+// The encoders' velocity noise does not bias the fit: the dampers' integrals and the plant's
+// step take the joints' velocity from their positions (0.02 rad/s of noise: within 0.2 %,
+// measured 0.11 %; with the encoders' velocities at the windows' ends, the rule before, the
+// payload came out 97 % low).
+TEST(AnalyzeIdentify, TheEncodersVelocityNoiseIsLeftOut) {
+  const std::string dir = scratch_dir("identify_noisy");
+  const nlohmann::json d = identify_session(dir, walk_scenario(dir, "ud", "{seed: 1, joint_velocity: 0.02}"));
+  expect_within(d, 0.2, "ud, velocity noise 0.02 rad/s");
 }
 
 // --write-arm: the session's arm with the identified springs and dampers, which the ARMPC then

@@ -1,5 +1,6 @@
 // identify_arm against an arm whose springs, dampers and payload are known: the arm on a shaking
-// base integrated here in momentum form (p = M dq, dp/dt = tau(q, dq, field) + h(q, dq)).
+// base integrated here in momentum form (p = M dq, dp/dt = tau(q, dq, field) + h(q, dq)) by RK4,
+// or stepped as the simulator's plant steps it (semi-implicit Euler, damping implicit).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -31,6 +32,9 @@ enum class BaseMotion {
   // sample reading the field of the tick that led to it (the simulator's plant: a state observed
   // after its step, under that step's command)
   HeldOverTicks,
+  // Held as in HeldOverTicks, and the arm advanced by one semi-implicit Euler step a tick as
+  // MuJoCo's Euler integrator does: (M + h C) dq' = M dq + h (tau(q, 0) + h_v(q, dq)), q' = q + h dq'.
+  EulerSteps,
 };
 
 // RK4 in (q, p) at the robot's 2 ms tick for `seconds`, from the nominal pose at rest.
@@ -44,15 +48,31 @@ std::vector<ArmSample> simulate(const ArmParams& arm, const Truth& truth, const 
          arm_momentum_velocity_term(arm, truth.payload_kg, q, dq);
   };
   const double dt = 0.002;
-  Vec3 q = q_start, p = Vec3::Zero();
+  // The velocity form's forces, M ddq = tau(q, 0) + h(q, dq) - (dM/dt) dq, all at the step's start.
+  const auto euler_step = [&](const Vec3& q, const Vec3& dq, const Vec3& f) {
+    const Mat3 m = arm_mass_matrix(arm, truth.payload_kg, q);
+    const double e = 1e-6;
+    const Mat3 m_dot = (arm_mass_matrix(arm, truth.payload_kg, q + e * dq) - arm_mass_matrix(arm, truth.payload_kg, q - e * dq)) / (2 * e);
+    const Vec3 force = arm_spring_damper_torque(truth.springs, q, Vec3::Zero()) + arm_gravity_torque(arm, truth.payload_kg, q, f) +
+                       arm_momentum_velocity_term(arm, truth.payload_kg, q, dq) - m_dot * dq;
+    const Mat3 damped = m + dt * Mat3(truth.springs.damping.asDiagonal());
+    return Vec3(damped.ldlt().solve(m * dq + dt * force));
+  };
+  Vec3 q = q_start, p = Vec3::Zero(), v = Vec3::Zero();
   std::vector<ArmSample> out;
   for (int k = 0; k * dt <= seconds; ++k) {
     const double t = k * dt;
     const Vec3 read = field(t);  // Held: the tick before's (the first: its own)
     held_from = t;
+    if (motion == BaseMotion::EulerSteps) {
+      out.push_back({t, q, v, -read, Vec3::Zero()});  // a base that does not turn: f = -field
+      v = euler_step(q, v, field(t));
+      q += dt * v;
+      continue;
+    }
     Vec3 dq, dp;
     rates(t, q, p, dq, dp);
-    out.push_back({t, q, dq, -read, Vec3::Zero()});  // a base that does not turn: f = -field
+    out.push_back({t, q, dq, -read, Vec3::Zero()});
     Vec3 q1, p1, q2, p2, q3, p3, dq2, dp2, dq3, dp3, dq4, dp4;
     rates(t + dt / 2, q + dt / 2 * dq, p + dt / 2 * dp, dq2, dp2);
     rates(t + dt / 2, q + dt / 2 * dq2, p + dt / 2 * dp2, dq3, dp3);
@@ -66,8 +86,10 @@ std::vector<ArmSample> simulate(const ArmParams& arm, const Truth& truth, const 
 void expect_identified(const ArmParams& arm, ArmRegime regime, double payload, BaseMotion motion = BaseMotion::Smooth) {
   const ArmSetup setup = make_arm_setup(arm, payload, regime);
   const Truth truth{setup.springs, payload};
-  const BaseMotionSampling sampling = motion == BaseMotion::Smooth ? BaseMotionSampling::Trapezoid : BaseMotionSampling::StepEnd;
-  const auto id = identify_arm(arm, simulate(arm, truth, setup.q_nominal, 20.0, motion), 0.2, sampling);
+  const StepRule rule = motion == BaseMotion::Smooth          ? StepRule::Smooth
+                        : motion == BaseMotion::HeldOverTicks ? StepRule::HeldBase
+                                                              : StepRule::EulerStep;
+  const auto id = identify_arm(arm, simulate(arm, truth, setup.q_nominal, 20.0, motion), 0.2, rule);
   ASSERT_TRUE(id);
   for (int j = 0; j < 3; ++j) {
     EXPECT_NEAR(id->stiffness[j], truth.springs.stiffness[j], 1e-3 * truth.springs.stiffness[j]) << "joint " << j;
@@ -93,17 +115,32 @@ TEST(ArmIdentification, AMotionHeldOverEachTickIsReadFromTheTicksClosingSample) 
   for (const ArmRegime r : {ArmRegime::UD, ArmRegime::OD}) expect_identified(test::stock_arm(), r, 2.5, BaseMotion::HeldOverTicks);
   const ArmSetup setup = make_arm_setup(test::stock_arm(), 2.5, ArmRegime::UD);
   const std::vector<ArmSample> held = simulate(test::stock_arm(), Truth{setup.springs, 2.5}, setup.q_nominal, 20.0, BaseMotion::HeldOverTicks);
-  const auto end = identify_arm(test::stock_arm(), held, 0.2, BaseMotionSampling::StepEnd);
-  const auto mean = identify_arm(test::stock_arm(), held, 0.2, BaseMotionSampling::Trapezoid);
+  const auto end = identify_arm(test::stock_arm(), held, 0.2, StepRule::HeldBase);
+  const auto mean = identify_arm(test::stock_arm(), held, 0.2, StepRule::Smooth);
   ASSERT_TRUE(end && mean);
   EXPECT_GT(std::abs(mean->payload_kg - 2.5), 5 * std::abs(end->payload_kg - 2.5));
+}
+
+// The simulator's plant, stepped by semi-implicit Euler: exact to the same 0.1 % with the Euler
+// rule; the held-base rule (trapezoids of the joints' terms) misses the lightly damped arm's
+// dampers by several times as much.
+TEST(ArmIdentification, TheSimulatorsEulerStepIsIdentifiedByItsOwnRule) {
+  for (const ArmRegime r : {ArmRegime::UD, ArmRegime::CD, ArmRegime::OD}) expect_identified(test::stock_arm(), r, 2.5, BaseMotion::EulerSteps);
+  expect_identified(test::stock_arm(), ArmRegime::UD, 8.0, BaseMotion::EulerSteps);
+  const ArmSetup setup = make_arm_setup(test::stock_arm(), 2.5, ArmRegime::UD);
+  const std::vector<ArmSample> stepped = simulate(test::stock_arm(), Truth{setup.springs, 2.5}, setup.q_nominal, 20.0, BaseMotion::EulerSteps);
+  const auto euler = identify_arm(test::stock_arm(), stepped, 0.2, StepRule::EulerStep);
+  const auto held = identify_arm(test::stock_arm(), stepped, 0.2, StepRule::HeldBase);
+  ASSERT_TRUE(euler && held);
+  const double c = setup.springs.damping[0];
+  EXPECT_GT(std::abs(held->damping[0] - c), 5 * std::abs(euler->damping[0] - c));
 }
 
 TEST(ArmIdentification, AnArmAtRestIsNotIdentifiable) {
   std::vector<ArmSample> still;
   for (int k = 0; k < 5000; ++k) still.push_back({0.002 * k, Vec3(0.0, -0.7, 1.8), Vec3::Zero(), Vec3(0, 0, kGravity), Vec3::Zero()});
-  EXPECT_FALSE(identify_arm(test::rod_arm(), still, 0.2, BaseMotionSampling::StepEnd));
-  EXPECT_FALSE(identify_arm(test::rod_arm(), {}, 0.2, BaseMotionSampling::StepEnd));
+  EXPECT_FALSE(identify_arm(test::rod_arm(), still, 0.2, StepRule::HeldBase));
+  EXPECT_FALSE(identify_arm(test::rod_arm(), {}, 0.2, StepRule::HeldBase));
 }
 
 }  // namespace

@@ -13,9 +13,12 @@ namespace zimp::checks {
 
 struct ArmIdentifyOptions {
   std::string log_path;
-  double window_s = 0.1;      // shorter windows leave the unmodelled terms less time to add up
+  double window_s = 0.5;      // s, a Hann window's length (core/README.md: the noise's effect least near it)
   double start_s = 2.0;       // from the first ALIENGO_STATE: after a session's stand-up
   std::string config_dir;     // for configs the log does not carry (datasets/configs)
+  // How the samples were made; nullopt: from the log (EulerStep when it holds SIM_TRUTH, the
+  // simulator's plant; HeldBase otherwise, the robot).
+  std::optional<StepRule> rule;
 };
 
 struct ArmIdentifyResult {
@@ -25,6 +28,7 @@ struct ArmIdentifyResult {
   std::optional<ArmJointSprings> configured_springs;  // from the session's payload and regime
   std::optional<double> configured_payload_kg;
   std::string regime;                           // the session's, or empty
+  StepRule rule = StepRule::HeldBase;           // the one used
 };
 
 // Throws InputError for a log it cannot read or one without ARM_STATE.

@@ -5,11 +5,13 @@
 // every point mass m_i of the arm (the links' CoMs, the payload) feels, besides its weight, the
 // frame's fictitious forces; with the IMU's specific force f = R' (a - g) and rate w at the base
 // origin the generalised force is sum J_i' m_i (-f - w' x r_i - w x (w x r_i) - 2 w x J_i dq).
-// Over each window [t0, t1] the generalised momentum p = M(q) dq changes by the integral of the
-// joint torques,
+// Over each step between two samples the generalised momentum p = M(q) dq changes by the
+// integral of the joint torques,
 //   p(t1) - p(t0) = int -K (q - q0) - C dq + tau_base(q, dq, f, w, w') + h(q, dq) dt,
-// which is linear in K, K q0, C and the payload (M, tau_g and h are affine in it), so one least
-// squares over every window gives them. No accelerations are differentiated.
+// which is linear in K, K q0, C and the payload (M, tau_g and h are affine in it). The steps'
+// balances are summed over windows under a Hann weight (zero at a window's ends, so a single
+// sample's noisy velocity does not enter whole), and one least squares over every window gives
+// the unknowns. No accelerations are differentiated.
 
 #include <optional>
 #include <vector>
@@ -35,23 +37,29 @@ struct ArmIdentification {
   double momentum_rms = 0.0;  // N m s: the momentum changes it explains, per row (for scale)
 };
 
-// Which IMU reading stands for the base's motion over a step between two samples (the joints'
-// own terms are trapezoids either way).
-enum class BaseMotionSampling {
-  // The one of the sample that closes the step, with the joint states of both ends: the base
-  // moves under the step's command, which is held over the tick (the legs' torques, on the robot
-  // and in the simulator's plant), and a sample's IMU reading was taken under the command before
-  // it. The stock rule of `zimp analyze identify`.
-  StepEnd,
-  // The mean of both samples' readings: a smooth base motion known at each sample.
-  Trapezoid,
+// Where over each step between two samples the fit takes each term: how the samples were made.
+enum class StepRule {
+  // A continuous arm on a base moved by a command held over each tick (the robot): the joints'
+  // own terms as trapezoids, the base's terms at both ends under the IMU reading of the sample
+  // that closes the step (that reading was taken under the step's command). `zimp analyze
+  // identify`'s rule for a log without SIM_TRUTH.
+  HeldBase,
+  // A continuous arm on a smooth base motion known at each sample: trapezoids throughout.
+  Smooth,
+  // The simulator's plant, one semi-implicit Euler step per sample (MuJoCo's Euler: the new
+  // velocity from the forces at the opening state with the joints' damping implicit, that is at
+  // the closing velocity; the positions advanced by the new velocity): the springs, the arm's own
+  // velocity terms and the base's at the opening sample (its joints and rate; the specific force
+  // the closing sample's accelerometer read, the step's own), the dampers at the closing
+  // sample's velocity. The rule for a log with SIM_TRUTH.
+  EulerStep,
 };
 
-// Windows of `window_s` one after the other over `samples` (in time order; a gap longer than
-// four sample periods starts a new window). nullopt when the windows give fewer than twice as
-// many equations (three each) as unknowns, or the samples do not excite every unknown (the
-// least-squares matrix is rank deficient).
+// Windows of `window_s`, one every half window, over `samples` (in time order; a gap longer than
+// four sample periods ends the windows before it and starts new ones after it). nullopt when the
+// windows give fewer than twice as many equations (three each) as unknowns, or the samples do not
+// excite every unknown (the least-squares matrix is rank deficient).
 std::optional<ArmIdentification> identify_arm(const ArmParams& geometry, const std::vector<ArmSample>& samples,
-                                              double window_s, BaseMotionSampling sampling);
+                                              double window_s, StepRule rule);
 
 }  // namespace zimp

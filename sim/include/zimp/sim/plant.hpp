@@ -78,6 +78,12 @@ struct PlantState {
   Vec3 angular_momentum_rate = Vec3::Zero();  // finite difference over the last tick
   Vec3 base_velocity = Vec3::Zero();
   Vec3 base_acceleration = Vec3::Zero();  // base origin, world, finite difference over the last tick
+  // The accelerometer's reading: the specific force the physics steps of the last tick
+  // integrated (each step's change of the base origin's velocity over its length, less gravity,
+  // in the base frame at the step's start; their mean), as a strapdown IMU's velocity increment
+  // over its sample period. Not the acceleration at the tick's end state: that one was never
+  // integrated (the next tick's command replaces the one it was computed under).
+  Vec3 imu_specific_force = Vec3::Zero();
   double time() const { return data->time; }
 };
 
@@ -112,7 +118,7 @@ Vec3 base_position(const Plant& plant, const PlantState& state);
 Quat base_orientation(const Plant& plant, const PlantState& state);  // base to world
 Vec3 base_linear_velocity(const Plant& plant, const PlantState& state);   // world
 Vec3 base_angular_velocity(const Plant& plant, const PlantState& state);  // base frame
-Vec3 imu_accelerometer(const Plant& plant, const PlantState& state);      // base frame, specific force
+Vec3 imu_accelerometer(const Plant& plant, const PlantState& state);      // base frame: imu_specific_force
 Vec3 imu_gyro(const Plant& plant, const PlantState& state);
 Vec3 ee_position(const Plant& plant, const PlantState& state);  // world
 Vec3 system_com(const PlantState& state);                        // robot + arm + payload, world
