@@ -179,7 +179,9 @@ ControllerParams parse_controller_config(const std::string& yaml_text, const std
     p.swing.edges.search = edges.non_negative("search");
   }
 
-  p.stance.gains = parse_gains(r.child("stance"));
+  const ConfigReader stance = r.child("stance");
+  p.stance.gains = parse_gains(stance);
+  p.stance.damping_compensation = stance.flag_or("damping_compensation", false);
 
   const ConfigReader mpc = r.child("mpc");
   p.mpc.model = parse_model(mpc, "model");

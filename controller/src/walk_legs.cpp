@@ -23,6 +23,8 @@ LegCommand stance_leg_command(const ControllerParams& p, const BodyState& body, 
   c.kp = p.stance.gains.kp;
   c.kd = p.stance.gains.kd;
   c.tau_ff = leg_stance_torque(p.robot, leg, c.q_des, body.rotation.transpose() * force_world);
+  // The actuators' own damping would take its torque out of the forces asked for.
+  if (p.stance.damping_compensation) c.tau_ff += p.robot.joint_damping.cwiseProduct(leg_joints(body.dq, leg));
   return c;
 }
 

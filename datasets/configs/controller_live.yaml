@@ -50,7 +50,8 @@ controller:
 
   stance:                        # joint PD on top of tau = -J^T f
     kp: [0, 0, 0]
-    kd: [1, 1, 1]
+    kd: [0, 0, 0]                # 1 took its torque out of the forces the MPC asked for (Table I's impulse 0.16 -> 0.00 %)
+    damping_compensation: true   # tau_ff adds robot.joint_damping x dq: the actuators' own damping, taken out the same way
 
   mpc:
     solver: structured           # structured (Riccati interior point) | ipopt (the reference it is checked against)

@@ -49,7 +49,7 @@ void expect_within(const nlohmann::json& d, double percent, const std::string& w
   EXPECT_LT(std::abs(e.at("payload_kg").get<double>()), percent) << what;
 }
 
-// Every figure within 0.1 % (measured: 0.052 % at most, UD's pitch damper; core/README.md).
+// Every figure within 0.1 % (measured: 0.042 % at most, UD's yaw damper; core/README.md).
 TEST(AnalyzeIdentify, SpringsDampersAndPayloadOfEachRegimeWithinATenthOfAPercent) {
   for (const std::string regime : {"ud", "cd", "od"}) {
     const std::string dir = scratch_dir("identify_" + regime);

@@ -28,16 +28,16 @@ TEST(LabTasks, RoughTerrainWalksOverTheBlocks) {
   const std::string dir = scratch_dir("lab_rough_terrain");
   const nlohmann::json s = run_session("lab_rough_terrain", dir + "/out");
   EXPECT_EQ(s.at("fell"), false);
-  // README: 3.30 m travelled in the 40 s (0.1 m/s commanded for 34 s).
-  EXPECT_NEAR(s.at("mean_forward_speed_mps").get<double>() * s.at("sim_time_s").get<double>(), 3.30, 0.05);
+  // README: 3.29 m travelled in the 40 s (0.1 m/s commanded for 34 s).
+  EXPECT_NEAR(s.at("mean_forward_speed_mps").get<double>() * s.at("sim_time_s").get<double>(), 3.29, 0.05);
   // Every invariant holds now that footholds keep off the map's edges (before: the minimum
   // margin at -0.058 m, a foot that slid off a block's edge).
   const CommandResult c = run_command(std::string(ZIMP_BINARY) + " check " + dir + "/out/session.lcmlog --json");
   ASSERT_EQ(c.exit_code, 0) << c.out << c.err;
   const nlohmann::json v = nlohmann::json::parse(c.out);
   EXPECT_TRUE(v.at("metrics").at("fall_time_s").is_null());
-  EXPECT_NEAR(v.at("metrics").at("violation_percent").get<double>(), 0.48, 0.05);
-  EXPECT_NEAR(v.at("metrics").at("min_margin_m").get<double>(), 0.020, 0.005);
+  EXPECT_NEAR(v.at("metrics").at("violation_percent").get<double>(), 0.38, 0.05);
+  EXPECT_NEAR(v.at("metrics").at("min_margin_m").get<double>(), 0.012, 0.005);
 }
 
 // Forward, turn in place, backward, stop: no fall, every invariant holds.
@@ -48,13 +48,13 @@ TEST(LabTasks, LocomotionWalksEverySegment) {
   EXPECT_DOUBLE_EQ(s.at("sim_time_s").get<double>(), 34.0);
   const CommandResult c = run_command(std::string(ZIMP_BINARY) + " check " + dir + "/out/session.lcmlog --json");
   ASSERT_EQ(c.exit_code, 0) << c.out << c.err;
-  EXPECT_NEAR(nlohmann::json::parse(c.out).at("metrics").at("violation_percent").get<double>(), 0.01, 0.05);
+  EXPECT_NEAR(nlohmann::json::parse(c.out).at("metrics").at("violation_percent").get<double>(), 0.00, 0.05);
 }
 
 // The three disturbance tasks with the stock nominal: no fall, and the README's violation share.
 TEST(LabTasks, DisturbanceTasksStandOrWalkThroughTheirDisturbances) {
   for (const auto& [name, violation_percent] :
-       std::vector<std::pair<std::string, double>>{{"lab_disturbance_rejection", 0.63}, {"lab_disturbance_sinusoidal", 0.0}, {"lab_pull_release", 0.0}}) {
+       std::vector<std::pair<std::string, double>>{{"lab_disturbance_rejection", 0.25}, {"lab_disturbance_sinusoidal", 0.0}, {"lab_pull_release", 0.0}}) {
     const std::string dir = scratch_dir(name);
     const nlohmann::json s = run_session(name, dir + "/out");
     EXPECT_EQ(s.at("fell"), false) << name;

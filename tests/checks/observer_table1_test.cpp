@@ -25,10 +25,10 @@ TEST(ObserverTable1, RmsErrorInTheImpulseAndSinusoidScenariosIsTheReadmesFigure)
     ASSERT_TRUE(row.at("observer_rms_error_n").is_number()) << row.dump();
     error[row.at("disturbance").get<std::string>()] = row.at("observer_rms_error_n").get<double>();
   }
-  // README: 3.30 N (impulse), 2.49 N (sinusoid) and 1.10 N (flat), means of seeds 1-3 that differ by 0.013 N at most.
-  EXPECT_NEAR(error.at("impulse"), 3.30, 0.03);
-  EXPECT_NEAR(error.at("sinusoid"), 2.49, 0.03);
-  EXPECT_NEAR(error.at("flat"), 1.10, 0.03);
+  // README: 3.38 N (impulse), 2.48 N (sinusoid) and 1.22 N (flat), means of seeds 1-3 that differ by 0.015 N at most.
+  EXPECT_NEAR(error.at("impulse"), 3.38, 0.03);
+  EXPECT_NEAR(error.at("sinusoid"), 2.48, 0.03);
+  EXPECT_NEAR(error.at("flat"), 1.22, 0.03);
 }
 
 }  // namespace

@@ -28,10 +28,10 @@ TEST(PullRelease, NominalFallsAndTheArmpcOnTheObserverWalksOn) {
   EXPECT_EQ(row.at("nominal").at("fell").get<int>(), 1);
   EXPECT_EQ(row.at("armpc_observer").at("fell").get<int>(), 0);
   // README (checks/README.md "Pull-release while walking"): 0.00 % of ticks under 0.04 m, mean margin
-  // 0.078 m, peak effort 83 N.
+  // 0.080 m, peak effort 71 N.
   EXPECT_LT(row.at("armpc_observer").at("violation_percent").get<double>(), 0.5);
-  EXPECT_NEAR(row.at("armpc_observer").at("mean_margin_m").get<double>(), 0.078, 0.002);
-  EXPECT_NEAR(row.at("armpc_observer").at("peak_grf_effort_n").get<double>(), 83.5, 1.0);
+  EXPECT_NEAR(row.at("armpc_observer").at("mean_margin_m").get<double>(), 0.080, 0.002);
+  EXPECT_NEAR(row.at("armpc_observer").at("peak_grf_effort_n").get<double>(), 71.5, 1.0);
 }
 
 }  // namespace

@@ -92,7 +92,7 @@ TEST(ObserverOnThePlant, FindsThePulsesWhileStanding) {
 TEST(ObserverOnThePlant, FindsThePulsesWhileWalking) {
   const ObserverErrors e = run("gait_back_diagonal_crawl_df08.yaml", 0.1);
   EXPECT_GT(e.samples_in, 100);
-  // Measured 1.39 and 0.74 N (controller/README.md "The observer"): the base's angular
+  // Measured 1.26 and 0.93 N (controller/README.md "The observer"): the base's angular
   // acceleration and the arm's coupling to the base's rotation are not in the model, and every
   // touchdown shakes the trunk.
   EXPECT_LT(e.rms_in_pulses, 3.5);

@@ -303,6 +303,30 @@ TEST_F(StepTest, SwingLegsGetTheirInertiaWithTheInertiaFeedforward) {
   EXPECT_EQ(stance_change, 0.0);
 }
 
+// stance.damping_compensation: a stance leg's feed-forward gains the robot's joint damping times
+// its measured joint velocity (the actuators' own damping would take that torque out of the forces
+// the plan asks for); the swing leg's and every gain stay as they were.
+TEST_F(StepTest, StanceLegsMakeUpForTheActuatorsOwnDamping) {
+  std::array<aliengo_command_t, 2> command_by_setting{};  // off, on
+  aliengo_state_t moving{};
+  for (const bool on : {false, true}) {
+    p.stance.damping_compensation = on;
+    walk_into_first_swing();
+    moving = next();
+    for (int i = 0; i < 12; ++i) moving.dq[i] = 0.1 * (i + 1);
+    const ControllerOutputs out = tick(moving);
+    ASSERT_EQ(out.command.mode, int8_t{aliengo_command_t::MODE_WALK}) << on;
+    command_by_setting[on ? 1 : 0] = out.command;
+  }
+  ASSERT_GT(p.robot.joint_damping.minCoeff(), 0.0);
+  for (int i = 0; i < 12; ++i) {
+    const bool swing = i / 3 == static_cast<int>(Leg::FL);
+    const double expected = swing ? 0.0 : p.robot.joint_damping[i % 3] * moving.dq[i];
+    EXPECT_NEAR(command_by_setting[1].tau_ff[i] - command_by_setting[0].tau_ff[i], expected, 1e-9) << "joint " << i;
+    EXPECT_EQ(command_by_setting[1].kd[i], command_by_setting[0].kd[i]) << "joint " << i;
+  }
+}
+
 TEST_F(StepTest, WalkingStartsTheMpcAndNamesPlan) {
   teleop_t t{};
   t.seq = 1;

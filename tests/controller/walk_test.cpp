@@ -88,10 +88,12 @@ TEST(ClosedLoopWalk, SwingLegsFeedforwardWalksTheUnderdampedArmFurther) {
   EXPECT_FALSE(r.fell) << r.safe_mode << " at " << r.fell_at_s << " s";
   EXPECT_GT(r.mean_forward_speed, 0.08);
 
-  controller::ControllerParams old = stock;
+  controller::ControllerParams old = stock;  // and the stance legs as they were then
   old.swing.gravity_feedforward = false;
   old.swing.inertia_feedforward = false;
   old.swing.touchdown_depth = 0.005;
+  old.stance.gains.kd = Vec3(1, 1, 1);
+  old.stance.damping_compensation = false;
   const WalkResult o = run_walk(old, run);
   EXPECT_TRUE(o.fell);
   EXPECT_LT(o.fell_at_s, 6.0);

@@ -443,11 +443,16 @@ TEST(ReplayResim, SameBuildSameVerdictsAndAConfigChangeChangesThem) {
   EXPECT_EQ(changed.exit_code, 1) << changed.out << changed.err;
   const nlohmann::json b = json_of(changed);
   EXPECT_FALSE(b.value("identical", true));
-  bool violation_changed = false;
+  // replay/README.md: min_margin_m 0.046 -> 0.041 m (the violation share stays 0.0 %).
+  bool margin_changed = false;
   for (const auto& v : b["verdicts"]) {
-    if (v["name"] == "violation_percent") violation_changed = v["changed"].get<bool>();
+    if (v["name"] == "min_margin_m") {
+      margin_changed = v["changed"].get<bool>();
+      EXPECT_NEAR(v["recorded"].get<double>(), 0.046, 0.0005);
+      EXPECT_NEAR(v["resimulated"].get<double>(), 0.041, 0.0005);
+    }
   }
-  EXPECT_TRUE(violation_changed) << b.dump();
+  EXPECT_TRUE(margin_changed) << b.dump();
 }
 
 // --play republishes the log on LCM in utime order, paced: the stand golden's 3 s at 10x take at

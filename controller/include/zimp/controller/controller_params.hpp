@@ -87,6 +87,9 @@ struct SwingParams {
 
 struct StanceParams {
   JointGains gains;  // on top of the -J^T f feed-forward
+  // tau_ff adds the robot's joint damping times the measured joint velocity: the actuators' own
+  // damping (robot.joint_damping) would otherwise take its torque out of the forces -J^T f asks for.
+  bool damping_compensation = false;
 };
 
 // Which MpcSolver solves the MPC: the structured interior point (structured_solver.hpp) or
