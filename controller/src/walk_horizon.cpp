@@ -47,10 +47,13 @@ Horizon plan_horizon(const ControllerParams& p, const ControllerState& state, co
       const LegTiming lt = leg_timing(p.gait, w.clock, static_cast<Leg>(i), t_mid);
       st.contact[idx(i)] = lt.contact;
       // Off the schedule (zimp/controller/walk_contacts.hpp): a foot down early is down for the rest of its
-      // swing; a late one carries nothing in the first node.
+      // swing. The first node's forces are the ones applied from this tick on, so in it only a foot
+      // that is down now carries any: one the schedule lands within the node (its middle is past the
+      // touchdown) or a late one would get a share the legs cannot apply, and the plan's ZMP rows a
+      // support the feet do not have yet (on rough ground every such landing dipped the margin).
       const auto& early = w.early_swing_start[idx(i)];
       if (!lt.contact && early && lt.swing_start == *early) st.contact[idx(i)] = true;
-      if (k == 0 && w.late_since[idx(i)]) st.contact[idx(i)] = false;
+      if (k == 0 && !w.contacts[idx(i)]) st.contact[idx(i)] = false;
       if (!lt.contact && lt.swing_start > swing_seen[idx(i)] + kTimeEps) {
         swing_seen[idx(i)] = lt.swing_start;
         const double t_td = lt.swing_start + lt.swing_duration;

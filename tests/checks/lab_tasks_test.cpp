@@ -36,8 +36,8 @@ TEST(LabTasks, RoughTerrainWalksOverTheBlocks) {
   ASSERT_EQ(c.exit_code, 0) << c.out << c.err;
   const nlohmann::json v = nlohmann::json::parse(c.out);
   EXPECT_TRUE(v.at("metrics").at("fall_time_s").is_null());
-  EXPECT_NEAR(v.at("metrics").at("violation_percent").get<double>(), 0.38, 0.05);
-  EXPECT_NEAR(v.at("metrics").at("min_margin_m").get<double>(), 0.012, 0.005);
+  EXPECT_NEAR(v.at("metrics").at("violation_percent").get<double>(), 0.07, 0.05);
+  EXPECT_NEAR(v.at("metrics").at("min_margin_m").get<double>(), 0.037, 0.005);
 }
 
 // Forward, turn in place, backward, stop: no fall, every invariant holds.

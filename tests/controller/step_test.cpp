@@ -327,6 +327,32 @@ TEST_F(StepTest, StanceLegsMakeUpForTheActuatorsOwnDamping) {
   }
 }
 
+// The first node carries forces only on feet that are down now: in the last 25 ms of the front
+// left foot's swing the schedule has it down by the first node's middle, but while it reports no
+// contact every plan's first node gives it none (its forces are applied from the tick on).
+TEST_F(StepTest, AFootStillSwingingCarriesNothingInTheFirstNode) {
+  state = ControllerState{};
+  seq = 0;
+  ControllerInputs in;
+  in.teleop = &start;
+  tick(next(), in);
+  const double swing_s = (1.0 - p.gait.duty_factor) / p.gait.step_frequency_hz;
+  const int touchdown_tick = static_cast<int>((p.walk.start_delay_s + swing_s) * 500);
+  const int fl = static_cast<int>(Leg::FL);
+  int late_plans = 0;
+  for (int k = 1; k < touchdown_tick - 1; ++k) {
+    aliengo_state_t s = next();
+    const bool swinging = k > static_cast<int>(p.walk.start_delay_s * 500) + 1;
+    if (swinging) s.foot_contact[fl] = 0;
+    const ControllerOutputs out = tick(s);
+    if (!swinging || !out.plan) continue;
+    ASSERT_EQ(out.plan->contact[0][static_cast<std::size_t>(fl)], 0) << "tick " << k;
+    EXPECT_EQ(out.plan->grf[0][3 * static_cast<std::size_t>(fl) + 2], 0.0) << "tick " << k;
+    if (k > touchdown_tick - 13) ++late_plans;  // the first node's middle past the touchdown
+  }
+  EXPECT_GE(late_plans, 1);  // the case was met
+}
+
 TEST_F(StepTest, WalkingStartsTheMpcAndNamesPlan) {
   teleop_t t{};
   t.seq = 1;
