@@ -47,8 +47,8 @@ Horizon plan_horizon(const ControllerParams& p, const ControllerState& state, co
       const LegTiming lt = leg_timing(p.gait, w.clock, static_cast<Leg>(i), t_mid);
       st.contact[idx(i)] = lt.contact;
       // Off the schedule (zimp/controller/walk_contacts.hpp): a foot down early is down for the rest of its
-      // swing. The first node's forces are the ones applied from this tick on, so in it only a foot
-      // that is down now carries any: one the schedule lands within the node (its middle is past the
+      // swing. The first node's forces are the ones applied next (from this tick on, or
+      // mpc.apply_after_ticks later), so in it only a foot that is down now carries any: one the schedule lands within the node (its middle is past the
       // touchdown) or a late one would get a share the legs cannot apply, and the plan's ZMP rows a
       // support the feet do not have yet (on rough ground every such landing dipped the margin).
       const auto& early = w.early_swing_start[idx(i)];

@@ -92,10 +92,13 @@ std::optional<ArmIdentification> identify_arm(const ArmParams& geometry, const s
   if (!(period > 0)) return std::nullopt;
 
   // Each step between two samples is one momentum balance, three rows over the unknowns. The
-  // integrand's columns: -q (stiffness), 1 (stiffness x rest), -dq (damping), the payload's
-  // torque per kg less its momentum change; the torque and momentum change without the payload
-  // go to the right-hand side. The angular acceleration's share is the lever times the change of
-  // rate (no rate is differentiated).
+  // columns: -q (stiffness) and 1 (stiffness x rest) times the step's length, minus the change of
+  // position (the dampers' integral), the payload's torque per kg less its share of the momentum's
+  // change (M dq's for the continuous rules, M (dq1 - dq0) for EulerStep); the torque and momentum
+  // change without the payload go to the right-hand side. The angular acceleration's share is the
+  // lever times the change of rate (no rate is differentiated). EulerStep's opening-state velocity
+  // terms (C dq, dM/dt dq, the Coriolis force of the base's rate) keep the encoders' velocity: the
+  // one from positions is the noisier of the two inside a product of velocities.
   const bool euler = rule == StepRule::EulerStep;
   // The joints' velocity over each step from their positions (the encoders' own velocity is the
   // noisier signal): the damper's integral over a step is the change of position whatever the
@@ -147,7 +150,8 @@ std::optional<ArmIdentification> identify_arm(const ArmParams& geometry, const s
   // weight (a modulating function): the weight is zero at the window's ends, so the noise of a
   // single sample's velocity does not enter a window's momentum change whole, as it would between
   // two end samples; each sample's share is the weight's change across it. With the half-window
-  // offsets the weights of every step add to one.
+  // offsets the weights of every step of a run of samples add to one, but in its first half window
+  // and after its last whole window. A gap ends the windows before it.
   std::vector<Eigen::Matrix<double, 3, kUnknowns>> rows;
   std::vector<Vec3> rhs;
   std::size_t segment_begin = 0;
@@ -155,20 +159,25 @@ std::optional<ArmIdentification> identify_arm(const ArmParams& geometry, const s
     std::size_t segment_end = segment_begin + 1;
     while (segment_end < steps.size() && !steps[segment_end].after_gap) ++segment_end;
     if (steps[segment_begin].after_gap) ++segment_begin;  // the step across the gap itself
-    const double t_first = segment_begin < segment_end ? steps[segment_begin].t - 0.5 * period : 0.0;
-    const double t_last = segment_begin < segment_end ? steps[segment_end - 1].t + 0.5 * period : 0.0;
-    for (double start = t_first; start + window_s <= t_last + 0.5 * period; start += 0.5 * window_s) {
-      Eigen::Matrix<double, 3, kUnknowns> a = Eigen::Matrix<double, 3, kUnknowns>::Zero();
-      Vec3 b = Vec3::Zero();
-      for (std::size_t k = segment_begin; k < segment_end; ++k) {
-        const double x = (steps[k].t - start) / window_s;
-        if (x <= 0.0 || x >= 1.0) continue;
-        const double w = std::pow(std::sin(M_PI * x), 2);
-        a += w * steps[k].rows;
-        b += w * steps[k].rhs;
+    if (segment_begin < segment_end) {
+      const double t_first = steps[segment_begin].t - 0.5 * period;
+      const double t_last = steps[segment_end - 1].t + 0.5 * period;
+      std::size_t first_in_window = segment_begin;  // the steps are in time order: windows move forward
+      for (double start = t_first; start + window_s <= t_last + 0.5 * period; start += 0.5 * window_s) {
+        while (first_in_window < segment_end && steps[first_in_window].t <= start) ++first_in_window;
+        Eigen::Matrix<double, 3, kUnknowns> a = Eigen::Matrix<double, 3, kUnknowns>::Zero();
+        Vec3 b = Vec3::Zero();
+        double weight = 0.0;
+        for (std::size_t k = first_in_window; k < segment_end && steps[k].t < start + window_s; ++k) {
+          const double w = std::pow(std::sin(M_PI * (steps[k].t - start) / window_s), 2);
+          a += w * steps[k].rows;
+          b += w * steps[k].rhs;
+          weight += w;
+        }
+        if (!(weight > 0.0)) continue;  // a window shorter than a step holds none
+        rows.push_back(a);
+        rhs.push_back(b);
       }
-      rows.push_back(a);
-      rhs.push_back(b);
     }
     segment_begin = segment_end;
   }

@@ -100,6 +100,25 @@ TEST(AnalyzeIdentify, TheWrittenArmConfigIsWhatTheArmpcPredictsWith) {
   }
 }
 
+// --step-rule overrides the rule the log implies (SIM_TRUTH: euler); an unknown rule is refused
+// with the option named.
+TEST(AnalyzeIdentify, TheStepRuleCanBeChosen) {
+  const std::string dir = scratch_dir("identify_step_rule");
+  const CommandResult s = run_command(std::string(ZIMP_BINARY) + " session --scenario " + walk_scenario(dir, "cd") + " --out " + dir + "/out");
+  ASSERT_EQ(s.exit_code, 0) << s.err;
+  const std::string log = dir + "/out/session.lcmlog";
+  const CommandResult held = run_command(std::string(ZIMP_BINARY) + " analyze identify " + log + " --step-rule held --json");
+  ASSERT_EQ(held.exit_code, 0) << held.err;
+  EXPECT_EQ(nlohmann::json::parse(held.out).at("step_rule"), "held");
+  const CommandResult euler = run_command(std::string(ZIMP_BINARY) + " analyze identify " + log + " --json");
+  ASSERT_EQ(euler.exit_code, 0) << euler.err;
+  EXPECT_EQ(nlohmann::json::parse(euler.out).at("step_rule"), "euler");
+  EXPECT_NE(nlohmann::json::parse(held.out).at("identified"), nlohmann::json::parse(euler.out).at("identified"));
+  const CommandResult bad = run_command(std::string(ZIMP_BINARY) + " analyze identify " + log + " --step-rule trapezoid");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("--step-rule"), std::string::npos) << bad.err;
+}
+
 TEST(AnalyzeIdentify, ALogWithoutTheArmsEncodersNamesTheChannel) {
   const std::string dir = scratch_dir("identify_no_arm");
   const CommandResult s = run_command(std::string(ZIMP_BINARY) + " session --scenario " + walk_scenario(dir, "cd") +

@@ -136,6 +136,27 @@ TEST(ArmIdentification, TheSimulatorsEulerStepIsIdentifiedByItsOwnRule) {
   EXPECT_GT(std::abs(held->damping[0] - c), 5 * std::abs(euler->damping[0] - c));
 }
 
+// A gap in the samples (a lost stretch of the log) ends the windows before it and starts new
+// ones after it: no window spans it, and the fit stays as exact.
+TEST(ArmIdentification, AGapInTheSamplesIsNotBridged) {
+  const ArmSetup setup = make_arm_setup(test::stock_arm(), 2.5, ArmRegime::UD);
+  std::vector<ArmSample> samples = simulate(test::stock_arm(), Truth{setup.springs, 2.5}, setup.q_nominal, 20.0, BaseMotion::EulerSteps);
+  samples.erase(samples.begin() + 4000, samples.begin() + 4300);  // 0.6 s lost at 8 s
+  const auto id = identify_arm(test::stock_arm(), samples, 0.2, StepRule::EulerStep);
+  ASSERT_TRUE(id);
+  for (int j = 0; j < 3; ++j) {
+    EXPECT_NEAR(id->stiffness[j], setup.springs.stiffness[j], 1e-3 * setup.springs.stiffness[j]) << "joint " << j;
+    EXPECT_NEAR(id->damping[j], setup.springs.damping[j], 1e-2 * setup.springs.damping[j]) << "joint " << j;
+  }
+  EXPECT_NEAR(id->payload_kg, 2.5, 2.5e-3);
+  // Bridged as one step, the lost 0.6 s would have been a momentum balance over a jump.
+  std::vector<ArmSample> shifted = samples;
+  for (std::size_t i = 4000; i < shifted.size(); ++i) shifted[i].t -= 0.6;  // the gap hidden
+  const auto bridged = identify_arm(test::stock_arm(), shifted, 0.2, StepRule::EulerStep);
+  ASSERT_TRUE(bridged);
+  EXPECT_GT(std::abs(bridged->payload_kg - 2.5), 10 * std::abs(id->payload_kg - 2.5));
+}
+
 TEST(ArmIdentification, AnArmAtRestIsNotIdentifiable) {
   std::vector<ArmSample> still;
   for (int k = 0; k < 5000; ++k) still.push_back({0.002 * k, Vec3(0.0, -0.7, 1.8), Vec3::Zero(), Vec3(0, 0, kGravity), Vec3::Zero()});

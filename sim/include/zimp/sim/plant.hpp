@@ -6,7 +6,8 @@
 // One call of `step_tick` is one 500 Hz control tick: `config.substeps` physics steps with the
 // joint command applied as the Unitree low level does (PD plus feed-forward per joint, evaluated
 // at every physics step, clamped to the motor torque limits), then a forward pass so that every
-// readout (contacts, sensors, CoM) describes the state at the end of the tick.
+// readout (contacts, sensors, CoM) describes the state at the end of the tick, but the
+// accelerometer's, which is the specific force the tick's steps integrated (imu_specific_force).
 
 #include <array>
 #include <memory>
